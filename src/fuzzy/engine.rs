@@ -1,0 +1,325 @@
+//! Inference with the semantics of MATLAB's `evalfis` (type-1 Mamdani and Sugeno).
+//!
+//! Mamdani outputs are sampled on `points` equally spaced values over the output range
+//! (MATLAB default 101) and defuzzified there. An output for which no rule fires gets the middle
+//! of its range, and its bit in `EvalStatus::no_rule_fired` is set. Inputs outside their range are
+//! evaluated as given (no clipping) and flagged in `EvalStatus::out_of_range`.
+//!
+//! Speed: the output sets are sampled once at construction; input memberships are evaluated once
+//! per call; with max aggregation the rules are grouped by consequent (max_k imp(w_k, mu) ==
+//! imp(max_k w_k, mu) exactly, since min and prod are monotone in w), so a call costs
+//! O(rules + terms * points) and allocates nothing.
+
+use super::fis::{AggMethod, AndMethod, Defuzz, Fis, FisType, ImpMethod, OrMethod};
+
+/// What happened in one evaluation; bit j refers to output j (or input j), up to 64.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct EvalStatus {
+    pub no_rule_fired: u64,
+    pub out_of_range: u64,
+}
+
+pub struct Engine {
+    fis: Fis,
+    points: usize,
+    /// per output: sample abscissae
+    grid: Vec<Vec<f64>>,
+    /// per output, per term: membership at the grid (Mamdani)
+    samples: Vec<Vec<Vec<f64>>>,
+    // scratch, reused every call
+    in_mu: Vec<Vec<f64>>,
+    firing: Vec<f64>,
+    level_pos: Vec<Vec<f64>>,
+    level_neg: Vec<Vec<f64>>,
+    agg: Vec<Vec<f64>>,
+    grouped: bool,
+}
+
+impl Engine {
+    /// `points` is the number of output samples (MATLAB's default is 101; at least 2).
+    pub fn new(fis: Fis, points: usize) -> Result<Engine, String> {
+        if points < 2 {
+            return Err(format!("points must be >= 2, got {points}"));
+        }
+        if fis.inputs.len() > 64 || fis.outputs.len() > 64 {
+            return Err("at most 64 inputs and 64 outputs".into());
+        }
+        let mamdani = fis.kind == FisType::Mamdani;
+        let grid: Vec<Vec<f64>> = fis
+            .outputs
+            .iter()
+            .map(|o| {
+                let (lo, hi) = (o.range[0], o.range[1]);
+                let step = (hi - lo) / (points - 1) as f64;
+                (0..points).map(|i| if i == points - 1 { hi } else { lo + step * i as f64 }).collect()
+            })
+            .collect();
+        let samples = fis
+            .outputs
+            .iter()
+            .zip(&grid)
+            .map(|(o, g)| o.terms.iter().map(|t| if mamdani { g.iter().map(|&x| t.mf.eval(x)).collect() } else { Vec::new() }).collect())
+            .collect();
+        let in_mu = fis.inputs.iter().map(|v| vec![0.0; v.terms.len()]).collect();
+        let level_pos = fis.outputs.iter().map(|v| vec![0.0; v.terms.len()]).collect();
+        let level_neg = fis.outputs.iter().map(|v| vec![0.0; v.terms.len()]).collect();
+        let agg = fis.outputs.iter().map(|_| vec![0.0; if mamdani { points } else { 0 }]).collect();
+        let firing = vec![0.0; fis.rules.len()];
+        let grouped = fis.agg_method == AggMethod::Max;
+        Ok(Engine { fis, points, grid, samples, in_mu, firing, level_pos, level_neg, agg, grouped })
+    }
+
+    pub fn fis(&self) -> &Fis {
+        &self.fis
+    }
+    pub fn points(&self) -> usize {
+        self.points
+    }
+    /// Firing strength of every rule (weight applied) in the last evaluation.
+    pub fn last_firing(&self) -> &[f64] {
+        &self.firing
+    }
+    /// The aggregated output set of output `j` in the last evaluation (Mamdani), with its abscissae.
+    pub fn last_aggregated(&self, j: usize) -> (&[f64], &[f64]) {
+        (&self.grid[j], &self.agg[j])
+    }
+
+    fn fire_rules(&mut self, x: &[f64]) -> u64 {
+        let mut oor = 0u64;
+        for (i, v) in self.fis.inputs.iter().enumerate() {
+            let xi = x[i];
+            if xi < v.range[0] || xi > v.range[1] {
+                oor |= 1 << i;
+            }
+            for (k, t) in v.terms.iter().enumerate() {
+                self.in_mu[i][k] = t.mf.eval(xi);
+            }
+        }
+        let and_prod = self.fis.and_method == AndMethod::Prod;
+        let or_probor = self.fis.or_method == OrMethod::Probor;
+        for (r, rule) in self.fis.rules.iter().enumerate() {
+            let mut acc = if rule.or { 0.0 } else { 1.0 };
+            for (i, &ix) in rule.antecedent.iter().enumerate() {
+                if ix == 0 {
+                    continue;
+                }
+                let mu = self.in_mu[i][(ix.unsigned_abs() - 1) as usize];
+                let mu = if ix < 0 { 1.0 - mu } else { mu };
+                acc = if rule.or {
+                    if or_probor {
+                        acc + mu - acc * mu
+                    } else {
+                        acc.max(mu)
+                    }
+                } else if and_prod {
+                    acc * mu
+                } else {
+                    acc.min(mu)
+                };
+            }
+            self.firing[r] = acc * rule.weight;
+        }
+        oor
+    }
+
+    /// Evaluates the system at `x` (one value per input) into `out` (one per output).
+    pub fn eval(&mut self, x: &[f64], out: &mut [f64]) -> EvalStatus {
+        assert!(x.len() >= self.fis.inputs.len() && out.len() >= self.fis.outputs.len());
+        let out_of_range = self.fire_rules(x);
+        let mut no_rule = 0u64;
+        if self.fis.kind == FisType::Sugeno {
+            for (j, o) in self.fis.outputs.iter().enumerate() {
+                let (mut num, mut den) = (0.0, 0.0);
+                for (r, rule) in self.fis.rules.iter().enumerate() {
+                    let c = rule.consequent[j];
+                    let w = self.firing[r];
+                    if c == 0 || w == 0.0 {
+                        continue;
+                    }
+                    let z = o.terms[(c - 1) as usize].mf.sugeno_level(x);
+                    num += w * z;
+                    den += w;
+                }
+                out[j] = if den == 0.0 {
+                    no_rule |= 1 << j;
+                    0.5 * (o.range[0] + o.range[1])
+                } else if self.fis.defuzz == Defuzz::WtSum {
+                    num
+                } else {
+                    num / den
+                };
+            }
+            return EvalStatus { no_rule_fired: no_rule, out_of_range };
+        }
+
+        let imp_prod = self.fis.imp_method == ImpMethod::Prod;
+        let imp = |w: f64, mu: f64| if imp_prod { w * mu } else { w.min(mu) };
+        for j in 0..self.fis.outputs.len() {
+            let agg = &mut self.agg[j];
+            agg.iter_mut().for_each(|a| *a = 0.0);
+            let mut any = false;
+            if self.grouped {
+                let (lp, ln) = (&mut self.level_pos[j], &mut self.level_neg[j]);
+                lp.iter_mut().for_each(|a| *a = 0.0);
+                ln.iter_mut().for_each(|a| *a = 0.0);
+                for (r, rule) in self.fis.rules.iter().enumerate() {
+                    let c = rule.consequent[j];
+                    let w = self.firing[r];
+                    if c == 0 || w <= 0.0 {
+                        continue;
+                    }
+                    any = true;
+                    let k = (c.unsigned_abs() - 1) as usize;
+                    let slot = if c > 0 { &mut lp[k] } else { &mut ln[k] };
+                    if w > *slot {
+                        *slot = w;
+                    }
+                }
+                if any {
+                    for (k, s) in self.samples[j].iter().enumerate() {
+                        let w = lp[k];
+                        if w > 0.0 {
+                            for (a, &mu) in agg.iter_mut().zip(s) {
+                                let v = imp(w, mu);
+                                if v > *a {
+                                    *a = v;
+                                }
+                            }
+                        }
+                        let w = ln[k];
+                        if w > 0.0 {
+                            for (a, &mu) in agg.iter_mut().zip(s) {
+                                let v = imp(w, 1.0 - mu);
+                                if v > *a {
+                                    *a = v;
+                                }
+                            }
+                        }
+                    }
+                }
+            } else {
+                let probor = self.fis.agg_method == AggMethod::Probor;
+                for (r, rule) in self.fis.rules.iter().enumerate() {
+                    let c = rule.consequent[j];
+                    let w = self.firing[r];
+                    if c == 0 || w <= 0.0 {
+                        continue;
+                    }
+                    any = true;
+                    let s = &self.samples[j][(c.unsigned_abs() - 1) as usize];
+                    for (a, &mu) in agg.iter_mut().zip(s) {
+                        let mu = if c < 0 { 1.0 - mu } else { mu };
+                        let v = imp(w, mu);
+                        *a = if probor { *a + v - *a * v } else { *a + v };
+                    }
+                }
+            }
+            let range = self.fis.outputs[j].range;
+            let mid = 0.5 * (range[0] + range[1]);
+            out[j] = if !any {
+                no_rule |= 1 << j;
+                mid
+            } else {
+                match defuzz(self.fis.defuzz, &self.grid[j], agg) {
+                    Some(v) => v,
+                    None => {
+                        no_rule |= 1 << j;
+                        mid
+                    }
+                }
+            };
+        }
+        EvalStatus { no_rule_fired: no_rule, out_of_range }
+    }
+}
+
+/// Defuzzifies a sampled set as MATLAB's defuzz.m / fuzzy.c; None when the set's area is zero.
+pub fn defuzz(method: Defuzz, x: &[f64], mu: &[f64]) -> Option<f64> {
+    let total: f64 = mu.iter().sum();
+    if total <= 0.0 {
+        return None;
+    }
+    Some(match method {
+        Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum => {
+            // MATLAB: sum(x .* mu) / sum(mu) (not trapz)
+            x.iter().zip(mu).map(|(a, b)| a * b).sum::<f64>() / total
+        }
+        Defuzz::Bisector => {
+            let mut acc = 0.0;
+            let mut k = 0;
+            for (i, &m) in mu.iter().enumerate() {
+                acc += m;
+                k = i;
+                if acc >= total / 2.0 {
+                    break;
+                }
+            }
+            x[k]
+        }
+        Defuzz::Mom | Defuzz::Som | Defuzz::Lom => {
+            let max = mu.iter().cloned().fold(f64::MIN, f64::max);
+            let at_max = x.iter().zip(mu).filter(|(_, &m)| m == max).map(|(&a, _)| a);
+            match method {
+                Defuzz::Mom => {
+                    let (s, n) = at_max.fold((0.0, 0usize), |(s, n), a| (s + a, n + 1));
+                    s / n as f64
+                }
+                // defuzz.m: smallest / largest of maximum by absolute value
+                Defuzz::Som => at_max.fold(f64::NAN, |b, a| if b.is_nan() || a.abs() < b.abs() { a } else { b }),
+                _ => at_max.fold(f64::NAN, |b, a| if b.is_nan() || a.abs() > b.abs() { a } else { b }),
+            }
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn d1() -> Engine {
+        Engine::new(Fis::parse(include_str!("../../presets/fis/path-2dof.fis")).unwrap(), 101).unwrap()
+    }
+
+    #[test]
+    fn symmetric_and_no_rule() {
+        let mut e = d1();
+        let mut o = [0.0];
+        // distance within 12 m and Error1 = Error2 = 0: rules need 'not all' or zero... check sign symmetry
+        let s = e.eval(&[10.0, -4.0, 20.0], &mut o);
+        assert_eq!(s.no_rule_fired, 0);
+        let a = o[0];
+        e.eval(&[-10.0, 4.0, 20.0], &mut o);
+        assert!((a + o[0]).abs() < 1e-9, "{a} {}", o[0]);
+        // far outside every MF: no rule fires -> middle of the range
+        let s = e.eval(&[1000.0, 1000.0, -50.0], &mut o);
+        assert_eq!(o[0], 0.0);
+        assert_eq!(s.no_rule_fired, 1);
+        assert_eq!(s.out_of_range, 0b111);
+    }
+
+    #[test]
+    fn grouped_equals_rule_by_rule() {
+        // the same system evaluated with the grouped path and with a per-rule max path
+        let fis = Fis::parse(include_str!("../../presets/fis/path-2dof.fis")).unwrap();
+        let mut a = Engine::new(fis.clone(), 101).unwrap();
+        let mut b = Engine::new(fis, 101).unwrap();
+        b.grouped = false; // per-rule path, but it sums: compare against a manual max instead
+        let mut o = [0.0];
+        let x = [7.0, -15.0, 30.0];
+        a.eval(&x, &mut o);
+        // manual per-rule max aggregation
+        b.fire_rules(&x);
+        let mut agg = vec![0.0; 101];
+        for (r, rule) in b.fis.rules.iter().enumerate() {
+            let c = rule.consequent[0];
+            if c == 0 {
+                continue;
+            }
+            for (i, m) in agg.iter_mut().enumerate() {
+                *m = f64::max(*m, b.firing[r] * b.samples[0][(c - 1) as usize][i]);
+            }
+        }
+        let manual = defuzz(Defuzz::Centroid, &b.grid[0], &agg).unwrap();
+        assert_eq!(o[0], manual);
+    }
+}

@@ -1,0 +1,326 @@
+//! Membership functions with the exact semantics of MATLAB's Fuzzy Logic Toolbox
+//! (trimf.m, trapmf.m, ... and fuzzy.c): degenerate parameters such as a shoulder with
+//! `a == b` evaluate as MATLAB does, with no division by zero.
+
+/// One membership function (Mamdani) or output term (Sugeno `constant` / `linear`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum MembershipFn {
+    Tri { a: f64, b: f64, c: f64 },
+    Trap { a: f64, b: f64, c: f64, d: f64 },
+    Gauss { sigma: f64, c: f64 },
+    Gauss2 { s1: f64, c1: f64, s2: f64, c2: f64 },
+    Gbell { a: f64, b: f64, c: f64 },
+    Sig { a: f64, c: f64 },
+    Dsig { a1: f64, c1: f64, a2: f64, c2: f64 },
+    Psig { a1: f64, c1: f64, a2: f64, c2: f64 },
+    Pi { a: f64, b: f64, c: f64, d: f64 },
+    S { a: f64, b: f64 },
+    Z { a: f64, b: f64 },
+    LinS { a: f64, b: f64 },
+    LinZ { a: f64, b: f64 },
+    /// Sugeno constant output.
+    Constant { value: f64 },
+    /// Sugeno linear output: `coeffs[0]*x1 + ... + coeffs[n-1]*xn + coeffs[n]`.
+    Linear { coeffs: Vec<f64> },
+}
+
+/// MATLAB type names, in the order used by `MembershipFn::from_matlab`.
+pub const MF_TYPES: &[(&str, usize)] = &[
+    ("trimf", 3),
+    ("trapmf", 4),
+    ("gaussmf", 2),
+    ("gauss2mf", 4),
+    ("gbellmf", 3),
+    ("sigmf", 2),
+    ("dsigmf", 4),
+    ("psigmf", 4),
+    ("pimf", 4),
+    ("smf", 2),
+    ("zmf", 2),
+    ("linsmf", 2),
+    ("linzmf", 2),
+    ("constant", 1),
+];
+
+fn smf(x: f64, a: f64, b: f64) -> f64 {
+    if a >= b {
+        return if x >= (a + b) / 2.0 { 1.0 } else { 0.0 };
+    }
+    let m = (a + b) / 2.0;
+    if x <= a {
+        0.0
+    } else if x <= m {
+        2.0 * ((x - a) / (b - a)).powi(2)
+    } else if x <= b {
+        1.0 - 2.0 * ((b - x) / (b - a)).powi(2)
+    } else {
+        1.0
+    }
+}
+
+fn zmf(x: f64, a: f64, b: f64) -> f64 {
+    if a >= b {
+        return if x <= (a + b) / 2.0 { 1.0 } else { 0.0 };
+    }
+    let m = (a + b) / 2.0;
+    if x <= a {
+        1.0
+    } else if x <= m {
+        1.0 - 2.0 * ((x - a) / (b - a)).powi(2)
+    } else if x <= b {
+        2.0 * ((b - x) / (b - a)).powi(2)
+    } else {
+        0.0
+    }
+}
+
+fn sig(x: f64, a: f64, c: f64) -> f64 {
+    1.0 / (1.0 + (-a * (x - c)).exp())
+}
+
+fn gauss(x: f64, sigma: f64, c: f64) -> f64 {
+    (-(x - c) * (x - c) / (2.0 * sigma * sigma)).exp()
+}
+
+impl MembershipFn {
+    /// Builds a function from its MATLAB type name and parameter vector.
+    /// `n_inputs` is needed for Sugeno `linear` terms (n_inputs + 1 coefficients).
+    pub fn from_matlab(kind: &str, p: &[f64], n_inputs: usize) -> Result<Self, String> {
+        let need = |n: usize| -> Result<(), String> {
+            if p.len() == n {
+                Ok(())
+            } else {
+                Err(format!("{kind} needs {n} parameters, got {}", p.len()))
+            }
+        };
+        let mf = match kind {
+            "trimf" => {
+                need(3)?;
+                if !(p[0] <= p[1] && p[1] <= p[2]) {
+                    return Err(format!("trimf needs a <= b <= c, got {p:?}"));
+                }
+                MembershipFn::Tri { a: p[0], b: p[1], c: p[2] }
+            }
+            "trapmf" => {
+                need(4)?;
+                if !(p[0] <= p[1] && p[2] <= p[3]) {
+                    return Err(format!("trapmf needs a <= b and c <= d, got {p:?}"));
+                }
+                MembershipFn::Trap { a: p[0], b: p[1], c: p[2], d: p[3] }
+            }
+            "gaussmf" => {
+                need(2)?;
+                if p[0] == 0.0 {
+                    return Err("gaussmf sigma must be non-zero".into());
+                }
+                MembershipFn::Gauss { sigma: p[0], c: p[1] }
+            }
+            "gauss2mf" => {
+                need(4)?;
+                if p[0] == 0.0 || p[2] == 0.0 {
+                    return Err("gauss2mf sigmas must be non-zero".into());
+                }
+                MembershipFn::Gauss2 { s1: p[0], c1: p[1], s2: p[2], c2: p[3] }
+            }
+            "gbellmf" => {
+                need(3)?;
+                if p[0] == 0.0 {
+                    return Err("gbellmf a must be non-zero".into());
+                }
+                MembershipFn::Gbell { a: p[0], b: p[1], c: p[2] }
+            }
+            "sigmf" => {
+                need(2)?;
+                MembershipFn::Sig { a: p[0], c: p[1] }
+            }
+            "dsigmf" => {
+                need(4)?;
+                MembershipFn::Dsig { a1: p[0], c1: p[1], a2: p[2], c2: p[3] }
+            }
+            "psigmf" => {
+                need(4)?;
+                MembershipFn::Psig { a1: p[0], c1: p[1], a2: p[2], c2: p[3] }
+            }
+            "pimf" => {
+                need(4)?;
+                MembershipFn::Pi { a: p[0], b: p[1], c: p[2], d: p[3] }
+            }
+            "smf" => {
+                need(2)?;
+                MembershipFn::S { a: p[0], b: p[1] }
+            }
+            "zmf" => {
+                need(2)?;
+                MembershipFn::Z { a: p[0], b: p[1] }
+            }
+            "linsmf" => {
+                need(2)?;
+                MembershipFn::LinS { a: p[0], b: p[1] }
+            }
+            "linzmf" => {
+                need(2)?;
+                MembershipFn::LinZ { a: p[0], b: p[1] }
+            }
+            "constant" => {
+                need(1)?;
+                MembershipFn::Constant { value: p[0] }
+            }
+            "linear" => {
+                need(n_inputs + 1)?;
+                MembershipFn::Linear { coeffs: p.to_vec() }
+            }
+            _ => return Err(format!("unknown membership function type '{kind}'")),
+        };
+        Ok(mf)
+    }
+
+    /// MATLAB type name and parameters, as written in a `.fis` file.
+    pub fn to_matlab(&self) -> (&'static str, Vec<f64>) {
+        use MembershipFn::*;
+        match self {
+            Tri { a, b, c } => ("trimf", vec![*a, *b, *c]),
+            Trap { a, b, c, d } => ("trapmf", vec![*a, *b, *c, *d]),
+            Gauss { sigma, c } => ("gaussmf", vec![*sigma, *c]),
+            Gauss2 { s1, c1, s2, c2 } => ("gauss2mf", vec![*s1, *c1, *s2, *c2]),
+            Gbell { a, b, c } => ("gbellmf", vec![*a, *b, *c]),
+            Sig { a, c } => ("sigmf", vec![*a, *c]),
+            Dsig { a1, c1, a2, c2 } => ("dsigmf", vec![*a1, *c1, *a2, *c2]),
+            Psig { a1, c1, a2, c2 } => ("psigmf", vec![*a1, *c1, *a2, *c2]),
+            Pi { a, b, c, d } => ("pimf", vec![*a, *b, *c, *d]),
+            S { a, b } => ("smf", vec![*a, *b]),
+            Z { a, b } => ("zmf", vec![*a, *b]),
+            LinS { a, b } => ("linsmf", vec![*a, *b]),
+            LinZ { a, b } => ("linzmf", vec![*a, *b]),
+            Constant { value } => ("constant", vec![*value]),
+            Linear { coeffs } => ("linear", coeffs.clone()),
+        }
+    }
+
+    /// Membership degree at `x` (for Sugeno terms: not defined, returns 0).
+    #[inline]
+    pub fn eval(&self, x: f64) -> f64 {
+        use MembershipFn::*;
+        match *self {
+            Tri { a, b, c } => {
+                // trimf.m: zero outside (a, c), slopes where a != b / b != c, 1 at x == b.
+                if x == b {
+                    1.0
+                } else if x <= a || x >= c {
+                    0.0
+                } else if x < b {
+                    (x - a) / (b - a)
+                } else {
+                    (c - x) / (c - b)
+                }
+            }
+            Trap { a, b, c, d } => {
+                let y1 = if x >= b {
+                    1.0
+                } else if x < a {
+                    0.0
+                } else {
+                    (x - a) / (b - a) // a <= x < b implies a != b
+                };
+                let y2 = if x <= c {
+                    1.0
+                } else if x > d {
+                    0.0
+                } else {
+                    (d - x) / (d - c) // c < x <= d implies c != d
+                };
+                y1.min(y2)
+            }
+            Gauss { sigma, c } => gauss(x, sigma, c),
+            Gauss2 { s1, c1, s2, c2 } => {
+                let l = if x <= c1 { gauss(x, s1, c1) } else { 1.0 };
+                let r = if x >= c2 { gauss(x, s2, c2) } else { 1.0 };
+                l * r
+            }
+            Gbell { a, b, c } => {
+                let t = ((x - c) / a).abs();
+                if t == 0.0 {
+                    1.0
+                } else {
+                    1.0 / (1.0 + t.powf(2.0 * b))
+                }
+            }
+            Sig { a, c } => sig(x, a, c),
+            Dsig { a1, c1, a2, c2 } => (sig(x, a1, c1) - sig(x, a2, c2)).abs(),
+            Psig { a1, c1, a2, c2 } => sig(x, a1, c1) * sig(x, a2, c2),
+            Pi { a, b, c, d } => smf(x, a, b) * zmf(x, c, d),
+            S { a, b } => smf(x, a, b),
+            Z { a, b } => zmf(x, a, b),
+            LinS { a, b } => {
+                if x < a {
+                    0.0
+                } else if x >= b {
+                    1.0
+                } else {
+                    (x - a) / (b - a)
+                }
+            }
+            LinZ { a, b } => {
+                if x <= a {
+                    1.0
+                } else if x >= b {
+                    0.0
+                } else {
+                    (b - x) / (b - a)
+                }
+            }
+            Constant { .. } | Linear { .. } => 0.0,
+        }
+    }
+
+    /// Sugeno output level for the input vector (constant or linear); Mamdani sets give NaN.
+    pub fn sugeno_level(&self, inputs: &[f64]) -> f64 {
+        match self {
+            MembershipFn::Constant { value } => *value,
+            MembershipFn::Linear { coeffs } => {
+                let n = coeffs.len() - 1;
+                inputs.iter().zip(&coeffs[..n]).map(|(x, c)| x * c).sum::<f64>() + coeffs[n]
+            }
+            _ => f64::NAN,
+        }
+    }
+
+    pub fn is_sugeno_term(&self) -> bool {
+        matches!(self, MembershipFn::Constant { .. } | MembershipFn::Linear { .. })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shoulders_as_matlab() {
+        // 'all' of the thesis: trapmf [0 0 12 12] is 1 on [0, 12], 0 outside.
+        let all = MembershipFn::Trap { a: 0.0, b: 0.0, c: 12.0, d: 12.0 };
+        assert_eq!(all.eval(0.0), 1.0);
+        assert_eq!(all.eval(12.0), 1.0);
+        assert_eq!(all.eval(12.0001), 0.0);
+        assert_eq!(all.eval(-0.1), 0.0);
+        let low = MembershipFn::Tri { a: 0.0, b: 12.0, c: 12.0 };
+        assert_eq!(low.eval(12.0), 1.0);
+        assert_eq!(low.eval(6.0), 0.5);
+        assert_eq!(low.eval(13.0), 0.0);
+        let vl = MembershipFn::Tri { a: 0.0, b: 0.0, c: 12.0 };
+        assert_eq!(vl.eval(0.0), 1.0);
+        assert_eq!(vl.eval(3.0), 0.75);
+    }
+
+    #[test]
+    fn smooth_functions_hand_values() {
+        let g = MembershipFn::Gauss { sigma: 2.0, c: 5.0 };
+        assert!((g.eval(7.0) - (-0.5f64).exp()).abs() < 1e-15);
+        let b = MembershipFn::Gbell { a: 2.0, b: 4.0, c: 6.0 };
+        assert!((b.eval(8.0) - 0.5).abs() < 1e-15);
+        let s = MembershipFn::S { a: 1.0, b: 8.0 };
+        assert_eq!(s.eval(4.5), 0.5);
+        let z = MembershipFn::Z { a: 1.0, b: 8.0 };
+        assert_eq!(z.eval(4.5), 0.5);
+        let p = MembershipFn::Pi { a: 1.0, b: 4.0, c: 5.0, d: 10.0 };
+        assert_eq!(p.eval(4.5), 1.0);
+    }
+}

@@ -1,0 +1,30 @@
+//! HandSim Web core: vehicle-handling simulation with a fuzzy-logic driver.
+//!
+//! Conventions: SI units inside (m, s, kg, N, rad); degrees and km/h only at the edges (scenario
+//! keys and output channels carry their unit in the name). ISO body axes: x forward, y left,
+//! z up; yaw and roll positive by the right-hand rule (yaw to the left, roll right side down).
+//! Slip angles as in the thesis's 2DOF code: alpha_f = delta - (V + a r)/U,
+//! alpha_r = -(V - b r)/U; a positive slip gives a positive (leftward) force.
+//!
+//! Data flows one way: scenario (parse, validate, resolve presets) -> run (model + driver +
+//! solver) -> results (columns, summary). `fuzzy` is a general engine that knows nothing about
+//! vehicles; `model` is a pure right-hand side. The wasm binding (`wasm`, wasm32 only) is a thin
+//! layer over `run`.
+pub mod driver;
+pub mod fuzzy;
+pub mod model;
+pub mod presets;
+pub mod results;
+pub mod run;
+pub mod scenario;
+pub mod solver;
+pub mod tyre;
+pub mod vehicle;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+/// Runs scenario JSON text (with `--set` assignments) to columns and summary.
+pub fn run_json(text: &str, sets: &[String], clock_ms: &dyn Fn() -> f64) -> Result<run::RunOutput, scenario::ScenarioError> {
+    let sc = scenario::Scenario::from_json(text, sets)?;
+    Ok(run::run(&sc, clock_ms))
+}

@@ -1,0 +1,318 @@
+//! `handsim`: the command-line front end over the same core the browser runs.
+//!
+//! Arguments are parsed by hand: the grammar is five subcommands with a few repeated flags,
+//! and a hand parser keeps the error messages in the contract's form ("--vary expects
+//! KEY=START:STOP:STEP, got ...") and the binary free of a large dependency.
+
+use handsim::fuzzy::{fis::problems_to_string, Engine, Fis};
+use handsim::results::format_float;
+use handsim::scenario::ScenarioError;
+use std::io::{Read, Write};
+use std::process::ExitCode;
+use std::time::Instant;
+
+const USAGE: &str = "usage:
+  handsim run SCENARIO.json [--set KEY=VALUE]... [--out RUN.csv] [--summary]
+  handsim sweep SCENARIO.json --vary KEY=START:STOP:STEP [--set KEY=VALUE]...
+  handsim fis eval SYSTEM.fis [--points N]        (CSV on stdin: header = input names)
+  handsim fis check SYSTEM.fis
+  handsim fis surface SYSTEM.fis --x IN1 --y IN2 [--fix IN=VALUE]... [--grid N] [--points N]
+  handsim presets                                 (lists the presets by kind)
+A preset name (e.g. fs-table-5-1-45kmh-2dof) may stand for SCENARIO.json.";
+
+struct Fail(String);
+impl From<ScenarioError> for Fail {
+    fn from(e: ScenarioError) -> Self {
+        Fail(e.0)
+    }
+}
+impl From<String> for Fail {
+    fn from(e: String) -> Self {
+        Fail(e)
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match dispatch(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Fail(m)) => {
+            eprintln!("handsim: {m}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn dispatch(args: &[String]) -> Result<(), Fail> {
+    match args.first().map(String::as_str) {
+        Some("run") => cmd_run(&args[1..]),
+        Some("sweep") => cmd_sweep(&args[1..]),
+        Some("fis") => match args.get(1).map(String::as_str) {
+            Some("eval") => cmd_fis_eval(&args[2..]),
+            Some("check") => cmd_fis_check(&args[2..]),
+            Some("surface") => cmd_fis_surface(&args[2..]),
+            _ => Err(Fail(format!("fis needs eval, check or surface\n{USAGE}"))),
+        },
+        Some("presets") => {
+            for kind in ["scenarios", "vehicles", "tyres", "fis"] {
+                println!("{kind}: {}", handsim::presets::names(kind).join(", "));
+            }
+            Ok(())
+        }
+        Some("-h") | Some("--help") | Some("help") => {
+            println!("{USAGE}");
+            Ok(())
+        }
+        _ => Err(Fail(format!("unknown or missing command\n{USAGE}"))),
+    }
+}
+
+/// Splits `args` into positionals and (flag, value) pairs; `switches` take no value.
+fn parse_flags(args: &[String], with_value: &[&str], switches: &[&str]) -> Result<(Vec<String>, Vec<(String, String)>), Fail> {
+    let mut pos = Vec::new();
+    let mut flags = Vec::new();
+    let mut i = 0;
+    while i < args.len() {
+        let a = &args[i];
+        if with_value.contains(&a.as_str()) {
+            let v = args.get(i + 1).ok_or_else(|| Fail(format!("{a} needs a value")))?;
+            flags.push((a.clone(), v.clone()));
+            i += 2;
+        } else if switches.contains(&a.as_str()) {
+            flags.push((a.clone(), String::new()));
+            i += 1;
+        } else if a.starts_with("--") {
+            return Err(Fail(format!("unknown option {a}\n{USAGE}")));
+        } else {
+            pos.push(a.clone());
+            i += 1;
+        }
+    }
+    Ok((pos, flags))
+}
+
+fn read_text(path: &str, kind: &str) -> Result<String, Fail> {
+    match std::fs::read_to_string(path) {
+        Ok(t) => Ok(t),
+        Err(e) => handsim::presets::get(kind, path.trim_end_matches(".json").trim_end_matches(".fis"))
+            .map(str::to_string)
+            .ok_or_else(|| Fail(format!("cannot read {path}: {e}"))),
+    }
+}
+
+fn clock() -> impl Fn() -> f64 {
+    let t0 = Instant::now();
+    move || t0.elapsed().as_secs_f64() * 1e3
+}
+
+fn cmd_run(args: &[String]) -> Result<(), Fail> {
+    let (pos, flags) = parse_flags(args, &["--set", "--out"], &["--summary"])?;
+    let [path] = pos.as_slice() else {
+        return Err(Fail(format!("run needs exactly one SCENARIO.json\n{USAGE}")));
+    };
+    let text = read_text(path, "scenarios")?;
+    let sets: Vec<String> = flags.iter().filter(|f| f.0 == "--set").map(|f| f.1.clone()).collect();
+    let out = handsim::run_json(&text, &sets, &clock())?;
+    if let Some((_, p)) = flags.iter().find(|f| f.0 == "--out") {
+        std::fs::write(p, out.columns.to_csv()).map_err(|e| Fail(format!("cannot write {p}: {e}")))?;
+    }
+    let json = serde_json::to_string(&out.summary).map_err(|e| Fail(e.to_string()))?;
+    if flags.iter().any(|f| f.0 == "--summary") {
+        println!("{json}");
+    } else {
+        let s = &out.summary;
+        println!(
+            "{}: {} s, {:.2} m driven, end: {}{}",
+            if s.name.is_empty() { path } else { &s.name },
+            s.time_s,
+            s.distance_m,
+            s.end_reason,
+            if s.targets_total > 0 { format!(", targets {}/{}", s.targets_reached, s.targets_total) } else { String::new() }
+        );
+        for w in &s.warnings {
+            println!("warning: {w}");
+        }
+    }
+    Ok(())
+}
+
+fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
+    let (pos, flags) = parse_flags(args, &["--set", "--vary"], &[])?;
+    let [path] = pos.as_slice() else {
+        return Err(Fail(format!("sweep needs exactly one SCENARIO.json\n{USAGE}")));
+    };
+    let text = read_text(path, "scenarios")?;
+    let vary = flags.iter().find(|f| f.0 == "--vary").map(|f| f.1.clone()).ok_or_else(|| Fail("sweep needs --vary KEY=START:STOP:STEP".into()))?;
+    let bad = || Fail(format!("--vary expects KEY=START:STOP:STEP with STEP > 0, got '{vary}'"));
+    let (key, range) = vary.split_once('=').ok_or_else(bad)?;
+    let r: Vec<f64> = range.split(':').map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
+    let [start, stop, stepv] = r.as_slice() else { return Err(bad()) };
+    if !(*stepv > 0.0) || !start.is_finite() || !stop.is_finite() || stop < start {
+        return Err(bad());
+    }
+    let n = ((stop - start) / stepv + 1e-9).floor() as usize + 1;
+    if n > 100_000 {
+        return Err(Fail(format!("--vary gives {n} runs; at most 100000")));
+    }
+    let sets: Vec<String> = flags.iter().filter(|f| f.0 == "--set").map(|f| f.1.clone()).collect();
+    let mut out = std::io::stdout().lock();
+    writeln!(
+        out,
+        "{key},completed,targets_reached,targets_total,time_s,distance_m,lost_control,miss_max_m,miss_mean_m,max_lat_acc_mps2,max_roll_deg,max_sideslip_deg,yaw_rate_ss_degps,lat_acc_ss_mps2,yaw_gain_ss_per_s,understeer_gradient_deg_per_g,end_reason"
+    )
+    .ok();
+    let clk = clock();
+    for i in 0..n {
+        let value = start + i as f64 * stepv;
+        let mut s = sets.clone();
+        s.push(format!("{key}={value}"));
+        let o = handsim::run_json(&text, &s, &clk)?;
+        let m = &o.summary;
+        let opt = |v: Option<f64>| v.map(format_float).unwrap_or_default();
+        let miss_max = m.miss_m.iter().cloned().fold(f64::NAN, f64::max);
+        let miss_mean = if m.miss_m.is_empty() { f64::NAN } else { m.miss_m.iter().sum::<f64>() / m.miss_m.len() as f64 };
+        let steer = o.columns.get("steer_deg").and_then(|c| c.last().copied()).unwrap_or(0.0).to_radians();
+        let yaw_gain = m.yaw_rate_ss_degps.filter(|_| steer.abs() > 1e-12).map(|r| r.to_radians() / steer);
+        writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            format_float(value),
+            m.completed,
+            m.targets_reached,
+            m.targets_total,
+            format_float(m.time_s),
+            format_float(m.distance_m),
+            m.lost_control,
+            if miss_max.is_nan() { String::new() } else { format_float(miss_max) },
+            if miss_mean.is_nan() { String::new() } else { format_float(miss_mean) },
+            format_float(m.max_lat_acc_mps2),
+            format_float(m.max_roll_deg),
+            format_float(m.max_sideslip_deg),
+            opt(m.yaw_rate_ss_degps),
+            opt(m.lat_acc_ss_mps2),
+            opt(yaw_gain),
+            opt(m.understeer_gradient_deg_per_g),
+            m.end_reason
+        )
+        .ok();
+    }
+    Ok(())
+}
+
+fn load_fis(path: &str) -> Result<Fis, Fail> {
+    let text = read_text(path, "fis")?;
+    Fis::parse(&text).map_err(|p| Fail(format!("{path} has {} problem(s):\n{}", p.len(), problems_to_string(&p))))
+}
+
+fn points_flag(flags: &[(String, String)]) -> Result<usize, Fail> {
+    match flags.iter().find(|f| f.0 == "--points") {
+        Some((_, v)) => v.parse::<usize>().ok().filter(|n| (2..=1_000_000).contains(n)).ok_or_else(|| Fail(format!("--points must be a whole number in [2, 1000000], got '{v}'"))),
+        None => Ok(101),
+    }
+}
+
+fn cmd_fis_eval(args: &[String]) -> Result<(), Fail> {
+    let (pos, flags) = parse_flags(args, &["--points"], &[])?;
+    let [path] = pos.as_slice() else {
+        return Err(Fail(format!("fis eval needs exactly one SYSTEM.fis\n{USAGE}")));
+    };
+    let fis = load_fis(path)?;
+    let mut engine = Engine::new(fis, points_flag(&flags)?)?;
+    let mut input = String::new();
+    std::io::stdin().read_to_string(&mut input).map_err(|e| Fail(format!("cannot read stdin: {e}")))?;
+    let mut lines = input.lines().map(|l| l.trim_end_matches('\r')).filter(|l| !l.trim().is_empty());
+    let header = lines.next().ok_or_else(|| Fail("stdin is empty: expected a CSV header of input names".into()))?;
+    let fis = engine.fis().clone();
+    let cols: Vec<usize> = header
+        .split(',')
+        .map(|h| {
+            let h = h.trim().trim_matches('"');
+            fis.input_index(h).ok_or_else(|| Fail(format!("CSV column '{h}' is not an input of the system; inputs are {:?}", fis.inputs.iter().map(|v| &v.name).collect::<Vec<_>>())))
+        })
+        .collect::<Result<_, _>>()?;
+    for (i, v) in fis.inputs.iter().enumerate() {
+        if !cols.contains(&i) {
+            return Err(Fail(format!("CSV header lacks input '{}'", v.name)));
+        }
+    }
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    writeln!(out, "{}", fis.outputs.iter().map(|o| o.name.as_str()).collect::<Vec<_>>().join(",")).ok();
+    let mut x = vec![0.0; fis.inputs.len()];
+    let mut y = vec![0.0; fis.outputs.len()];
+    for (n, line) in lines.enumerate() {
+        let vals: Vec<&str> = line.split(',').collect();
+        if vals.len() != cols.len() {
+            return Err(Fail(format!("CSV row {} has {} values, the header has {}", n + 2, vals.len(), cols.len())));
+        }
+        for (c, v) in cols.iter().zip(&vals) {
+            x[*c] = v.trim().parse::<f64>().ok().filter(|f| f.is_finite()).ok_or_else(|| Fail(format!("CSV row {}: '{}' is not a finite number", n + 2, v.trim())))?;
+        }
+        engine.eval(&x, &mut y);
+        writeln!(out, "{}", y.iter().map(|v| format_float(*v)).collect::<Vec<_>>().join(",")).ok();
+    }
+    Ok(())
+}
+
+fn cmd_fis_check(args: &[String]) -> Result<(), Fail> {
+    let [path] = args else {
+        return Err(Fail(format!("fis check needs exactly one SYSTEM.fis\n{USAGE}")));
+    };
+    let text = read_text(path, "fis")?;
+    match Fis::parse(&text) {
+        Ok(f) => {
+            println!(
+                "{path}: ok ({:?}, {} inputs, {} outputs, {} rules)",
+                f.kind,
+                f.inputs.len(),
+                f.outputs.len(),
+                f.rules.len()
+            );
+            Ok(())
+        }
+        Err(p) => {
+            for x in &p {
+                println!("{path}:{}", x);
+            }
+            Err(Fail(format!("{path}: {} problem(s)", p.len())))
+        }
+    }
+}
+
+fn cmd_fis_surface(args: &[String]) -> Result<(), Fail> {
+    let (pos, flags) = parse_flags(args, &["--x", "--y", "--fix", "--grid", "--points"], &[])?;
+    let [path] = pos.as_slice() else {
+        return Err(Fail(format!("fis surface needs exactly one SYSTEM.fis\n{USAGE}")));
+    };
+    let fis = load_fis(path)?;
+    let find = |flag: &str| -> Result<usize, Fail> {
+        let name = flags.iter().find(|f| f.0 == flag).map(|f| f.1.clone()).ok_or_else(|| Fail(format!("fis surface needs {flag} INPUT")))?;
+        fis.input_index(&name).ok_or_else(|| Fail(format!("{flag}: '{name}' is not an input of the system")))
+    };
+    let (ix, iy) = (find("--x")?, find("--y")?);
+    let grid = match flags.iter().find(|f| f.0 == "--grid") {
+        Some((_, v)) => v.parse::<usize>().ok().filter(|n| (2..=2000).contains(n)).ok_or_else(|| Fail(format!("--grid must be in [2, 2000], got '{v}'")))?,
+        None => 31,
+    };
+    let mut x: Vec<f64> = fis.inputs.iter().map(|v| 0.5 * (v.range[0] + v.range[1])).collect();
+    for (_, fx) in flags.iter().filter(|f| f.0 == "--fix") {
+        let (n, v) = fx.split_once('=').ok_or_else(|| Fail(format!("--fix expects INPUT=VALUE, got '{fx}'")))?;
+        let i = fis.input_index(n).ok_or_else(|| Fail(format!("--fix: '{n}' is not an input")))?;
+        x[i] = v.parse::<f64>().ok().filter(|f| f.is_finite()).ok_or_else(|| Fail(format!("--fix {n}: '{v}' is not a finite number")))?;
+    }
+    let names: Vec<String> = fis.outputs.iter().map(|o| o.name.clone()).collect();
+    let (rx, ry) = (fis.inputs[ix].range, fis.inputs[iy].range);
+    let (nx, ny) = (fis.inputs[ix].name.clone(), fis.inputs[iy].name.clone());
+    let mut engine = Engine::new(fis, points_flag(&flags)?)?;
+    let mut y = vec![0.0; names.len()];
+    let mut out = std::io::BufWriter::new(std::io::stdout().lock());
+    writeln!(out, "{nx},{ny},{}", names.join(",")).ok();
+    for j in 0..grid {
+        for i in 0..grid {
+            x[ix] = rx[0] + (rx[1] - rx[0]) * i as f64 / (grid - 1) as f64;
+            x[iy] = ry[0] + (ry[1] - ry[0]) * j as f64 / (grid - 1) as f64;
+            engine.eval(&x, &mut y);
+            writeln!(out, "{},{},{}", format_float(x[ix]), format_float(x[iy]), y.iter().map(|v| format_float(*v)).collect::<Vec<_>>().join(",")).ok();
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,186 @@
+//! Vehicle models as pure right-hand sides f(x, inputs, params) -> dx/dt (CommonRoad style).
+//!
+//! State (both models, SI, earth-fixed X/Y, body-fixed velocities, ISO axes: x forward, y left,
+//! yaw positive to the left): `[X, Y, psi, U, V, r, phi, p]`. The 2DOF model keeps U constant
+//! and has no roll (dU = dphi = dp = 0).
+//!
+//! 2DOF: thesis 3.17-3.20 / appendix C4, with cos(delta) on the front force in both equations.
+//! 4DOF: 3.25-3.28, per-wheel forces summed with their position and steer angle (which is exactly
+//! 3.25-3.28 written out), load transfer per wheel 6.1-6.4 plus the roll-centre term of the
+//! ch. 4.3 code. The lateral acceleration in the load transfer depends on the tyre forces, which
+//! depend on the loads: the loop is closed by a fixed number of fixed-point passes
+//! (`LOAD_PASSES`), which keeps the right-hand side smooth for the adaptive solver.
+
+use crate::tyre::{Axle, G_MPS2};
+use crate::vehicle::Vehicle;
+
+pub const NX: usize = 8;
+pub type State = [f64; NX];
+pub const IX: usize = 0;
+pub const IY: usize = 1;
+pub const IPSI: usize = 2;
+pub const IU: usize = 3;
+pub const IV: usize = 4;
+pub const IR: usize = 5;
+pub const IPHI: usize = 6;
+pub const IP: usize = 7;
+
+/// Wheel order everywhere: front-left, front-right, rear-left, rear-right.
+pub const FL: usize = 0;
+pub const FR: usize = 1;
+pub const RL: usize = 2;
+pub const RR: usize = 3;
+
+const LOAD_PASSES: usize = 4;
+const AIR_DENSITY_KGPM3: f64 = 1.2;
+
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inputs {
+    /// road-wheel steer angle, rad
+    pub steer_rad: f64,
+    /// drive force per wheel along the wheel, N
+    pub drive_n: [f64; 4],
+    /// brake force per wheel (positive, opposing motion), N
+    pub brake_n: [f64; 4],
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModelKind {
+    TwoDof,
+    FourDof,
+}
+
+/// Quantities computed on the way to dx (for output channels).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Aux {
+    pub fz_n: [f64; 4],
+    pub fy_n: [f64; 4],
+    pub slip_rad: [f64; 4],
+    /// lateral acceleration V' + rU, m/s^2
+    pub lat_acc_mps2: f64,
+    pub tyre_clamped: bool,
+}
+
+/// dx/dt of the chosen model.
+#[inline]
+pub fn derivatives(kind: ModelKind, v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
+    match kind {
+        ModelKind::TwoDof => bicycle_2dof(v, x, u, aux),
+        ModelKind::FourDof => roll_4dof(v, x, u, aux),
+    }
+}
+
+fn kinematics(x: &State, dx: &mut State) {
+    let (s, c) = x[IPSI].sin_cos();
+    dx[IX] = x[IU] * c - x[IV] * s;
+    dx[IY] = x[IU] * s + x[IV] * c;
+    dx[IPSI] = x[IR];
+}
+
+/// Slip angles of the front and rear axle (small-angle form of the C4/C5 code), rad.
+#[inline]
+pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
+    let uu = x[IU];
+    (steer_rad - (x[IV] + v.a_m * x[IR]) / uu, -(x[IV] - v.b_m * x[IR]) / uu)
+}
+
+/// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U).
+pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
+    let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
+    let (wf, wr) = v.static_axle_loads_n();
+    // an axle carries two tyres, each at half the axle load
+    let (ff, c1) = v.tyre.wheel_force_n(Axle::Front, af, wf / 2.0);
+    let (fr, c2) = v.tyre.wheel_force_n(Axle::Rear, ar, wr / 2.0);
+    let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
+    let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
+    let (sd, cd) = u.steer_rad.sin_cos();
+    let mut dx = [0.0; NX];
+    kinematics(x, &mut dx);
+    let lat = (fyf * cd + fyr + fxf * sd) / v.mass_kg;
+    dx[IV] = lat - x[IR] * x[IU];
+    dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd) / v.izz_kgm2;
+    *aux = Aux {
+        fz_n: [wf / 2.0, wf / 2.0, wr / 2.0, wr / 2.0],
+        fy_n: [ff, ff, fr, fr],
+        slip_rad: [af, af, ar, ar],
+        lat_acc_mps2: lat,
+        tyre_clamped: c1 || c2,
+    };
+    dx
+}
+
+/// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads.
+pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
+    let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
+    let (wf, wr) = v.static_axle_loads_n();
+    let (msf, msr) = v.sprung_axle_masses_kg();
+    let (phi, p) = (x[IPHI], x[IP]);
+    let (sd, cd) = u.steer_rad.sin_cos();
+    let slip = [af, af, ar, ar];
+    // moment of each axle that transfers load, except the lateral-acceleration part
+    let elastic_f = v.roll_front.stiffness_nm_per_rad * phi + v.roll_front.damping_nms_per_rad * p;
+    let elastic_r = v.roll_rear.stiffness_nm_per_rad * phi + v.roll_rear.damping_nms_per_rad * p;
+    let arm_f = msf * v.roll_centre_front_m + v.unsprung_mass_front_kg * v.unsprung_cg_height_m;
+    let arm_r = msr * v.roll_centre_rear_m + v.unsprung_mass_rear_kg * v.unsprung_cg_height_m;
+    let fx: [f64; 4] = std::array::from_fn(|i| u.drive_n[i] - u.brake_n[i]);
+    let mut fy = [0.0; 4];
+    let mut fz = [0.0; 4];
+    let mut clamped = false;
+    // first guess of the lateral acceleration: the steady turn r*U
+    let mut ay = x[IR] * x[IU];
+    for _ in 0..LOAD_PASSES {
+        let dfz_f = (arm_f * ay + elastic_f) / v.track_front_m;
+        let dfz_r = (arm_r * ay + elastic_r) / v.track_rear_m;
+        // positive ay (left turn) loads the right (outer) wheels
+        fz = [
+            (0.5 * wf - dfz_f).max(0.0),
+            (0.5 * wf + dfz_f).max(0.0),
+            (0.5 * wr - dfz_r).max(0.0),
+            (0.5 * wr + dfz_r).max(0.0),
+        ];
+        clamped = false;
+        for i in 0..4 {
+            let axle = if i < 2 { Axle::Front } else { Axle::Rear };
+            let (f, c) = v.tyre.wheel_force_n(axle, slip[i], fz[i]);
+            clamped |= c;
+            fy[i] = if fz[i] > 0.0 { f } else { 0.0 };
+            if v.friction_ellipse {
+                // |Fy| <= sqrt((mu Fz)^2 - Fx^2)
+                let cap = ((v.road_friction * fz[i]).powi(2) - fx[i].powi(2)).max(0.0).sqrt();
+                fy[i] = fy[i].clamp(-cap, cap);
+            }
+        }
+        let sum_fy_body = (fy[FL] + fy[FR]) * cd + (fx[FL] + fx[FR]) * sd + fy[RL] + fy[RR];
+        ay = sum_fy_body / v.mass_kg;
+    }
+    // body-frame forces and yaw moment of each wheel at (x_i, y_i) steered by delta_i
+    let pos = [
+        (v.a_m, 0.5 * v.track_front_m),
+        (v.a_m, -0.5 * v.track_front_m),
+        (-v.b_m, 0.5 * v.track_rear_m),
+        (-v.b_m, -0.5 * v.track_rear_m),
+    ];
+    let mut fxb = 0.0;
+    let mut mz = 0.0;
+    for i in 0..4 {
+        let (s, c) = if i < 2 { (sd, cd) } else { (0.0, 1.0) };
+        let bx = fx[i] * c - fy[i] * s;
+        let by = fx[i] * s + fy[i] * c;
+        fxb += bx;
+        mz += pos[i].0 * by - pos[i].1 * bx;
+    }
+    let uu = x[IU];
+    let resist = v.rolling_resistance_coeff * v.mass_kg * G_MPS2 + 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2 * uu * uu;
+    let mut dx = [0.0; NX];
+    kinematics(x, &mut dx);
+    dx[IU] = (fxb - resist * uu.signum()) / v.mass_kg + x[IR] * x[IV];
+    dx[IV] = ay - x[IR] * uu;
+    dx[IR] = mz / v.izz_kgm2;
+    let ms = v.sprung_mass_kg();
+    let d = v.roll_arm_m();
+    dx[IPHI] = p;
+    dx[IP] = (ms * ay * d + ms * G_MPS2 * d * phi - v.roll_damping_total_nms_per_rad() * p - v.roll_stiffness_total_nm_per_rad() * phi)
+        / v.ixx_kgm2;
+    *aux = Aux { fz_n: fz, fy_n: fy, slip_rad: slip, lat_acc_mps2: ay, tyre_clamped: clamped };
+    dx
+}

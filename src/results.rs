@@ -1,0 +1,108 @@
+//! Result columns (one per output channel, one row per output step) and the run summary.
+
+use serde::Serialize;
+
+/// Channels as columns; `names[i]` is the CSV header of `data[i]` (SI or the unit in the name).
+#[derive(Clone, Debug, Default)]
+pub struct Columns {
+    pub names: Vec<&'static str>,
+    pub data: Vec<Vec<f64>>,
+}
+
+impl Columns {
+    pub fn new(names: Vec<&'static str>, capacity: usize) -> Self {
+        let data = names.iter().map(|_| Vec::with_capacity(capacity)).collect();
+        Columns { names, data }
+    }
+    pub fn push_row(&mut self, row: &[f64]) {
+        debug_assert_eq!(row.len(), self.data.len());
+        for (c, v) in self.data.iter_mut().zip(row) {
+            c.push(*v);
+        }
+    }
+    pub fn rows(&self) -> usize {
+        self.data.first().map_or(0, |c| c.len())
+    }
+    pub fn get(&self, name: &str) -> Option<&[f64]> {
+        self.names.iter().position(|n| *n == name).map(|i| self.data[i].as_slice())
+    }
+    /// CSV text: header row, then one row per sample, shortest round-trip float formatting.
+    pub fn to_csv(&self) -> String {
+        let mut s = String::with_capacity(self.rows() * self.names.len() * 12);
+        s.push_str(&self.names.join(","));
+        s.push('\n');
+        for r in 0..self.rows() {
+            for (i, c) in self.data.iter().enumerate() {
+                if i > 0 {
+                    s.push(',');
+                }
+                s.push_str(&format_float(c[r]));
+            }
+            s.push('\n');
+        }
+        s
+    }
+}
+
+/// Shortest representation that reads back to the same f64 (Rust's `{}` of f64 is that).
+pub fn format_float(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v}")
+    } else if v.is_nan() {
+        "NaN".into()
+    } else if v > 0.0 {
+        "Inf".into()
+    } else {
+        "-Inf".into()
+    }
+}
+
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
+pub struct SolverSummary {
+    pub method: String,
+    pub steps: u64,
+    pub rejected_steps: u64,
+    pub rhs_evaluations: u64,
+    pub run_time_ms: f64,
+}
+
+/// The summary of ../shared/interfaces.md plus more figures; `None` fields are omitted.
+#[derive(Clone, Debug, Default, Serialize, PartialEq)]
+pub struct Summary {
+    pub name: String,
+    pub model: String,
+    pub completed: bool,
+    pub targets_total: usize,
+    pub targets_reached: usize,
+    /// closest approach to each target, m
+    pub miss_m: Vec<f64>,
+    /// simulated time at the end, s
+    pub time_s: f64,
+    /// path length driven, m
+    pub distance_m: f64,
+    pub lost_control: bool,
+    pub warnings: Vec<String>,
+    /// why the run ended: "time_limit", "path_completed", "lost_control", "solver_failed"
+    pub end_reason: String,
+    pub max_lat_acc_mps2: f64,
+    pub max_roll_deg: f64,
+    pub max_sideslip_deg: f64,
+    pub no_rule_steps: u64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_brake_pressure_mpa: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub yaw_rate_ss_degps: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lat_acc_ss_mps2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub understeer_gradient_deg_per_g: Option<f64>,
+    /// from the linearised car at static loads: K = m/L (b/Cf - a/Cr)
+    pub understeer_gradient_linear_deg_per_g: f64,
+    /// "understeer", "neutral" or "oversteer" (HANDSIM C1: sign of b Cr - a Cf)
+    pub steer_characteristic: String,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub characteristic_speed_kmh: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub critical_speed_kmh: Option<f64>,
+    pub solver: SolverSummary,
+}

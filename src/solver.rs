@@ -1,0 +1,293 @@
+//! ODE solvers on fixed-size states: adaptive Dormand-Prince 5(4) with error control and
+//! dense output (the method of MATLAB's ode45), and classical fixed-step RK4.
+//!
+//! Written here rather than taken from `ode_solvers`: the simulation loop integrates short
+//! intervals between controller samples and needs the stepper state (step size, FSAL
+//! derivative) to persist across them, with no allocation per step; `ode_solvers` owns the
+//! whole integration and stores every step in Vec-backed outputs.
+
+use crate::model::{State, NX};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Method {
+    Dopri5 { rel_tol: f64, abs_tol: f64 },
+    Rk4 { step_s: f64 },
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub steps: u64,
+    pub rejected: u64,
+    pub rhs_evals: u64,
+}
+
+// Dormand-Prince coefficients (Hairer, Norsett, Wanner; dopri5).
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+const A71: f64 = 35.0 / 384.0;
+const A73: f64 = 500.0 / 1113.0;
+const A74: f64 = 125.0 / 192.0;
+const A75: f64 = -2187.0 / 6784.0;
+const A76: f64 = 11.0 / 84.0;
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
+
+#[inline]
+fn comb(y: &State, h: f64, terms: &[(f64, &State)]) -> State {
+    let mut out = *y;
+    for &(c, k) in terms {
+        for i in 0..NX {
+            out[i] += h * c * k[i];
+        }
+    }
+    out
+}
+
+/// Dense output of the last accepted step (4th-order continuous extension of dopri5).
+#[derive(Clone, Copy, Debug)]
+pub struct Dense {
+    pub t0: f64,
+    pub h: f64,
+    r: [State; 5],
+}
+
+impl Dense {
+    /// State at t in [t0, t0 + h].
+    pub fn at(&self, t: f64) -> State {
+        let th = (t - self.t0) / self.h;
+        let th1 = 1.0 - th;
+        std::array::from_fn(|i| {
+            let r = &self.r;
+            r[0][i] + th * (r[1][i] + th1 * (r[2][i] + th * (r[3][i] + th1 * r[4][i])))
+        })
+    }
+}
+
+/// An integrator that keeps its state between calls to `advance`.
+pub struct Integrator {
+    pub method: Method,
+    pub stats: Stats,
+    h: f64,
+    k1: Option<State>,
+    pub h_max: f64,
+}
+
+/// Outcome of an `advance`.
+#[derive(Debug, PartialEq)]
+pub enum Advance {
+    Ok,
+    /// the step size fell below the resolvable minimum or the state became non-finite
+    Failed(String),
+}
+
+impl Integrator {
+    pub fn new(method: Method, h_max: f64) -> Self {
+        Integrator { method, stats: Stats::default(), h: 0.0, k1: None, h_max }
+    }
+
+    /// Forget the FSAL derivative (call when the inputs change discontinuously).
+    pub fn inputs_changed(&mut self) {
+        self.k1 = None;
+    }
+
+    /// Integrates `y` from `t0` to `t1` in place. `f(t, y)` is the right-hand side; `on_step`
+    /// receives the dense output of every accepted step (for output samples inside the interval).
+    pub fn advance<F: FnMut(f64, &State) -> State, O: FnMut(&Dense)>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        t1: f64,
+        y: &mut State,
+        mut on_step: O,
+    ) -> Advance {
+        match self.method {
+            Method::Rk4 { step_s } => {
+                let n = ((t1 - t0) / step_s).round().max(1.0) as usize;
+                let h = (t1 - t0) / n as f64;
+                for s in 0..n {
+                    let t = t0 + s as f64 * h;
+                    let k1 = f(t, y);
+                    let k2 = f(t + h / 2.0, &comb(y, h, &[(0.5, &k1)]));
+                    let k3 = f(t + h / 2.0, &comb(y, h, &[(0.5, &k2)]));
+                    let k4 = f(t + h, &comb(y, h, &[(1.0, &k3)]));
+                    *y = comb(y, h, &[(1.0 / 6.0, &k1), (1.0 / 3.0, &k2), (1.0 / 3.0, &k3), (1.0 / 6.0, &k4)]);
+                    self.stats.steps += 1;
+                    self.stats.rhs_evals += 4;
+                    if y.iter().any(|v| !v.is_finite()) {
+                        return Advance::Failed(format!("state became non-finite at t = {:.3} s", t + h));
+                    }
+                }
+                Advance::Ok
+            }
+            Method::Dopri5 { rel_tol, abs_tol } => self.dopri5(f, t0, t1, y, rel_tol, abs_tol, &mut on_step),
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn dopri5<F: FnMut(f64, &State) -> State, O: FnMut(&Dense)>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        t1: f64,
+        y: &mut State,
+        rtol: f64,
+        atol: f64,
+        on_step: &mut O,
+    ) -> Advance {
+        let mut t = t0;
+        let span = t1 - t0;
+        if span <= 0.0 {
+            return Advance::Ok;
+        }
+        let mut k1 = match self.k1 {
+            Some(k) => k,
+            None => {
+                self.stats.rhs_evals += 1;
+                f(t, y)
+            }
+        };
+        if self.h <= 0.0 {
+            // initial step (Hairer's simple estimate)
+            let sc = |i: usize| atol + rtol * y[i].abs();
+            let d0 = (0..NX).map(|i| (y[i] / sc(i)).powi(2)).sum::<f64>().sqrt();
+            let d1 = (0..NX).map(|i| (k1[i] / sc(i)).powi(2)).sum::<f64>().sqrt();
+            self.h = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+            self.h = self.h.min(self.h_max);
+        }
+        let mut rejected_last = false;
+        loop {
+            let remaining = t1 - t;
+            if remaining <= 1e-12 * span.max(1.0) {
+                break;
+            }
+            let last = self.h >= remaining;
+            let h = if last { remaining } else { self.h };
+            if h < 1e-12 {
+                return Advance::Failed(format!("step size underflow at t = {t:.4} s (the model may be diverging)"));
+            }
+            let k2 = f(t + C2 * h, &comb(y, h, &[(A21, &k1)]));
+            let k3 = f(t + C3 * h, &comb(y, h, &[(A31, &k1), (A32, &k2)]));
+            let k4 = f(t + C4 * h, &comb(y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]));
+            let k5 = f(t + C5 * h, &comb(y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]));
+            let k6 = f(t + h, &comb(y, h, &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]));
+            let y1 = comb(y, h, &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+            let k7 = f(t + h, &y1);
+            self.stats.rhs_evals += 6;
+            let mut err = 0.0;
+            for i in 0..NX {
+                let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                let sc = atol + rtol * y[i].abs().max(y1[i].abs());
+                err += (e / sc).powi(2);
+            }
+            let err = (err / NX as f64).sqrt();
+            if !err.is_finite() {
+                self.stats.rejected += 1;
+                self.h = h * 0.2;
+                rejected_last = true;
+                continue;
+            }
+            if err <= 1.0 {
+                let ydiff: State = std::array::from_fn(|i| y1[i] - y[i]);
+                let bspl: State = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
+                let dense = Dense {
+                    t0: t,
+                    h,
+                    r: [
+                        *y,
+                        ydiff,
+                        bspl,
+                        std::array::from_fn(|i| ydiff[i] - h * k7[i] - bspl[i]),
+                        std::array::from_fn(|i| h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i])),
+                    ],
+                };
+                on_step(&dense);
+                *y = y1;
+                k1 = k7;
+                t = if last { t1 } else { t + h };
+                self.stats.steps += 1;
+                let mut fac = 0.9 * err.max(1e-10).powf(-0.2);
+                fac = fac.clamp(0.2, 10.0);
+                if rejected_last {
+                    fac = fac.min(1.0);
+                }
+                rejected_last = false;
+                // keep the natural step (not the clipped last one) for the next interval
+                let hn = if last && h < self.h { self.h.max(h * fac) } else { h * fac };
+                self.h = hn.min(self.h_max);
+            } else {
+                self.stats.rejected += 1;
+                self.h = h * (0.9 * err.powf(-0.2)).max(0.2);
+                rejected_last = true;
+            }
+        }
+        self.k1 = Some(k1);
+        Advance::Ok
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn decay(_t: f64, y: &State) -> State {
+        std::array::from_fn(|i| -(i as f64 + 1.0) * 0.3 * y[i])
+    }
+
+    #[test]
+    fn dopri5_matches_exponential_and_dense_output() {
+        let mut integ = Integrator::new(Method::Dopri5 { rel_tol: 1e-9, abs_tol: 1e-12 }, 1.0);
+        let mut y = [1.0; NX];
+        let mut worst_dense: f64 = 0.0;
+        integ.advance(&mut decay, 0.0, 3.0, &mut y, |d| {
+            let tm = d.t0 + 0.37 * d.h;
+            let ym = d.at(tm);
+            for (i, v) in ym.iter().enumerate() {
+                worst_dense = worst_dense.max((v - (-(i as f64 + 1.0) * 0.3 * tm).exp()).abs());
+            }
+        });
+        for (i, v) in y.iter().enumerate() {
+            let exact = (-(i as f64 + 1.0) * 0.3 * 3.0).exp();
+            assert!((v - exact).abs() < 1e-8, "{i}: {v} vs {exact}");
+        }
+        assert!(worst_dense < 1e-7, "dense output error {worst_dense}");
+    }
+
+    #[test]
+    fn rk4_fourth_order() {
+        let err = |h: f64| {
+            let mut integ = Integrator::new(Method::Rk4 { step_s: h }, 1.0);
+            let mut y = [1.0; NX];
+            integ.advance(&mut decay, 0.0, 1.0, &mut y, |_| {});
+            (y[7] - (-2.4f64).exp()).abs()
+        };
+        let ratio = err(0.1) / err(0.05);
+        assert!((ratio - 16.0).abs() < 2.0, "ratio {ratio}");
+    }
+}

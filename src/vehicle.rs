@@ -1,0 +1,155 @@
+//! Resolved vehicle parameters in SI units, and the derived quantities of the suspension
+//! (thesis 6.5, 6.14, 6.15, Tables 6.1/6.3) and of brakes and traction (3.4-3.7, 7.1, 7.2).
+
+use crate::tyre::{Tyre, G_MPS2};
+
+/// Roll stiffness and damping of one axle, derived from springs, dampers and motion ratios.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AxleRoll {
+    pub stiffness_nm_per_rad: f64,
+    pub damping_nms_per_rad: f64,
+}
+
+/// How the rear-wheel-drive force is made (thesis 3.6-3.7 or 7.1-7.2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DriveModel {
+    /// F = drive_gain_nm * throttle / wheel_radius (3.6, 3.7)
+    Gain { drive_gain_nm: f64 },
+    /// F = throttle * F_max, F_max of a rear-wheel-drive car (7.1)
+    TractionLimit,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Vehicle {
+    pub mass_kg: f64,
+    pub izz_kgm2: f64,
+    pub ixx_kgm2: f64,
+    pub a_m: f64,
+    pub b_m: f64,
+    pub track_front_m: f64,
+    pub track_rear_m: f64,
+    pub cg_height_m: f64,
+    pub roll_centre_front_m: f64,
+    pub roll_centre_rear_m: f64,
+    pub unsprung_mass_front_kg: f64,
+    pub unsprung_mass_rear_kg: f64,
+    pub unsprung_cg_height_m: f64,
+    pub steering_ratio: f64,
+    pub tyre: Tyre,
+    pub roll_front: AxleRoll,
+    pub roll_rear: AxleRoll,
+    pub wheel_radius_m: f64,
+    /// brake torque per unit line pressure, N m per Pa (each wheel)
+    pub brake_gain_nm_per_pa: f64,
+    /// share of a common brake pressure that acts on the front wheels' torque (0..1), 0.5 = equal
+    pub brake_balance_front: f64,
+    pub max_brake_pressure_pa: f64,
+    pub drive: DriveModel,
+    pub road_friction: f64,
+    pub rolling_resistance_coeff: f64,
+    /// aerodynamic drag: F = 0.5 * rho * CdA * U^2 with rho = 1.2 kg/m^3
+    pub drag_area_m2: f64,
+    /// the friction ellipse limits lateral force by longitudinal force (off by default)
+    pub friction_ellipse: bool,
+}
+
+impl Vehicle {
+    pub fn wheelbase_m(&self) -> f64 {
+        self.a_m + self.b_m
+    }
+    /// Static axle loads (front, rear), N.
+    pub fn static_axle_loads_n(&self) -> (f64, f64) {
+        let l = self.wheelbase_m();
+        let w = self.mass_kg * G_MPS2;
+        (w * self.b_m / l, w * self.a_m / l)
+    }
+    pub fn sprung_mass_kg(&self) -> f64 {
+        self.mass_kg - self.unsprung_mass_front_kg - self.unsprung_mass_rear_kg
+    }
+    /// Sprung mass carried by each axle (front, rear), kg.
+    pub fn sprung_axle_masses_kg(&self) -> (f64, f64) {
+        let ms = self.sprung_mass_kg();
+        let l = self.wheelbase_m();
+        (ms * self.b_m / l, ms * self.a_m / l)
+    }
+    /// Height of the roll axis under the CG, m.
+    pub fn roll_axis_height_at_cg_m(&self) -> f64 {
+        let l = self.wheelbase_m();
+        (self.roll_centre_front_m * self.b_m + self.roll_centre_rear_m * self.a_m) / l
+    }
+    /// d: CG height above the roll axis (roll moment arm), m.
+    pub fn roll_arm_m(&self) -> f64 {
+        self.cg_height_m - self.roll_axis_height_at_cg_m()
+    }
+    pub fn roll_stiffness_total_nm_per_rad(&self) -> f64 {
+        self.roll_front.stiffness_nm_per_rad + self.roll_rear.stiffness_nm_per_rad
+    }
+    pub fn roll_damping_total_nms_per_rad(&self) -> f64 {
+        self.roll_front.damping_nms_per_rad + self.roll_rear.damping_nms_per_rad
+    }
+    /// Brake force at one wheel, N, for line pressure `p_pa` (3.4, 3.5), pressure limited.
+    pub fn brake_force_n(&self, p_pa: f64, front: bool) -> f64 {
+        let p = p_pa.clamp(0.0, self.max_brake_pressure_pa);
+        let share = if front { self.brake_balance_front } else { 1.0 - self.brake_balance_front };
+        // balance 0.5 -> gain as given at every wheel
+        self.brake_gain_nm_per_pa * p * 2.0 * share / self.wheel_radius_m
+    }
+    /// Maximum traction force of a rear-wheel-drive car (7.1), N.
+    pub fn max_traction_force_n(&self) -> f64 {
+        let l = self.wheelbase_m();
+        let w = self.mass_kg * G_MPS2;
+        let mu = self.road_friction;
+        mu * w * (self.a_m - self.rolling_resistance_coeff * self.cg_height_m) / l / (1.0 - mu * self.cg_height_m / l)
+    }
+    /// Total rear drive force, N, for throttle 0..1.
+    pub fn drive_force_n(&self, throttle: f64) -> f64 {
+        let th = throttle.clamp(0.0, 1.0);
+        match self.drive {
+            DriveModel::Gain { drive_gain_nm } => drive_gain_nm * th / self.wheel_radius_m,
+            DriveModel::TractionLimit => th * self.max_traction_force_n(),
+        }
+    }
+    /// Understeer gradient K (rad per m/s^2) of the linearised car at static loads:
+    /// K = m/L * (b/Cf - a/Cr), Cf, Cr per axle.
+    pub fn understeer_gradient_rad_per_mps2(&self) -> f64 {
+        let (cf, cr) = self.axle_cornering_stiffness_n_per_rad();
+        self.mass_kg / self.wheelbase_m() * (self.b_m / cf - self.a_m / cr)
+    }
+    /// Axle cornering stiffness (both tyres) at static load, N/rad.
+    pub fn axle_cornering_stiffness_n_per_rad(&self) -> (f64, f64) {
+        use crate::tyre::Axle;
+        let (wf, wr) = self.static_axle_loads_n();
+        (
+            2.0 * self.tyre.wheel_cornering_stiffness_n_per_rad(Axle::Front, wf / 2.0),
+            2.0 * self.tyre.wheel_cornering_stiffness_n_per_rad(Axle::Rear, wr / 2.0),
+        )
+    }
+}
+
+/// Roll stiffness and damping of an axle from its suspension (6.5, 6.14, 6.15):
+/// K_phi = coeff * K_spring + K_antiroll, C_phi = coeff * C_damper + aux_coeff * C_aux,
+/// with coeff = track^2 / 2 (6.5, springs at the wheels) unless a motion-ratio coefficient
+/// (2 n_phi^2, m^2, Tables 6.1/6.3) is given.
+pub fn axle_roll(
+    spring_n_per_m: f64,
+    damper_ns_per_m: f64,
+    coeff_m2: f64,
+    anti_roll_nm_per_rad: f64,
+    aux_damper_ns_per_m: f64,
+    aux_coeff_m2: f64,
+) -> AxleRoll {
+    AxleRoll {
+        stiffness_nm_per_rad: coeff_m2 * spring_n_per_m + anti_roll_nm_per_rad,
+        damping_nms_per_rad: coeff_m2 * damper_ns_per_m + aux_coeff_m2 * aux_damper_ns_per_m,
+    }
+}
+
+/// n_phi of the rear load-transfer rockers of ch. 6.6 (m): original, rocker A, rocker B.
+pub fn rocker_n_phi_m(name: &str) -> Option<f64> {
+    match name {
+        "original" => Some(0.3537),
+        "a" | "rocker-a" => Some(0.564),
+        "b" | "rocker-b" => Some(0.716),
+        _ => None,
+    }
+}

@@ -38,7 +38,7 @@ struct RawScenario {
     #[serde(default)]
     name: String,
     #[serde(default)]
-    notes: String,
+    notes: Value,
     model: String,
     speed_kmh: f64,
     duration_s: f64,
@@ -698,7 +698,7 @@ impl Scenario {
                 hit_radius_m: positive("driver.hit_radius_m", d.hit_radius_m.unwrap_or(1.0))?,
                 steering_wheel_limit_deg: within("driver.steering_wheel_limit_deg", d.steering_wheel_limit_deg.unwrap_or(90.0), 1.0, 1080.0)?,
                 wrap_error2: d.wrap_error2.unwrap_or(true),
-                error2_sign: match d.error2_sign.unwrap_or(1.0) {
+                error2_sign: match d.error2_sign.unwrap_or(-1.0) {
                     s if s == 1.0 || s == -1.0 => s,
                     s => return err(format!("driver.error2_sign must be 1 or -1, got {s}")),
                 },

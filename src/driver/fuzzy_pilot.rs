@@ -106,7 +106,8 @@ impl FuzzyPilot {
         let steer_no_rule = st.no_rule_fired & (1 << self.o_steer) != 0;
         let mut c = self.last;
         c.no_rule_fired = steer_no_rule;
-        c.input_out_of_range = st.out_of_range != 0;
+        // Distance beyond its range (12 m) is the intended 'not all' region, not a problem
+        c.input_out_of_range = st.out_of_range & !(1u64 << self.i_dist) != 0;
         let lim = self.cfg.steering_wheel_limit_deg;
         if !(steer_no_rule && self.cfg.no_rule == NoRule::Hold) {
             let out = self.y[self.o_steer];

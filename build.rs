@@ -19,7 +19,10 @@ fn main() {
             println!("cargo:rerun-if-changed={}", p.display());
             let name = p.file_stem().unwrap().to_str().unwrap();
             let abs = fs::canonicalize(&p).unwrap();
-            code += &format!("    ({kind:?}, {name:?}, include_str!({:?})),\n", abs.display().to_string());
+            code += &format!(
+                "    ({kind:?}, {name:?}, include_str!({:?})),\n",
+                abs.display().to_string()
+            );
         }
     }
     code += "];\n";

@@ -12,6 +12,7 @@
 //! layer over `run`.
 pub mod driver;
 pub mod fuzzy;
+pub mod math;
 pub mod model;
 pub mod presets;
 pub mod results;
@@ -24,7 +25,11 @@ pub mod vehicle;
 pub mod wasm;
 
 /// Runs scenario JSON text (with `--set` assignments) to columns and summary.
-pub fn run_json(text: &str, sets: &[String], clock_ms: &dyn Fn() -> f64) -> Result<run::RunOutput, scenario::ScenarioError> {
+pub fn run_json(
+    text: &str,
+    sets: &[String],
+    clock_ms: &dyn Fn() -> f64,
+) -> Result<run::RunOutput, scenario::ScenarioError> {
     let sc = scenario::Scenario::from_json(text, sets)?;
     Ok(run::run(&sc, clock_ms))
 }

@@ -4,9 +4,9 @@
 //! and a hand parser keeps the error messages in the contract's form ("--vary expects
 //! KEY=START:STOP:STEP, got ...") and the binary free of a large dependency.
 
-use handsim::fuzzy::{fis::problems_to_string, Engine, Fis};
-use handsim::results::format_float;
-use handsim::scenario::ScenarioError;
+use handsim_core::fuzzy::{fis::problems_to_string, Engine, Fis};
+use handsim_core::results::format_float;
+use handsim_core::scenario::ScenarioError;
 use std::io::{Read, Write};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -55,7 +55,7 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
         },
         Some("presets") => {
             for kind in ["scenarios", "vehicles", "tyres", "fis"] {
-                println!("{kind}: {}", handsim::presets::names(kind).join(", "));
+                println!("{kind}: {}", handsim_core::presets::names(kind).join(", "));
             }
             Ok(())
         }
@@ -68,14 +68,20 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
 }
 
 /// Splits `args` into positionals and (flag, value) pairs; `switches` take no value.
-fn parse_flags(args: &[String], with_value: &[&str], switches: &[&str]) -> Result<(Vec<String>, Vec<(String, String)>), Fail> {
+fn parse_flags(
+    args: &[String],
+    with_value: &[&str],
+    switches: &[&str],
+) -> Result<(Vec<String>, Vec<(String, String)>), Fail> {
     let mut pos = Vec::new();
     let mut flags = Vec::new();
     let mut i = 0;
     while i < args.len() {
         let a = &args[i];
         if with_value.contains(&a.as_str()) {
-            let v = args.get(i + 1).ok_or_else(|| Fail(format!("{a} needs a value")))?;
+            let v = args
+                .get(i + 1)
+                .ok_or_else(|| Fail(format!("{a} needs a value")))?;
             flags.push((a.clone(), v.clone()));
             i += 2;
         } else if switches.contains(&a.as_str()) {
@@ -94,9 +100,12 @@ fn parse_flags(args: &[String], with_value: &[&str], switches: &[&str]) -> Resul
 fn read_text(path: &str, kind: &str) -> Result<String, Fail> {
     match std::fs::read_to_string(path) {
         Ok(t) => Ok(t),
-        Err(e) => handsim::presets::get(kind, path.trim_end_matches(".json").trim_end_matches(".fis"))
-            .map(str::to_string)
-            .ok_or_else(|| Fail(format!("cannot read {path}: {e}"))),
+        Err(e) => handsim_core::presets::get(
+            kind,
+            path.trim_end_matches(".json").trim_end_matches(".fis"),
+        )
+        .map(str::to_string)
+        .ok_or_else(|| Fail(format!("cannot read {path}: {e}"))),
     }
 }
 
@@ -108,13 +117,20 @@ fn clock() -> impl Fn() -> f64 {
 fn cmd_run(args: &[String]) -> Result<(), Fail> {
     let (pos, flags) = parse_flags(args, &["--set", "--out"], &["--summary"])?;
     let [path] = pos.as_slice() else {
-        return Err(Fail(format!("run needs exactly one SCENARIO.json\n{USAGE}")));
+        return Err(Fail(format!(
+            "run needs exactly one SCENARIO.json\n{USAGE}"
+        )));
     };
     let text = read_text(path, "scenarios")?;
-    let sets: Vec<String> = flags.iter().filter(|f| f.0 == "--set").map(|f| f.1.clone()).collect();
-    let out = handsim::run_json(&text, &sets, &clock())?;
+    let sets: Vec<String> = flags
+        .iter()
+        .filter(|f| f.0 == "--set")
+        .map(|f| f.1.clone())
+        .collect();
+    let out = handsim_core::run_json(&text, &sets, &clock())?;
     if let Some((_, p)) = flags.iter().find(|f| f.0 == "--out") {
-        std::fs::write(p, out.columns.to_csv()).map_err(|e| Fail(format!("cannot write {p}: {e}")))?;
+        std::fs::write(p, out.columns.to_csv())
+            .map_err(|e| Fail(format!("cannot write {p}: {e}")))?;
     }
     let json = serde_json::to_string(&out.summary).map_err(|e| Fail(e.to_string()))?;
     if flags.iter().any(|f| f.0 == "--summary") {
@@ -127,7 +143,11 @@ fn cmd_run(args: &[String]) -> Result<(), Fail> {
             s.time_s,
             s.distance_m,
             s.end_reason,
-            if s.targets_total > 0 { format!(", targets {}/{}", s.targets_reached, s.targets_total) } else { String::new() }
+            if s.targets_total > 0 {
+                format!(", targets {}/{}", s.targets_reached, s.targets_total)
+            } else {
+                String::new()
+            }
         );
         for w in &s.warnings {
             println!("warning: {w}");
@@ -139,14 +159,30 @@ fn cmd_run(args: &[String]) -> Result<(), Fail> {
 fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
     let (pos, flags) = parse_flags(args, &["--set", "--vary"], &[])?;
     let [path] = pos.as_slice() else {
-        return Err(Fail(format!("sweep needs exactly one SCENARIO.json\n{USAGE}")));
+        return Err(Fail(format!(
+            "sweep needs exactly one SCENARIO.json\n{USAGE}"
+        )));
     };
     let text = read_text(path, "scenarios")?;
-    let vary = flags.iter().find(|f| f.0 == "--vary").map(|f| f.1.clone()).ok_or_else(|| Fail("sweep needs --vary KEY=START:STOP:STEP".into()))?;
-    let bad = || Fail(format!("--vary expects KEY=START:STOP:STEP with STEP > 0, got '{vary}'"));
+    let vary = flags
+        .iter()
+        .find(|f| f.0 == "--vary")
+        .map(|f| f.1.clone())
+        .ok_or_else(|| Fail("sweep needs --vary KEY=START:STOP:STEP".into()))?;
+    let bad = || {
+        Fail(format!(
+            "--vary expects KEY=START:STOP:STEP with STEP > 0, got '{vary}'"
+        ))
+    };
     let (key, range) = vary.split_once('=').ok_or_else(bad)?;
-    let r: Vec<f64> = range.split(':').map(|x| x.trim().parse::<f64>()).collect::<Result<_, _>>().map_err(|_| bad())?;
-    let [start, stop, stepv] = r.as_slice() else { return Err(bad()) };
+    let r: Vec<f64> = range
+        .split(':')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| bad())?;
+    let [start, stop, stepv] = r.as_slice() else {
+        return Err(bad());
+    };
     if !(*stepv > 0.0) || !start.is_finite() || !stop.is_finite() || stop < start {
         return Err(bad());
     }
@@ -154,7 +190,11 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
     if n > 100_000 {
         return Err(Fail(format!("--vary gives {n} runs; at most 100000")));
     }
-    let sets: Vec<String> = flags.iter().filter(|f| f.0 == "--set").map(|f| f.1.clone()).collect();
+    let sets: Vec<String> = flags
+        .iter()
+        .filter(|f| f.0 == "--set")
+        .map(|f| f.1.clone())
+        .collect();
     let mut out = std::io::stdout().lock();
     writeln!(
         out,
@@ -166,13 +206,25 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
         let value = start + i as f64 * stepv;
         let mut s = sets.clone();
         s.push(format!("{key}={value}"));
-        let o = handsim::run_json(&text, &s, &clk)?;
+        let o = handsim_core::run_json(&text, &s, &clk)?;
         let m = &o.summary;
         let opt = |v: Option<f64>| v.map(format_float).unwrap_or_default();
         let miss_max = m.miss_m.iter().cloned().fold(f64::NAN, f64::max);
-        let miss_mean = if m.miss_m.is_empty() { f64::NAN } else { m.miss_m.iter().sum::<f64>() / m.miss_m.len() as f64 };
-        let steer = o.columns.get("steer_deg").and_then(|c| c.last().copied()).unwrap_or(0.0).to_radians();
-        let yaw_gain = m.yaw_rate_ss_degps.filter(|_| steer.abs() > 1e-12).map(|r| r.to_radians() / steer);
+        let miss_mean = if m.miss_m.is_empty() {
+            f64::NAN
+        } else {
+            m.miss_m.iter().sum::<f64>() / m.miss_m.len() as f64
+        };
+        let steer = o
+            .columns
+            .get("steer_deg")
+            .and_then(|c| c.last().copied())
+            .unwrap_or(0.0)
+            .to_radians();
+        let yaw_gain = m
+            .yaw_rate_ss_degps
+            .filter(|_| steer.abs() > 1e-12)
+            .map(|r| r.to_radians() / steer);
         writeln!(
             out,
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
@@ -183,8 +235,16 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
             format_float(m.time_s),
             format_float(m.distance_m),
             m.lost_control,
-            if miss_max.is_nan() { String::new() } else { format_float(miss_max) },
-            if miss_mean.is_nan() { String::new() } else { format_float(miss_mean) },
+            if miss_max.is_nan() {
+                String::new()
+            } else {
+                format_float(miss_max)
+            },
+            if miss_mean.is_nan() {
+                String::new()
+            } else {
+                format_float(miss_mean)
+            },
             format_float(m.max_lat_acc_mps2),
             format_float(m.max_roll_deg),
             format_float(m.max_sideslip_deg),
@@ -201,12 +261,26 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
 
 fn load_fis(path: &str) -> Result<Fis, Fail> {
     let text = read_text(path, "fis")?;
-    Fis::parse(&text).map_err(|p| Fail(format!("{path} has {} problem(s):\n{}", p.len(), problems_to_string(&p))))
+    Fis::parse(&text).map_err(|p| {
+        Fail(format!(
+            "{path} has {} problem(s):\n{}",
+            p.len(),
+            problems_to_string(&p)
+        ))
+    })
 }
 
 fn points_flag(flags: &[(String, String)]) -> Result<usize, Fail> {
     match flags.iter().find(|f| f.0 == "--points") {
-        Some((_, v)) => v.parse::<usize>().ok().filter(|n| (2..=1_000_000).contains(n)).ok_or_else(|| Fail(format!("--points must be a whole number in [2, 1000000], got '{v}'"))),
+        Some((_, v)) => v
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (2..=1_000_000).contains(n))
+            .ok_or_else(|| {
+                Fail(format!(
+                    "--points must be a whole number in [2, 1000000], got '{v}'"
+                ))
+            }),
         None => Ok(101),
     }
 }
@@ -214,20 +288,34 @@ fn points_flag(flags: &[(String, String)]) -> Result<usize, Fail> {
 fn cmd_fis_eval(args: &[String]) -> Result<(), Fail> {
     let (pos, flags) = parse_flags(args, &["--points"], &[])?;
     let [path] = pos.as_slice() else {
-        return Err(Fail(format!("fis eval needs exactly one SYSTEM.fis\n{USAGE}")));
+        return Err(Fail(format!(
+            "fis eval needs exactly one SYSTEM.fis\n{USAGE}"
+        )));
     };
     let fis = load_fis(path)?;
     let mut engine = Engine::new(fis, points_flag(&flags)?)?;
     let mut input = String::new();
-    std::io::stdin().read_to_string(&mut input).map_err(|e| Fail(format!("cannot read stdin: {e}")))?;
-    let mut lines = input.lines().map(|l| l.trim_end_matches('\r')).filter(|l| !l.trim().is_empty());
-    let header = lines.next().ok_or_else(|| Fail("stdin is empty: expected a CSV header of input names".into()))?;
+    std::io::stdin()
+        .read_to_string(&mut input)
+        .map_err(|e| Fail(format!("cannot read stdin: {e}")))?;
+    let mut lines = input
+        .lines()
+        .map(|l| l.trim_end_matches('\r'))
+        .filter(|l| !l.trim().is_empty());
+    let header = lines
+        .next()
+        .ok_or_else(|| Fail("stdin is empty: expected a CSV header of input names".into()))?;
     let fis = engine.fis().clone();
     let cols: Vec<usize> = header
         .split(',')
         .map(|h| {
             let h = h.trim().trim_matches('"');
-            fis.input_index(h).ok_or_else(|| Fail(format!("CSV column '{h}' is not an input of the system; inputs are {:?}", fis.inputs.iter().map(|v| &v.name).collect::<Vec<_>>())))
+            fis.input_index(h).ok_or_else(|| {
+                Fail(format!(
+                    "CSV column '{h}' is not an input of the system; inputs are {:?}",
+                    fis.inputs.iter().map(|v| &v.name).collect::<Vec<_>>()
+                ))
+            })
         })
         .collect::<Result<_, _>>()?;
     for (i, v) in fis.inputs.iter().enumerate() {
@@ -236,26 +324,61 @@ fn cmd_fis_eval(args: &[String]) -> Result<(), Fail> {
         }
     }
     let mut out = std::io::BufWriter::new(std::io::stdout().lock());
-    writeln!(out, "{}", fis.outputs.iter().map(|o| o.name.as_str()).collect::<Vec<_>>().join(",")).ok();
+    writeln!(
+        out,
+        "{}",
+        fis.outputs
+            .iter()
+            .map(|o| o.name.as_str())
+            .collect::<Vec<_>>()
+            .join(",")
+    )
+    .ok();
     let mut x = vec![0.0; fis.inputs.len()];
     let mut y = vec![0.0; fis.outputs.len()];
     for (n, line) in lines.enumerate() {
         let vals: Vec<&str> = line.split(',').collect();
         if vals.len() != cols.len() {
-            return Err(Fail(format!("CSV row {} has {} values, the header has {}", n + 2, vals.len(), cols.len())));
+            return Err(Fail(format!(
+                "CSV row {} has {} values, the header has {}",
+                n + 2,
+                vals.len(),
+                cols.len()
+            )));
         }
         for (c, v) in cols.iter().zip(&vals) {
-            x[*c] = v.trim().parse::<f64>().ok().filter(|f| f.is_finite()).ok_or_else(|| Fail(format!("CSV row {}: '{}' is not a finite number", n + 2, v.trim())))?;
+            x[*c] = v
+                .trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|f| f.is_finite())
+                .ok_or_else(|| {
+                    Fail(format!(
+                        "CSV row {}: '{}' is not a finite number",
+                        n + 2,
+                        v.trim()
+                    ))
+                })?;
         }
         engine.eval(&x, &mut y);
-        writeln!(out, "{}", y.iter().map(|v| format_float(*v)).collect::<Vec<_>>().join(",")).ok();
+        writeln!(
+            out,
+            "{}",
+            y.iter()
+                .map(|v| format_float(*v))
+                .collect::<Vec<_>>()
+                .join(",")
+        )
+        .ok();
     }
     Ok(())
 }
 
 fn cmd_fis_check(args: &[String]) -> Result<(), Fail> {
     let [path] = args else {
-        return Err(Fail(format!("fis check needs exactly one SYSTEM.fis\n{USAGE}")));
+        return Err(Fail(format!(
+            "fis check needs exactly one SYSTEM.fis\n{USAGE}"
+        )));
     };
     let text = read_text(path, "fis")?;
     match Fis::parse(&text) {
@@ -281,23 +404,46 @@ fn cmd_fis_check(args: &[String]) -> Result<(), Fail> {
 fn cmd_fis_surface(args: &[String]) -> Result<(), Fail> {
     let (pos, flags) = parse_flags(args, &["--x", "--y", "--fix", "--grid", "--points"], &[])?;
     let [path] = pos.as_slice() else {
-        return Err(Fail(format!("fis surface needs exactly one SYSTEM.fis\n{USAGE}")));
+        return Err(Fail(format!(
+            "fis surface needs exactly one SYSTEM.fis\n{USAGE}"
+        )));
     };
     let fis = load_fis(path)?;
     let find = |flag: &str| -> Result<usize, Fail> {
-        let name = flags.iter().find(|f| f.0 == flag).map(|f| f.1.clone()).ok_or_else(|| Fail(format!("fis surface needs {flag} INPUT")))?;
-        fis.input_index(&name).ok_or_else(|| Fail(format!("{flag}: '{name}' is not an input of the system")))
+        let name = flags
+            .iter()
+            .find(|f| f.0 == flag)
+            .map(|f| f.1.clone())
+            .ok_or_else(|| Fail(format!("fis surface needs {flag} INPUT")))?;
+        fis.input_index(&name)
+            .ok_or_else(|| Fail(format!("{flag}: '{name}' is not an input of the system")))
     };
     let (ix, iy) = (find("--x")?, find("--y")?);
     let grid = match flags.iter().find(|f| f.0 == "--grid") {
-        Some((_, v)) => v.parse::<usize>().ok().filter(|n| (2..=2000).contains(n)).ok_or_else(|| Fail(format!("--grid must be in [2, 2000], got '{v}'")))?,
+        Some((_, v)) => v
+            .parse::<usize>()
+            .ok()
+            .filter(|n| (2..=2000).contains(n))
+            .ok_or_else(|| Fail(format!("--grid must be in [2, 2000], got '{v}'")))?,
         None => 31,
     };
-    let mut x: Vec<f64> = fis.inputs.iter().map(|v| 0.5 * (v.range[0] + v.range[1])).collect();
+    let mut x: Vec<f64> = fis
+        .inputs
+        .iter()
+        .map(|v| 0.5 * (v.range[0] + v.range[1]))
+        .collect();
     for (_, fx) in flags.iter().filter(|f| f.0 == "--fix") {
-        let (n, v) = fx.split_once('=').ok_or_else(|| Fail(format!("--fix expects INPUT=VALUE, got '{fx}'")))?;
-        let i = fis.input_index(n).ok_or_else(|| Fail(format!("--fix: '{n}' is not an input")))?;
-        x[i] = v.parse::<f64>().ok().filter(|f| f.is_finite()).ok_or_else(|| Fail(format!("--fix {n}: '{v}' is not a finite number")))?;
+        let (n, v) = fx
+            .split_once('=')
+            .ok_or_else(|| Fail(format!("--fix expects INPUT=VALUE, got '{fx}'")))?;
+        let i = fis
+            .input_index(n)
+            .ok_or_else(|| Fail(format!("--fix: '{n}' is not an input")))?;
+        x[i] = v
+            .parse::<f64>()
+            .ok()
+            .filter(|f| f.is_finite())
+            .ok_or_else(|| Fail(format!("--fix {n}: '{v}' is not a finite number")))?;
     }
     let names: Vec<String> = fis.outputs.iter().map(|o| o.name.clone()).collect();
     let (rx, ry) = (fis.inputs[ix].range, fis.inputs[iy].range);
@@ -311,7 +457,17 @@ fn cmd_fis_surface(args: &[String]) -> Result<(), Fail> {
             x[ix] = rx[0] + (rx[1] - rx[0]) * i as f64 / (grid - 1) as f64;
             x[iy] = ry[0] + (ry[1] - ry[0]) * j as f64 / (grid - 1) as f64;
             engine.eval(&x, &mut y);
-            writeln!(out, "{},{},{}", format_float(x[ix]), format_float(x[iy]), y.iter().map(|v| format_float(*v)).collect::<Vec<_>>().join(",")).ok();
+            writeln!(
+                out,
+                "{},{},{}",
+                format_float(x[ix]),
+                format_float(x[iy]),
+                y.iter()
+                    .map(|v| format_float(*v))
+                    .collect::<Vec<_>>()
+                    .join(",")
+            )
+            .ok();
         }
     }
     Ok(())

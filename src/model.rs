@@ -11,6 +11,7 @@
 //! depend on the loads: the loop is closed by a fixed number of fixed-point passes
 //! (`LOAD_PASSES`), which keeps the right-hand side smooth for the adaptive solver.
 
+use crate::math as m;
 use crate::tyre::{Axle, G_MPS2};
 use crate::vehicle::Vehicle;
 
@@ -71,7 +72,7 @@ pub fn derivatives(kind: ModelKind, v: &Vehicle, x: &State, u: &Inputs, aux: &mu
 }
 
 fn kinematics(x: &State, dx: &mut State) {
-    let (s, c) = x[IPSI].sin_cos();
+    let (s, c) = m::sin_cos(x[IPSI]);
     dx[IX] = x[IU] * c - x[IV] * s;
     dx[IY] = x[IU] * s + x[IV] * c;
     dx[IPSI] = x[IR];
@@ -81,7 +82,10 @@ fn kinematics(x: &State, dx: &mut State) {
 #[inline]
 pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
     let uu = x[IU];
-    (steer_rad - (x[IV] + v.a_m * x[IR]) / uu, -(x[IV] - v.b_m * x[IR]) / uu)
+    (
+        steer_rad - (x[IV] + v.a_m * x[IR]) / uu,
+        -(x[IV] - v.b_m * x[IR]) / uu,
+    )
 }
 
 /// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U).
@@ -93,7 +97,7 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State 
     let (fr, c2) = v.tyre.wheel_force_n(Axle::Rear, ar, wr / 2.0);
     let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
-    let (sd, cd) = u.steer_rad.sin_cos();
+    let (sd, cd) = m::sin_cos(u.steer_rad);
     let mut dx = [0.0; NX];
     kinematics(x, &mut dx);
     let lat = (fyf * cd + fyr + fxf * sd) / v.mass_kg;
@@ -115,7 +119,7 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     let (wf, wr) = v.static_axle_loads_n();
     let (msf, msr) = v.sprung_axle_masses_kg();
     let (phi, p) = (x[IPHI], x[IP]);
-    let (sd, cd) = u.steer_rad.sin_cos();
+    let (sd, cd) = m::sin_cos(u.steer_rad);
     let slip = [af, af, ar, ar];
     // moment of each axle that transfers load, except the lateral-acceleration part
     let elastic_f = v.roll_front.stiffness_nm_per_rad * phi + v.roll_front.damping_nms_per_rad * p;
@@ -146,7 +150,9 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
             fy[i] = if fz[i] > 0.0 { f } else { 0.0 };
             if v.friction_ellipse {
                 // |Fy| <= sqrt((mu Fz)^2 - Fx^2)
-                let cap = ((v.road_friction * fz[i]).powi(2) - fx[i].powi(2)).max(0.0).sqrt();
+                let cap = (m::sq(v.road_friction * fz[i]) - m::sq(fx[i]))
+                    .max(0.0)
+                    .sqrt();
                 fy[i] = fy[i].clamp(-cap, cap);
             }
         }
@@ -170,7 +176,8 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         mz += pos[i].0 * by - pos[i].1 * bx;
     }
     let uu = x[IU];
-    let resist = v.rolling_resistance_coeff * v.mass_kg * G_MPS2 + 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2 * uu * uu;
+    let resist = v.rolling_resistance_coeff * v.mass_kg * G_MPS2
+        + 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2 * uu * uu;
     let mut dx = [0.0; NX];
     kinematics(x, &mut dx);
     dx[IU] = (fxb - resist * uu.signum()) / v.mass_kg + x[IR] * x[IV];
@@ -179,8 +186,16 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     let ms = v.sprung_mass_kg();
     let d = v.roll_arm_m();
     dx[IPHI] = p;
-    dx[IP] = (ms * ay * d + ms * G_MPS2 * d * phi - v.roll_damping_total_nms_per_rad() * p - v.roll_stiffness_total_nm_per_rad() * phi)
+    dx[IP] = (ms * ay * d + ms * G_MPS2 * d * phi
+        - v.roll_damping_total_nms_per_rad() * p
+        - v.roll_stiffness_total_nm_per_rad() * phi)
         / v.ixx_kgm2;
-    *aux = Aux { fz_n: fz, fy_n: fy, slip_rad: slip, lat_acc_mps2: ay, tyre_clamped: clamped };
+    *aux = Aux {
+        fz_n: fz,
+        fy_n: fy,
+        slip_rad: slip,
+        lat_acc_mps2: ay,
+        tyre_clamped: clamped,
+    };
     dx
 }

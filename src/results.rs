@@ -24,7 +24,10 @@ impl Columns {
         self.data.first().map_or(0, |c| c.len())
     }
     pub fn get(&self, name: &str) -> Option<&[f64]> {
-        self.names.iter().position(|n| *n == name).map(|i| self.data[i].as_slice())
+        self.names
+            .iter()
+            .position(|n| *n == name)
+            .map(|i| self.data[i].as_slice())
     }
     /// CSV text: header row, then one row per sample, shortest round-trip float formatting.
     pub fn to_csv(&self) -> String {

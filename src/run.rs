@@ -6,6 +6,7 @@
 
 use crate::driver::targets::{pilot_inputs, point_segment_distance};
 use crate::driver::{Controls, Feedback, FuzzyPilot};
+use crate::math as m;
 use crate::model::*;
 use crate::results::{Columns, SolverSummary, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
@@ -23,26 +24,85 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     let v = &sc.vehicle;
     let four = sc.model == ModelKind::FourDof;
     let path = sc.manoeuvre == Manoeuvre::Path;
-    let mut pilot = sc.driver.as_ref().map(|d| FuzzyPilot::new(d).expect("driver validated in scenario"));
+    let mut pilot = sc
+        .driver
+        .as_ref()
+        .map(|d| FuzzyPilot::new(d).expect("driver validated in scenario"));
     let yaw_ctl = sc.driver.as_ref().is_some_and(|d| d.yaw_control);
-    let has_brakes = sc.driver.as_ref().is_some_and(|d| d.speed_control || d.yaw_control);
+    let has_brakes = sc
+        .driver
+        .as_ref()
+        .is_some_and(|d| d.speed_control || d.yaw_control);
 
     let mut names: Vec<&'static str> = vec![
-        "t_s", "x_m", "y_m", "yaw_deg", "yaw_rate_degps", "yaw_acc_degps2", "lat_vel_mps", "lat_acc_mps2", "speed_kmh", "steer_deg",
-        "swa_deg", "sideslip_deg", "yaw_gain_per_s", "sideslip_gain", "curvature_gain_per_m",
+        "t_s",
+        "x_m",
+        "y_m",
+        "yaw_deg",
+        "yaw_rate_degps",
+        "yaw_acc_degps2",
+        "lat_vel_mps",
+        "lat_acc_mps2",
+        "speed_kmh",
+        "steer_deg",
+        "swa_deg",
+        "sideslip_deg",
+        "yaw_gain_per_s",
+        "sideslip_gain",
+        "curvature_gain_per_m",
     ];
     if four {
         names.extend([
-            "roll_deg", "roll_rate_degps", "roll_acc_degps2", "roll_gain_deg_per_mps2", "long_acc_mps2", "fz_fl_n", "fz_fr_n", "fz_rl_n", "fz_rr_n",
-            "slip_fl_deg", "slip_fr_deg", "slip_rl_deg", "slip_rr_deg", "fy_fl_n", "fy_fr_n", "fy_rl_n", "fy_rr_n", "cs_fl_n_per_rad",
-            "cs_fr_n_per_rad", "cs_rl_n_per_rad", "cs_rr_n_per_rad", "brake_fl_mpa", "brake_fr_mpa", "brake_rl_mpa", "brake_rr_mpa",
-            "brake_force_fl_n", "brake_force_fr_n", "brake_force_rl_n", "brake_force_rr_n", "throttle", "drive_force_n",
+            "roll_deg",
+            "roll_rate_degps",
+            "roll_acc_degps2",
+            "roll_gain_deg_per_mps2",
+            "long_acc_mps2",
+            "fz_fl_n",
+            "fz_fr_n",
+            "fz_rl_n",
+            "fz_rr_n",
+            "slip_fl_deg",
+            "slip_fr_deg",
+            "slip_rl_deg",
+            "slip_rr_deg",
+            "fy_fl_n",
+            "fy_fr_n",
+            "fy_rl_n",
+            "fy_rr_n",
+            "cs_fl_n_per_rad",
+            "cs_fr_n_per_rad",
+            "cs_rl_n_per_rad",
+            "cs_rr_n_per_rad",
+            "brake_fl_mpa",
+            "brake_fr_mpa",
+            "brake_rl_mpa",
+            "brake_rr_mpa",
+            "brake_force_fl_n",
+            "brake_force_fr_n",
+            "brake_force_rl_n",
+            "brake_force_rr_n",
+            "throttle",
+            "drive_force_n",
         ]);
     } else {
-        names.extend(["slip_front_deg", "slip_rear_deg", "fy_front_n", "fy_rear_n", "cs_front_n_per_rad", "cs_rear_n_per_rad"]);
+        names.extend([
+            "slip_front_deg",
+            "slip_rear_deg",
+            "fy_front_n",
+            "fy_rear_n",
+            "cs_front_n_per_rad",
+            "cs_rear_n_per_rad",
+        ]);
     }
     if path {
-        names.extend(["error1_deg", "error2_deg", "distance_to_target_m", "target_index", "no_rule_fired"]);
+        names.extend([
+            "error1_deg",
+            "error2_deg",
+            "distance_to_target_m",
+            "target_index",
+            "no_rule_fired",
+        ]);
     }
     if yaw_ctl {
         names.push("yaw_rate_ref_degps");
@@ -54,7 +114,9 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     let mut x: State = [0.0; NX];
     x[IU] = sc.speed_mps;
     let method_name = match sc.solver {
-        Method::Dopri5 { rel_tol, abs_tol } => format!("dopri5 rel_tol={rel_tol:e} abs_tol={abs_tol:e}"),
+        Method::Dopri5 { rel_tol, abs_tol } => {
+            format!("dopri5 rel_tol={rel_tol:e} abs_tol={abs_tol:e}")
+        }
         Method::Rk4 { step_s } => format!("rk4 step_s={step_s}"),
     };
     let mut integ = Integrator::new(sc.solver, sc.max_step_s);
@@ -69,7 +131,12 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     };
     let mut x_ref: State = [0.0; NX];
     x_ref[IU] = sc.speed_mps;
-    let mut ref_integ = Integrator::new(Method::Rk4 { step_s: sc.output_dt_s }, 1.0);
+    let mut ref_integ = Integrator::new(
+        Method::Rk4 {
+            step_s: sc.output_dt_s,
+        },
+        1.0,
+    );
 
     let targets = if path { sc.path_m.len() - 1 } else { 0 };
     let mut miss = vec![f64::INFINITY; targets];
@@ -84,13 +151,19 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     let mut completed_path = false;
     let mut distance = 0.0;
     let (mut max_ay, mut max_roll, mut max_beta, mut max_p) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    let steps_per_ctl = sc.driver.as_ref().map_or(1, |d| (d.sample_time_s / sc.output_dt_s).round() as usize);
+    let steps_per_ctl = sc
+        .driver
+        .as_ref()
+        .map_or(1, |d| (d.sample_time_s / sc.output_dt_s).round() as usize);
     let breaks = sc.input_breaks_s();
     let mut geom = None;
 
     let inputs_for = |t: f64, c: &Controls, steer_rad: Option<f64>| -> Inputs {
         let steer = steer_rad.unwrap_or_else(|| sc.open_loop_steer_rad(t));
-        let mut u = Inputs { steer_rad: steer, ..Default::default() };
+        let mut u = Inputs {
+            steer_rad: steer,
+            ..Default::default()
+        };
         if four {
             let fd = v.drive_force_n(c.throttle) / 2.0;
             u.drive_n = [0.0, 0.0, fd, fd];
@@ -109,8 +182,21 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         let closed_steer = if let Some(p) = pilot.as_mut() {
             if step % steps_per_ctl == 0 && k_target < sc.path_m.len() {
                 let d = sc.driver.as_ref().unwrap();
-                let g = pilot_inputs(&sc.path_m, k_target, x[IX], x[IY], x[IPSI], d.wrap_error2, d.error2_sign);
-                let fb = Feedback { speed_mps: x[IU], target_speed_mps: sc.speed_mps, yaw_rate_radps: x[IR], yaw_rate_ref_radps: x_ref[IR] };
+                let g = pilot_inputs(
+                    &sc.path_m,
+                    k_target,
+                    x[IX],
+                    x[IY],
+                    x[IPSI],
+                    d.wrap_error2,
+                    d.error2_sign,
+                );
+                let fb = Feedback {
+                    speed_mps: x[IU],
+                    target_speed_mps: sc.speed_mps,
+                    yaw_rate_radps: x[IR],
+                    yaw_rate_ref_radps: x_ref[IR],
+                };
                 controls = p.step(&g, &fb);
                 geom = Some(g);
                 if controls.no_rule_fired {
@@ -135,19 +221,23 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         }
         let pos = [x[IX], x[IY]];
         if step > 0 {
-            distance += (pos[0] - prev_pos[0]).hypot(pos[1] - prev_pos[1]);
+            distance += m::hypot(pos[0] - prev_pos[0], pos[1] - prev_pos[1]);
         }
         for (i, m) in miss.iter_mut().enumerate() {
-            let d = point_segment_distance(sc.path_m[i + 1], if step > 0 { prev_pos } else { pos }, pos);
+            let d = point_segment_distance(
+                sc.path_m[i + 1],
+                if step > 0 { prev_pos } else { pos },
+                pos,
+            );
             if d < *m {
                 *m = d;
             }
         }
         prev_pos = pos;
-        let beta = x[IV].atan2(x[IU]);
+        let beta = m::atan2(x[IV], x[IU]);
         let delta = u_now.steer_rad;
         let gain = |num: f64| if delta.abs() > 1e-9 { num / delta } else { 0.0 };
-        let speed = x[IU].hypot(x[IV]);
+        let speed = m::hypot(x[IU], x[IV]);
         row.clear();
         row.extend_from_slice(&[
             t,
@@ -171,7 +261,8 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             if aux.slip_rad[i].abs() > 1e-6 {
                 aux.fy_n[i] / aux.slip_rad[i]
             } else {
-                v.tyre.wheel_cornering_stiffness_n_per_rad(axle, aux.fz_n[i])
+                v.tyre
+                    .wheel_cornering_stiffness_n_per_rad(axle, aux.fz_n[i])
             }
         };
         if four {
@@ -180,14 +271,22 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
                 x[IPHI].to_degrees(),
                 x[IP].to_degrees(),
                 dx[IP].to_degrees(),
-                if aux.lat_acc_mps2.abs() > 1e-6 { x[IPHI].to_degrees() / aux.lat_acc_mps2 } else { 0.0 },
+                if aux.lat_acc_mps2.abs() > 1e-6 {
+                    x[IPHI].to_degrees() / aux.lat_acc_mps2
+                } else {
+                    0.0
+                },
                 dx[IU] - x[IR] * x[IV],
             ]);
             row.extend_from_slice(&aux.fz_n);
             row.extend(aux.slip_rad.iter().map(|s| s.to_degrees()));
             row.extend_from_slice(&aux.fy_n);
             row.extend((0..4).map(cs));
-            row.extend_from_slice(&controls.brake_mpa.map(|p| p.clamp(0.0, v.max_brake_pressure_pa / 1e6)));
+            row.extend_from_slice(
+                &controls
+                    .brake_mpa
+                    .map(|p| p.clamp(0.0, v.max_brake_pressure_pa / 1e6)),
+            );
             row.extend_from_slice(&fb);
             row.push(controls.throttle);
             row.push(u_now.drive_n[RL] + u_now.drive_n[RR]);
@@ -202,8 +301,19 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             ]);
         }
         if path {
-            let g = geom.unwrap_or(crate::driver::targets::PilotInputs { error1_deg: 0.0, error2_deg: 0.0, distance_m: 0.0, x1_body_m: 0.0 });
-            row.extend_from_slice(&[g.error1_deg, g.error2_deg, g.distance_m, k_target as f64, if controls.no_rule_fired { 1.0 } else { 0.0 }]);
+            let g = geom.unwrap_or(crate::driver::targets::PilotInputs {
+                error1_deg: 0.0,
+                error2_deg: 0.0,
+                distance_m: 0.0,
+                x1_body_m: 0.0,
+            });
+            row.extend_from_slice(&[
+                g.error1_deg,
+                g.error2_deg,
+                g.distance_m,
+                k_target as f64,
+                if controls.no_rule_fired { 1.0 } else { 0.0 },
+            ]);
         }
         if yaw_ctl {
             row.push(x_ref[IR].to_degrees());
@@ -226,7 +336,15 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             let d = sc.driver.as_ref().unwrap();
             // advance the targets: reached (within reach radius) or passed (x' < 0)
             while k_target < sc.path_m.len() {
-                let g = pilot_inputs(&sc.path_m, k_target, x[IX], x[IY], x[IPSI], d.wrap_error2, d.error2_sign);
+                let g = pilot_inputs(
+                    &sc.path_m,
+                    k_target,
+                    x[IX],
+                    x[IY],
+                    x[IPSI],
+                    d.wrap_error2,
+                    d.error2_sign,
+                );
                 if g.distance_m <= d.reach_radius_m || g.x1_body_m < 0.0 {
                     k_target += 1;
                 } else {
@@ -247,7 +365,13 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         let t1 = (step + 1) as f64 * sc.output_dt_s;
         let mut f = |tt: f64, xx: &State| {
             let mut a = Aux::default();
-            derivatives(sc.model, v, xx, &inputs_for(tt, &controls, closed_steer), &mut a)
+            derivatives(
+                sc.model,
+                v,
+                xx,
+                &inputs_for(tt, &controls, closed_steer),
+                &mut a,
+            )
         };
         let mut ta = t;
         let mut failed = None;
@@ -269,7 +393,10 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             break;
         }
         if yaw_ctl {
-            let u_ref = Inputs { steer_rad: closed_steer.unwrap_or(0.0), ..Default::default() };
+            let u_ref = Inputs {
+                steer_rad: closed_steer.unwrap_or(0.0),
+                ..Default::default()
+            };
             let mut g = |_: f64, xx: &State| {
                 let mut a = Aux::default();
                 bicycle_2dof(&ref_vehicle, xx, &u_ref, &mut a)
@@ -283,24 +410,38 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     let hit_radius = sc.driver.as_ref().map_or(1.0, |d| d.hit_radius_m);
     let targets_reached = miss.iter().filter(|m| **m <= hit_radius).count();
     if path && !completed_path && lost.is_none() {
-        warnings.push(format!("time limit {} s reached before the last target", sc.duration_s));
+        warnings.push(format!(
+            "time limit {} s reached before the last target",
+            sc.duration_s
+        ));
     }
     for (i, m) in miss.iter().enumerate() {
         if path && *m > hit_radius && m.is_finite() {
-            warnings.push(format!("target {} ({:?}) missed by {:.2} m", i + 1, sc.path_m[i + 1], m));
+            warnings.push(format!(
+                "target {} ({:?}) missed by {:.2} m",
+                i + 1,
+                sc.path_m[i + 1],
+                m
+            ));
         }
     }
     if let Some(w) = &lost {
         warnings.push(format!("lost control: {w}"));
     }
     if tyre_clamped_samples > 0 {
-        warnings.push(format!("tyre table clamped (slip or load outside the table) in {tyre_clamped_samples} samples"));
+        warnings.push(format!(
+            "tyre table clamped (slip or load outside the table) in {tyre_clamped_samples} samples"
+        ));
     }
     if no_rule_steps > 0 {
-        warnings.push(format!("no steering rule fired in {no_rule_steps} controller steps"));
+        warnings.push(format!(
+            "no steering rule fired in {no_rule_steps} controller steps"
+        ));
     }
     if oor_steps > 0 {
-        warnings.push(format!("a fuzzy input was outside its range in {oor_steps} controller steps"));
+        warnings.push(format!(
+            "a fuzzy input was outside its range in {oor_steps} controller steps"
+        ));
     }
 
     // open-loop steady state and understeer
@@ -325,12 +466,23 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         no_rule_steps,
         max_brake_pressure_mpa: if has_brakes { Some(max_p) } else { None },
         understeer_gradient_linear_deg_per_g: deg_per_g(k_lin),
-        steer_characteristic: if k_lin.abs() < 1e-9 { "neutral" } else if k_lin > 0.0 { "understeer" } else { "oversteer" }.into(),
+        steer_characteristic: if k_lin.abs() < 1e-9 {
+            "neutral"
+        } else if k_lin > 0.0 {
+            "understeer"
+        } else {
+            "oversteer"
+        }
+        .into(),
         characteristic_speed_kmh: (k_lin > 1e-9).then(|| (l / k_lin).sqrt() * 3.6),
         critical_speed_kmh: (k_lin < -1e-9).then(|| (-l / k_lin).sqrt() * 3.6),
         ..Default::default()
     };
-    if matches!(sc.manoeuvre, Manoeuvre::ConstantSteer { .. } | Manoeuvre::StepSteer { .. } | Manoeuvre::RampSteer { .. }) && cols.rows() > 1 {
+    if matches!(
+        sc.manoeuvre,
+        Manoeuvre::ConstantSteer { .. } | Manoeuvre::StepSteer { .. } | Manoeuvre::RampSteer { .. }
+    ) && cols.rows() > 1
+    {
         let r = *cols.get("yaw_rate_degps").unwrap().last().unwrap();
         let ay = *cols.get("lat_acc_mps2").unwrap().last().unwrap();
         let delta = cols.get("steer_deg").unwrap().last().unwrap().to_radians();
@@ -338,7 +490,8 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         s.lat_acc_ss_mps2 = Some(ay);
         if ay.abs() > 1e-6 {
             let u = *cols.get("speed_kmh").unwrap().last().unwrap() / 3.6;
-            s.understeer_gradient_deg_per_g = Some(deg_per_g((delta - l * r.to_radians() / u) / ay));
+            s.understeer_gradient_deg_per_g =
+                Some(deg_per_g((delta - l * r.to_radians() / u) / ay));
         }
     }
     s.solver = SolverSummary {
@@ -348,7 +501,10 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         rhs_evaluations: integ.stats.rhs_evals,
         run_time_ms: clock_ms() - t_start,
     };
-    RunOutput { columns: cols, summary: s }
+    RunOutput {
+        columns: cols,
+        summary: s,
+    }
 }
 
 fn loss_of_control(sc: &Scenario, x: &State, beta: f64) -> Option<String> {
@@ -357,22 +513,41 @@ fn loss_of_control(sc: &Scenario, x: &State, beta: f64) -> Option<String> {
         return Some("the state became non-finite".into());
     }
     if beta.abs().to_degrees() > l.max_sideslip_deg {
-        return Some(format!("sideslip {:.1} deg beyond limits.max_sideslip_deg = {}", beta.to_degrees(), l.max_sideslip_deg));
+        return Some(format!(
+            "sideslip {:.1} deg beyond limits.max_sideslip_deg = {}",
+            beta.to_degrees(),
+            l.max_sideslip_deg
+        ));
     }
     if x[IR].abs().to_degrees() > l.max_yaw_rate_degps {
-        return Some(format!("yaw rate {:.1} deg/s beyond limits.max_yaw_rate_degps = {}", x[IR].to_degrees(), l.max_yaw_rate_degps));
+        return Some(format!(
+            "yaw rate {:.1} deg/s beyond limits.max_yaw_rate_degps = {}",
+            x[IR].to_degrees(),
+            l.max_yaw_rate_degps
+        ));
     }
     if x[IPHI].abs().to_degrees() > l.max_roll_deg {
-        return Some(format!("roll {:.1} deg beyond limits.max_roll_deg = {}", x[IPHI].to_degrees(), l.max_roll_deg));
+        return Some(format!(
+            "roll {:.1} deg beyond limits.max_roll_deg = {}",
+            x[IPHI].to_degrees(),
+            l.max_roll_deg
+        ));
     }
     if x[IU] < 0.5 {
         return Some(format!("speed fell to {:.2} m/s", x[IU]));
     }
     if sc.manoeuvre == Manoeuvre::Path {
         let q = [x[IX], x[IY]];
-        let dev = sc.path_m.windows(2).map(|w| point_segment_distance(q, w[0], w[1])).fold(f64::INFINITY, f64::min);
+        let dev = sc
+            .path_m
+            .windows(2)
+            .map(|w| point_segment_distance(q, w[0], w[1]))
+            .fold(f64::INFINITY, f64::min);
         if dev > l.max_path_deviation_m {
-            return Some(format!("{dev:.1} m from the path, beyond limits.max_path_deviation_m = {}", l.max_path_deviation_m));
+            return Some(format!(
+                "{dev:.1} m from the path, beyond limits.max_path_deviation_m = {}",
+                l.max_path_deviation_m
+            ));
         }
     }
     None

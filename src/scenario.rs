@@ -221,10 +221,22 @@ struct RawLimits {
 // ---------------------------------------------------------------- checked layer
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Manoeuvre {
-    ConstantSteer { steer_rad: f64 },
-    StepSteer { steer_rad: f64, step_time_s: f64 },
-    SineSteer { amplitude_rad: f64, period_s: f64, cycles: Option<f64> },
-    RampSteer { rate_radps: f64, max_rad: f64 },
+    ConstantSteer {
+        steer_rad: f64,
+    },
+    StepSteer {
+        steer_rad: f64,
+        step_time_s: f64,
+    },
+    SineSteer {
+        amplitude_rad: f64,
+        period_s: f64,
+        cycles: Option<f64>,
+    },
+    RampSteer {
+        rate_radps: f64,
+        max_rad: f64,
+    },
     Table,
     Path,
 }
@@ -324,7 +336,11 @@ fn from_value<T: serde::de::DeserializeOwned>(v: Value, what: &str) -> R<T> {
     serde_path_to_error::deserialize(v).map_err(|e| {
         let path = e.path().to_string();
         let inner = e.into_inner().to_string();
-        let inner = inner.split(" at line ").next().unwrap_or(&inner).to_string();
+        let inner = inner
+            .split(" at line ")
+            .next()
+            .unwrap_or(&inner)
+            .to_string();
         if path.is_empty() || path == "." {
             ScenarioError(format!("{what}: {inner}"))
         } else {
@@ -349,21 +365,33 @@ pub fn apply_set(root: &mut Value, assignment: &str) -> R<()> {
     for (i, p) in parts.iter().enumerate() {
         let last = i + 1 == parts.len();
         if let Ok(ix) = p.parse::<usize>() {
-            let arr = cur.as_array_mut().ok_or_else(|| ScenarioError(format!("--set {key}: '{p}' indexes something that is not an array")))?;
+            let arr = cur.as_array_mut().ok_or_else(|| {
+                ScenarioError(format!(
+                    "--set {key}: '{p}' indexes something that is not an array"
+                ))
+            })?;
             let n = arr.len();
-            let slot = arr.get_mut(ix).ok_or_else(|| ScenarioError(format!("--set {key}: index {ix} out of range (length {n})")))?;
+            let slot = arr.get_mut(ix).ok_or_else(|| {
+                ScenarioError(format!("--set {key}: index {ix} out of range (length {n})"))
+            })?;
             if last {
                 *slot = value;
                 return Ok(());
             }
             cur = slot;
         } else {
-            let obj = cur.as_object_mut().ok_or_else(|| ScenarioError(format!("--set {key}: '{p}' is inside something that is not an object")))?;
+            let obj = cur.as_object_mut().ok_or_else(|| {
+                ScenarioError(format!(
+                    "--set {key}: '{p}' is inside something that is not an object"
+                ))
+            })?;
             if last {
                 obj.insert(p.to_string(), value);
                 return Ok(());
             }
-            cur = obj.entry(p.to_string()).or_insert_with(|| Value::Object(Default::default()));
+            cur = obj
+                .entry(p.to_string())
+                .or_insert_with(|| Value::Object(Default::default()));
         }
         resolve_named(cur)?;
     }
@@ -375,9 +403,13 @@ fn resolve_named(v: &mut Value) -> R<()> {
     if let Some(obj) = v.as_object_mut() {
         if let Some(Value::String(name)) = obj.get("vehicle") {
             let text = presets::get("vehicles", name).ok_or_else(|| {
-                ScenarioError(format!("vehicle: no preset named \"{name}\" (presets: {})", presets::names("vehicles").join(", ")))
+                ScenarioError(format!(
+                    "vehicle: no preset named \"{name}\" (presets: {})",
+                    presets::names("vehicles").join(", ")
+                ))
             })?;
-            let parsed: Value = serde_json::from_str(text).map_err(|e| ScenarioError(format!("preset vehicle {name}: {e}")))?;
+            let parsed: Value = serde_json::from_str(text)
+                .map_err(|e| ScenarioError(format!("preset vehicle {name}: {e}")))?;
             obj.insert("vehicle".into(), parsed);
         }
     }
@@ -388,9 +420,16 @@ fn tyre_table(v: &Value, key: &str, odd: bool) -> R<TyreTable> {
     let file: TyreTableFile = match v {
         Value::String(name) => {
             let text = presets::get("tyres", name).ok_or_else(|| {
-                ScenarioError(format!("{key}: no tyre table named \"{name}\" (presets: {})", presets::names("tyres").join(", ")))
+                ScenarioError(format!(
+                    "{key}: no tyre table named \"{name}\" (presets: {})",
+                    presets::names("tyres").join(", ")
+                ))
             })?;
-            from_value(serde_json::from_str(text).map_err(|e| ScenarioError(format!("tyre preset {name}: {e}")))?, key)?
+            from_value(
+                serde_json::from_str(text)
+                    .map_err(|e| ScenarioError(format!("tyre preset {name}: {e}")))?,
+                key,
+            )?
         }
         Value::Object(_) => from_value(v.clone(), key)?,
         _ => return err(format!("{key} must be a preset name or a table object")),
@@ -403,20 +442,34 @@ fn build_tyre(t: &RawTyre) -> R<Tyre> {
         "linear" => Ok(Tyre::Linear {
             front_n_per_rad: positive(
                 "vehicle.tyre.cornering_stiffness_front_n_per_rad",
-                need("vehicle.tyre.cornering_stiffness_front_n_per_rad", t.cornering_stiffness_front_n_per_rad, "for a linear tyre")?,
+                need(
+                    "vehicle.tyre.cornering_stiffness_front_n_per_rad",
+                    t.cornering_stiffness_front_n_per_rad,
+                    "for a linear tyre",
+                )?,
             )?,
             rear_n_per_rad: positive(
                 "vehicle.tyre.cornering_stiffness_rear_n_per_rad",
-                need("vehicle.tyre.cornering_stiffness_rear_n_per_rad", t.cornering_stiffness_rear_n_per_rad, "for a linear tyre")?,
+                need(
+                    "vehicle.tyre.cornering_stiffness_rear_n_per_rad",
+                    t.cornering_stiffness_rear_n_per_rad,
+                    "for a linear tyre",
+                )?,
             )?,
         }),
         "table" => {
             let odd = match t.symmetry.as_deref().unwrap_or("odd") {
                 "odd" => true,
                 "as_printed" => false,
-                s => return err(format!("vehicle.tyre.symmetry must be \"odd\" or \"as_printed\", got \"{s}\"")),
+                s => {
+                    return err(format!(
+                        "vehicle.tyre.symmetry must be \"odd\" or \"as_printed\", got \"{s}\""
+                    ))
+                }
             };
-            let v = t.table.as_ref().ok_or_else(|| ScenarioError("vehicle.tyre.table is required for a table tyre".into()))?;
+            let v = t.table.as_ref().ok_or_else(|| {
+                ScenarioError("vehicle.tyre.table is required for a table tyre".into())
+            })?;
             let front = tyre_table(v, "vehicle.tyre.table", odd)?;
             let rear = match &t.table_rear {
                 Some(v) => tyre_table(v, "vehicle.tyre.table_rear", odd)?,
@@ -425,16 +478,27 @@ fn build_tyre(t: &RawTyre) -> R<Tyre> {
             Ok(Tyre::Table { front, rear })
         }
         "magic_formula" => {
-            let m = t.magic_formula.clone().ok_or_else(|| ScenarioError("vehicle.tyre.magic_formula {b, c, mu, e, fz_nominal_n} is required".into()))?;
+            let m = t.magic_formula.clone().ok_or_else(|| {
+                ScenarioError(
+                    "vehicle.tyre.magic_formula {b, c, mu, e, fz_nominal_n} is required".into(),
+                )
+            })?;
             positive("vehicle.tyre.magic_formula.b", m.b)?;
             positive("vehicle.tyre.magic_formula.c", m.c)?;
             positive("vehicle.tyre.magic_formula.mu", m.mu)?;
             check("vehicle.tyre.magic_formula.e", m.e, m.e <= 1.0, "<= 1")?;
             positive("vehicle.tyre.magic_formula.fz_nominal_n", m.fz_nominal_n)?;
-            within("vehicle.tyre.magic_formula.load_sensitivity", m.load_sensitivity, -1.0, 1.0)?;
+            within(
+                "vehicle.tyre.magic_formula.load_sensitivity",
+                m.load_sensitivity,
+                -1.0,
+                1.0,
+            )?;
             Ok(Tyre::Magic(m))
         }
-        k => err(format!("vehicle.tyre.kind must be \"linear\", \"table\" or \"magic_formula\", got \"{k}\"")),
+        k => err(format!(
+            "vehicle.tyre.kind must be \"linear\", \"table\" or \"magic_formula\", got \"{k}\""
+        )),
     }
 }
 
@@ -445,9 +509,14 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
     let a_m = non_negative("vehicle.a_m", r.a_m)?;
     let b_m = non_negative("vehicle.b_m", r.b_m)?;
     if !(a_m + b_m > 0.0) {
-        return err(format!("vehicle.a_m + vehicle.b_m (wheelbase) must be > 0, got {}", a_m + b_m));
+        return err(format!(
+            "vehicle.a_m + vehicle.b_m (wheelbase) must be > 0, got {}",
+            a_m + b_m
+        ));
     }
-    let opt = |key: &str, v: Option<f64>, default: f64| -> R<f64> { non_negative(key, v.unwrap_or(default)) };
+    let opt = |key: &str, v: Option<f64>, default: f64| -> R<f64> {
+        non_negative(key, v.unwrap_or(default))
+    };
     let get4 = |key: &str, v: Option<f64>| -> R<f64> {
         if four_dof {
             positive(key, need(key, v, why4)?)
@@ -458,11 +527,26 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
     let ixx = get4("vehicle.ixx_kgm2", r.ixx_kgm2)?;
     let tf = get4("vehicle.track_front_m", r.track_front_m)?;
     let tr = get4("vehicle.track_rear_m", r.track_rear_m)?;
-    let hcg = if four_dof { positive("vehicle.cg_height_m", need("vehicle.cg_height_m", r.cg_height_m, why4)?)? } else { opt("vehicle.cg_height_m", r.cg_height_m, 0.0)? };
+    let hcg = if four_dof {
+        positive(
+            "vehicle.cg_height_m",
+            need("vehicle.cg_height_m", r.cg_height_m, why4)?,
+        )?
+    } else {
+        opt("vehicle.cg_height_m", r.cg_height_m, 0.0)?
+    };
     let rcf = opt("vehicle.roll_centre_front_m", r.roll_centre_front_m, 0.0)?;
     let rcr = opt("vehicle.roll_centre_rear_m", r.roll_centre_rear_m, 0.0)?;
-    let muf = opt("vehicle.unsprung_mass_front_kg", r.unsprung_mass_front_kg, 0.0)?;
-    let mur = opt("vehicle.unsprung_mass_rear_kg", r.unsprung_mass_rear_kg, 0.0)?;
+    let muf = opt(
+        "vehicle.unsprung_mass_front_kg",
+        r.unsprung_mass_front_kg,
+        0.0,
+    )?;
+    let mur = opt(
+        "vehicle.unsprung_mass_rear_kg",
+        r.unsprung_mass_rear_kg,
+        0.0,
+    )?;
     if muf + mur >= mass_kg {
         return err(format!("vehicle.unsprung_mass_front_kg + unsprung_mass_rear_kg must be < mass_kg ({mass_kg}), got {}", muf + mur));
     }
@@ -472,15 +556,51 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
     let s = r.suspension.as_ref();
     let sus = |f: fn(&RawSuspension) -> Option<f64>| s.and_then(f);
     let (roll_front, roll_rear) = {
-        let kf = opt("vehicle.suspension.spring_rate_front_n_per_m", sus(|s| s.spring_rate_front_n_per_m), 0.0)?;
-        let kr = opt("vehicle.suspension.spring_rate_rear_n_per_m", sus(|s| s.spring_rate_rear_n_per_m), 0.0)?;
-        let cf = opt("vehicle.suspension.damper_rate_front_ns_per_m", sus(|s| s.damper_rate_front_ns_per_m), 0.0)?;
-        let cr = opt("vehicle.suspension.damper_rate_rear_ns_per_m", sus(|s| s.damper_rate_rear_ns_per_m), 0.0)?;
-        let arbf = opt("vehicle.suspension.anti_roll_bar_front_nm_per_rad", sus(|s| s.anti_roll_bar_front_nm_per_rad), 0.0)?;
-        let arbr = opt("vehicle.suspension.anti_roll_bar_rear_nm_per_rad", sus(|s| s.anti_roll_bar_rear_nm_per_rad), 0.0)?;
-        let coef_f = opt("vehicle.suspension.roll_coefficient_front_m2", sus(|s| s.roll_coefficient_front_m2), tf * tf / 2.0)?;
-        let coef_r = opt("vehicle.suspension.roll_coefficient_rear_m2", sus(|s| s.roll_coefficient_rear_m2), tr * tr / 2.0)?;
-        let aux = opt("vehicle.suspension.aux_damper_rate_ns_per_m", sus(|s| s.aux_damper_rate_ns_per_m), 0.0)?;
+        let kf = opt(
+            "vehicle.suspension.spring_rate_front_n_per_m",
+            sus(|s| s.spring_rate_front_n_per_m),
+            0.0,
+        )?;
+        let kr = opt(
+            "vehicle.suspension.spring_rate_rear_n_per_m",
+            sus(|s| s.spring_rate_rear_n_per_m),
+            0.0,
+        )?;
+        let cf = opt(
+            "vehicle.suspension.damper_rate_front_ns_per_m",
+            sus(|s| s.damper_rate_front_ns_per_m),
+            0.0,
+        )?;
+        let cr = opt(
+            "vehicle.suspension.damper_rate_rear_ns_per_m",
+            sus(|s| s.damper_rate_rear_ns_per_m),
+            0.0,
+        )?;
+        let arbf = opt(
+            "vehicle.suspension.anti_roll_bar_front_nm_per_rad",
+            sus(|s| s.anti_roll_bar_front_nm_per_rad),
+            0.0,
+        )?;
+        let arbr = opt(
+            "vehicle.suspension.anti_roll_bar_rear_nm_per_rad",
+            sus(|s| s.anti_roll_bar_rear_nm_per_rad),
+            0.0,
+        )?;
+        let coef_f = opt(
+            "vehicle.suspension.roll_coefficient_front_m2",
+            sus(|s| s.roll_coefficient_front_m2),
+            tf * tf / 2.0,
+        )?;
+        let coef_r = opt(
+            "vehicle.suspension.roll_coefficient_rear_m2",
+            sus(|s| s.roll_coefficient_rear_m2),
+            tr * tr / 2.0,
+        )?;
+        let aux = opt(
+            "vehicle.suspension.aux_damper_rate_ns_per_m",
+            sus(|s| s.aux_damper_rate_ns_per_m),
+            0.0,
+        )?;
         let rocker = s.and_then(|s| s.rocker.clone());
         let n_phi = match (sus(|s| s.aux_n_phi_m), rocker) {
             (Some(n), None) => non_negative("vehicle.suspension.aux_n_phi_m", n)?,
@@ -494,25 +614,40 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
         // the auxiliary damper of the rear load-transfer mechanism: C = 2 n_phi^2 * C_aux (Table 6.1)
         let mut rear = axle_roll(kr, cr, coef_r, arbr, aux, 2.0 * n_phi * n_phi);
         if let Some(v) = sus(|s| s.roll_stiffness_front_nm_per_rad) {
-            front.stiffness_nm_per_rad = non_negative("vehicle.suspension.roll_stiffness_front_nm_per_rad", v)?;
+            front.stiffness_nm_per_rad =
+                non_negative("vehicle.suspension.roll_stiffness_front_nm_per_rad", v)?;
         }
         if let Some(v) = sus(|s| s.roll_stiffness_rear_nm_per_rad) {
-            rear.stiffness_nm_per_rad = non_negative("vehicle.suspension.roll_stiffness_rear_nm_per_rad", v)?;
+            rear.stiffness_nm_per_rad =
+                non_negative("vehicle.suspension.roll_stiffness_rear_nm_per_rad", v)?;
         }
         if let Some(v) = sus(|s| s.roll_damping_front_nms_per_rad) {
-            front.damping_nms_per_rad = non_negative("vehicle.suspension.roll_damping_front_nms_per_rad", v)?;
+            front.damping_nms_per_rad =
+                non_negative("vehicle.suspension.roll_damping_front_nms_per_rad", v)?;
         }
         if let Some(v) = sus(|s| s.roll_damping_rear_nms_per_rad) {
-            rear.damping_nms_per_rad = non_negative("vehicle.suspension.roll_damping_rear_nms_per_rad", v)?;
+            rear.damping_nms_per_rad =
+                non_negative("vehicle.suspension.roll_damping_rear_nms_per_rad", v)?;
         }
         (front, rear)
     };
     let drive = match r.drive.as_deref().unwrap_or("traction_limit") {
         "traction_limit" => DriveModel::TractionLimit,
         "gain" => DriveModel::Gain {
-            drive_gain_nm: positive("vehicle.drive_gain_nm", need("vehicle.drive_gain_nm", r.drive_gain_nm, "when vehicle.drive is \"gain\"")?)?,
+            drive_gain_nm: positive(
+                "vehicle.drive_gain_nm",
+                need(
+                    "vehicle.drive_gain_nm",
+                    r.drive_gain_nm,
+                    "when vehicle.drive is \"gain\"",
+                )?,
+            )?,
         },
-        d => return err(format!("vehicle.drive must be \"traction_limit\" or \"gain\", got \"{d}\"")),
+        d => {
+            return err(format!(
+                "vehicle.drive must be \"traction_limit\" or \"gain\", got \"{d}\""
+            ))
+        }
     };
     let v = Vehicle {
         mass_kg,
@@ -533,12 +668,28 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
         roll_front,
         roll_rear,
         wheel_radius_m: positive("vehicle.wheel_radius_m", r.wheel_radius_m.unwrap_or(0.29))?,
-        brake_gain_nm_per_pa: non_negative("vehicle.brake_gain_nm_per_mpa", r.brake_gain_nm_per_mpa.unwrap_or(20.0))? * 1e-6,
-        brake_balance_front: within("vehicle.brake_balance_front", r.brake_balance_front.unwrap_or(0.5), 0.0, 1.0)?,
-        max_brake_pressure_pa: positive("vehicle.max_brake_pressure_mpa", r.max_brake_pressure_mpa.unwrap_or(13.0))? * 1e6,
+        brake_gain_nm_per_pa: non_negative(
+            "vehicle.brake_gain_nm_per_mpa",
+            r.brake_gain_nm_per_mpa.unwrap_or(20.0),
+        )? * 1e-6,
+        brake_balance_front: within(
+            "vehicle.brake_balance_front",
+            r.brake_balance_front.unwrap_or(0.5),
+            0.0,
+            1.0,
+        )?,
+        max_brake_pressure_pa: positive(
+            "vehicle.max_brake_pressure_mpa",
+            r.max_brake_pressure_mpa.unwrap_or(13.0),
+        )? * 1e6,
         drive,
         road_friction: positive("vehicle.road_friction", r.road_friction.unwrap_or(1.0))?,
-        rolling_resistance_coeff: within("vehicle.rolling_resistance_coeff", r.rolling_resistance_coeff.unwrap_or(0.0), 0.0, 0.5)?,
+        rolling_resistance_coeff: within(
+            "vehicle.rolling_resistance_coeff",
+            r.rolling_resistance_coeff.unwrap_or(0.0),
+            0.0,
+            0.5,
+        )?,
         drag_area_m2: opt("vehicle.drag_area_m2", r.drag_area_m2, 0.0)?,
         friction_ellipse: r.friction_ellipse.unwrap_or(false),
     };
@@ -564,18 +715,27 @@ fn load_fis(spec: &str) -> R<(Fis, String)> {
         (spec.to_string(), "inline".to_string())
     } else {
         let t = presets::get("fis", spec).ok_or_else(|| {
-            ScenarioError(format!("driver.fis: no fuzzy system named \"{spec}\" (presets: {}; or give the .fis text)", presets::names("fis").join(", ")))
+            ScenarioError(format!(
+                "driver.fis: no fuzzy system named \"{spec}\" (presets: {}; or give the .fis text)",
+                presets::names("fis").join(", ")
+            ))
         })?;
         (t.to_string(), spec.to_string())
     };
-    let fis = Fis::parse(&text).map_err(|p| ScenarioError(format!("driver.fis ({name}) has problems:\n{}", problems_to_string(&p))))?;
+    let fis = Fis::parse(&text).map_err(|p| {
+        ScenarioError(format!(
+            "driver.fis ({name}) has problems:\n{}",
+            problems_to_string(&p)
+        ))
+    })?;
     Ok((fis, name))
 }
 
 impl Scenario {
     /// Parses scenario JSON text, applies `--set` assignments, resolves presets and validates.
     pub fn from_json(text: &str, sets: &[String]) -> R<Scenario> {
-        let mut root: Value = serde_json::from_str(text).map_err(|e| ScenarioError(format!("scenario is not valid JSON: {e}")))?;
+        let mut root: Value = serde_json::from_str(text)
+            .map_err(|e| ScenarioError(format!("scenario is not valid JSON: {e}")))?;
         if !root.is_object() {
             return err("scenario must be a JSON object");
         }
@@ -595,32 +755,55 @@ impl Scenario {
         };
         let four = model == crate::model::ModelKind::FourDof;
         let speed_kmh = within("speed_kmh", raw.speed_kmh, MIN_SPEED_KMH, MAX_SPEED_KMH)?;
-        let duration_s = check("duration_s", raw.duration_s, raw.duration_s > 0.0 && raw.duration_s <= MAX_DURATION_S, &format!("> 0 and <= {MAX_DURATION_S}"))?;
+        let duration_s = check(
+            "duration_s",
+            raw.duration_s,
+            raw.duration_s > 0.0 && raw.duration_s <= MAX_DURATION_S,
+            &format!("> 0 and <= {MAX_DURATION_S}"),
+        )?;
         let output_dt_s = within("output_dt_s", raw.output_dt_s.unwrap_or(0.01), 1e-4, 1.0)?;
         if duration_s / output_dt_s > MAX_SAMPLES {
-            return err(format!("duration_s / output_dt_s must be <= {MAX_SAMPLES} samples, got {:.0}", duration_s / output_dt_s));
+            return err(format!(
+                "duration_s / output_dt_s must be <= {MAX_SAMPLES} samples, got {:.0}",
+                duration_s / output_dt_s
+            ));
         }
         let vehicle = build_vehicle(&raw.vehicle, four)?;
         let _ = (&raw.name, &raw.notes, &raw.vehicle.name, &raw.vehicle.notes);
         let mut steer_table = Vec::new();
         let mut path_m = Vec::new();
         let manoeuvre = match raw.manoeuvre {
-            RawManoeuvre::ConstantSteer { steer_deg } => Manoeuvre::ConstantSteer { steer_rad: within("manoeuvre.steer_deg", steer_deg, -45.0, 45.0)?.to_radians() },
-            RawManoeuvre::StepSteer { steer_deg, step_time_s } => Manoeuvre::StepSteer {
+            RawManoeuvre::ConstantSteer { steer_deg } => Manoeuvre::ConstantSteer {
+                steer_rad: within("manoeuvre.steer_deg", steer_deg, -45.0, 45.0)?.to_radians(),
+            },
+            RawManoeuvre::StepSteer {
+                steer_deg,
+                step_time_s,
+            } => Manoeuvre::StepSteer {
                 steer_rad: within("manoeuvre.steer_deg", steer_deg, -45.0, 45.0)?.to_radians(),
                 step_time_s: non_negative("manoeuvre.step_time_s", step_time_s)?,
             },
-            RawManoeuvre::SineSteer { amplitude_deg, period_s, cycles } => Manoeuvre::SineSteer {
-                amplitude_rad: within("manoeuvre.amplitude_deg", amplitude_deg, -45.0, 45.0)?.to_radians(),
+            RawManoeuvre::SineSteer {
+                amplitude_deg,
+                period_s,
+                cycles,
+            } => Manoeuvre::SineSteer {
+                amplitude_rad: within("manoeuvre.amplitude_deg", amplitude_deg, -45.0, 45.0)?
+                    .to_radians(),
                 period_s: positive("manoeuvre.period_s", period_s)?,
                 cycles: match cycles {
                     Some(c) => Some(positive("manoeuvre.cycles", c)?),
                     None => None,
                 },
             },
-            RawManoeuvre::RampSteer { rate_deg_per_s, max_deg } => Manoeuvre::RampSteer {
-                rate_radps: within("manoeuvre.rate_deg_per_s", rate_deg_per_s, -100.0, 100.0)?.to_radians(),
-                max_rad: within("manoeuvre.max_deg", max_deg.unwrap_or(45.0), 0.0, 45.0)?.to_radians(),
+            RawManoeuvre::RampSteer {
+                rate_deg_per_s,
+                max_deg,
+            } => Manoeuvre::RampSteer {
+                rate_radps: within("manoeuvre.rate_deg_per_s", rate_deg_per_s, -100.0, 100.0)?
+                    .to_radians(),
+                max_rad: within("manoeuvre.max_deg", max_deg.unwrap_or(45.0), 0.0, 45.0)?
+                    .to_radians(),
             },
             RawManoeuvre::SteerTable { points } => {
                 if points.is_empty() {
@@ -628,9 +811,18 @@ impl Scenario {
                 }
                 for (i, p) in points.iter().enumerate() {
                     non_negative(&format!("manoeuvre.points[{i}][0] (t_s)"), p[0])?;
-                    within(&format!("manoeuvre.points[{i}][1] (steer_deg)"), p[1], -45.0, 45.0)?;
+                    within(
+                        &format!("manoeuvre.points[{i}][1] (steer_deg)"),
+                        p[1],
+                        -45.0,
+                        45.0,
+                    )?;
                     if i > 0 && p[0] <= points[i - 1][0] {
-                        return err(format!("manoeuvre.points times must increase, got {} after {}", p[0], points[i - 1][0]));
+                        return err(format!(
+                            "manoeuvre.points times must increase, got {} after {}",
+                            p[0],
+                            points[i - 1][0]
+                        ));
                     }
                 }
                 steer_table = points.iter().map(|p| (p[0], p[1].to_radians())).collect();
@@ -644,8 +836,14 @@ impl Scenario {
                     for (k, c) in p.iter().enumerate() {
                         within(&format!("manoeuvre.points_m[{i}][{k}]"), *c, -1e5, 1e5)?;
                     }
-                    if i > 0 && (p[0] - points_m[i - 1][0]).hypot(p[1] - points_m[i - 1][1]) < 1e-6 {
-                        return err(format!("manoeuvre.points_m[{i}] repeats the point before it ({:?})", p));
+                    if i > 0
+                        && crate::math::hypot(p[0] - points_m[i - 1][0], p[1] - points_m[i - 1][1])
+                            < 1e-6
+                    {
+                        return err(format!(
+                            "manoeuvre.points_m[{i}] repeats the point before it ({:?})",
+                            p
+                        ));
                     }
                 }
                 path_m = points_m.clone();
@@ -662,14 +860,19 @@ impl Scenario {
                 }
             }
             if fis.output_index("SteerAngle").is_none() {
-                return err(format!("driver.fis ({fis_name}) must have an output named SteerAngle"));
+                return err(format!(
+                    "driver.fis ({fis_name}) must have an output named SteerAngle"
+                ));
             }
             let has_yaw = fis.input_index("YawError").is_some();
-            let has_speed = fis.input_index("SpeedError").is_some() && fis.output_index("Throttle").is_some();
+            let has_speed =
+                fis.input_index("SpeedError").is_some() && fis.output_index("Throttle").is_some();
             let speed_control = d.speed_control.unwrap_or(four && has_speed);
             let yaw_control = d.yaw_control.unwrap_or(false);
             if speed_control && !four {
-                return err("driver.speed_control needs the 4dof model (the 2dof model has constant speed)");
+                return err(
+                    "driver.speed_control needs the 4dof model (the 2dof model has constant speed)",
+                );
             }
             if yaw_control && !four {
                 return err("driver.yaw_control needs the 4dof model");
@@ -680,7 +883,12 @@ impl Scenario {
             if yaw_control && !has_yaw {
                 return err(format!("driver.yaw_control needs a fuzzy system with input YawError and outputs Pbif, Pbir, Pbof, Pbor ({fis_name} has none)"));
             }
-            let sample = within("driver.sample_time_s", d.sample_time_s.unwrap_or(output_dt_s), 1e-4, 1.0)?;
+            let sample = within(
+                "driver.sample_time_s",
+                d.sample_time_s.unwrap_or(output_dt_s),
+                1e-4,
+                1.0,
+            )?;
             let ratio = sample / output_dt_s;
             if (ratio - ratio.round()).abs() > 1e-9 || ratio.round() < 1.0 {
                 return err(format!("driver.sample_time_s must be a whole multiple of output_dt_s ({output_dt_s}), got {sample}"));
@@ -741,18 +949,46 @@ impl Scenario {
                 rel_tol: within("solver.rel_tol", s.rel_tol.unwrap_or(1e-6), 1e-13, 1e-1)?,
                 abs_tol: within("solver.abs_tol", s.abs_tol.unwrap_or(1e-9), 1e-15, 1e-1)?,
             },
-            "fast" => crate::solver::Method::Dopri5 { rel_tol: 1e-3, abs_tol: 1e-6 },
-            "accurate" => crate::solver::Method::Dopri5 { rel_tol: 1e-9, abs_tol: 1e-12 },
-            "rk4" => crate::solver::Method::Rk4 { step_s: within("solver.step_s", s.step_s.unwrap_or(0.001), 1e-5, 0.1)? },
-            m => return err(format!("solver.method must be \"dopri5\", \"fast\", \"accurate\" or \"rk4\", got \"{m}\"")),
+            "fast" => crate::solver::Method::Dopri5 {
+                rel_tol: 1e-3,
+                abs_tol: 1e-6,
+            },
+            "accurate" => crate::solver::Method::Dopri5 {
+                rel_tol: 1e-9,
+                abs_tol: 1e-12,
+            },
+            "rk4" => crate::solver::Method::Rk4 {
+                step_s: within("solver.step_s", s.step_s.unwrap_or(0.001), 1e-5, 0.1)?,
+            },
+            m => {
+                return err(format!(
+                "solver.method must be \"dopri5\", \"fast\", \"accurate\" or \"rk4\", got \"{m}\""
+            ))
+            }
         };
         let max_step_s = within("solver.max_step_s", s.max_step_s.unwrap_or(0.1), 1e-5, 10.0)?;
         let l = raw.limits.unwrap_or_default();
         let limits = Limits {
-            max_sideslip_deg: within("limits.max_sideslip_deg", l.max_sideslip_deg.unwrap_or(30.0), 1.0, 180.0)?,
-            max_yaw_rate_degps: positive("limits.max_yaw_rate_degps", l.max_yaw_rate_degps.unwrap_or(180.0))?,
-            max_roll_deg: within("limits.max_roll_deg", l.max_roll_deg.unwrap_or(15.0), 0.1, 90.0)?,
-            max_path_deviation_m: positive("limits.max_path_deviation_m", l.max_path_deviation_m.unwrap_or(50.0))?,
+            max_sideslip_deg: within(
+                "limits.max_sideslip_deg",
+                l.max_sideslip_deg.unwrap_or(30.0),
+                1.0,
+                180.0,
+            )?,
+            max_yaw_rate_degps: positive(
+                "limits.max_yaw_rate_degps",
+                l.max_yaw_rate_degps.unwrap_or(180.0),
+            )?,
+            max_roll_deg: within(
+                "limits.max_roll_deg",
+                l.max_roll_deg.unwrap_or(15.0),
+                0.1,
+                90.0,
+            )?,
+            max_path_deviation_m: positive(
+                "limits.max_path_deviation_m",
+                l.max_path_deviation_m.unwrap_or(50.0),
+            )?,
         };
         Ok(Scenario {
             name: raw.name,
@@ -775,21 +1011,31 @@ impl Scenario {
     pub fn open_loop_steer_rad(&self, t: f64) -> f64 {
         match self.manoeuvre {
             Manoeuvre::ConstantSteer { steer_rad } => steer_rad,
-            Manoeuvre::StepSteer { steer_rad, step_time_s } => {
+            Manoeuvre::StepSteer {
+                steer_rad,
+                step_time_s,
+            } => {
                 if t >= step_time_s {
                     steer_rad
                 } else {
                     0.0
                 }
             }
-            Manoeuvre::SineSteer { amplitude_rad, period_s, cycles } => {
+            Manoeuvre::SineSteer {
+                amplitude_rad,
+                period_s,
+                cycles,
+            } => {
                 if cycles.is_some_and(|c| t > c * period_s) {
                     0.0
                 } else {
-                    amplitude_rad * (2.0 * std::f64::consts::PI * t / period_s).sin()
+                    amplitude_rad * crate::math::sin(2.0 * std::f64::consts::PI * t / period_s)
                 }
             }
-            Manoeuvre::RampSteer { rate_radps, max_rad } => (rate_radps * t).clamp(-max_rad, max_rad),
+            Manoeuvre::RampSteer {
+                rate_radps,
+                max_rad,
+            } => (rate_radps * t).clamp(-max_rad, max_rad),
             Manoeuvre::Table => {
                 let tab = &self.steer_table;
                 if t <= tab[0].0 {
@@ -810,8 +1056,15 @@ impl Scenario {
     pub fn input_breaks_s(&self) -> Vec<f64> {
         match self.manoeuvre {
             Manoeuvre::StepSteer { step_time_s, .. } => vec![step_time_s],
-            Manoeuvre::SineSteer { period_s, cycles: Some(c), .. } => vec![c * period_s],
-            Manoeuvre::RampSteer { rate_radps, max_rad } if rate_radps != 0.0 => vec![(max_rad / rate_radps).abs()],
+            Manoeuvre::SineSteer {
+                period_s,
+                cycles: Some(c),
+                ..
+            } => vec![c * period_s],
+            Manoeuvre::RampSteer {
+                rate_radps,
+                max_rad,
+            } if rate_radps != 0.0 => vec![(max_rad / rate_radps).abs()],
             Manoeuvre::Table => self.steer_table.iter().map(|p| p.0).collect(),
             _ => vec![],
         }

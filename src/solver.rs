@@ -6,6 +6,7 @@
 //! derivative) to persist across them, with no allocation per step; `ode_solvers` owns the
 //! whole integration and stores every step in Vec-backed outputs.
 
+use crate::math as m;
 use crate::model::{State, NX};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -109,7 +110,13 @@ pub enum Advance {
 
 impl Integrator {
     pub fn new(method: Method, h_max: f64) -> Self {
-        Integrator { method, stats: Stats::default(), h: 0.0, k1: None, h_max }
+        Integrator {
+            method,
+            stats: Stats::default(),
+            h: 0.0,
+            k1: None,
+            h_max,
+        }
     }
 
     /// Forget the FSAL derivative (call when the inputs change discontinuously).
@@ -137,16 +144,30 @@ impl Integrator {
                     let k2 = f(t + h / 2.0, &comb(y, h, &[(0.5, &k1)]));
                     let k3 = f(t + h / 2.0, &comb(y, h, &[(0.5, &k2)]));
                     let k4 = f(t + h, &comb(y, h, &[(1.0, &k3)]));
-                    *y = comb(y, h, &[(1.0 / 6.0, &k1), (1.0 / 3.0, &k2), (1.0 / 3.0, &k3), (1.0 / 6.0, &k4)]);
+                    *y = comb(
+                        y,
+                        h,
+                        &[
+                            (1.0 / 6.0, &k1),
+                            (1.0 / 3.0, &k2),
+                            (1.0 / 3.0, &k3),
+                            (1.0 / 6.0, &k4),
+                        ],
+                    );
                     self.stats.steps += 1;
                     self.stats.rhs_evals += 4;
                     if y.iter().any(|v| !v.is_finite()) {
-                        return Advance::Failed(format!("state became non-finite at t = {:.3} s", t + h));
+                        return Advance::Failed(format!(
+                            "state became non-finite at t = {:.3} s",
+                            t + h
+                        ));
                     }
                 }
                 Advance::Ok
             }
-            Method::Dopri5 { rel_tol, abs_tol } => self.dopri5(f, t0, t1, y, rel_tol, abs_tol, &mut on_step),
+            Method::Dopri5 { rel_tol, abs_tol } => {
+                self.dopri5(f, t0, t1, y, rel_tol, abs_tol, &mut on_step)
+            }
         }
     }
 
@@ -176,9 +197,13 @@ impl Integrator {
         if self.h <= 0.0 {
             // initial step (Hairer's simple estimate)
             let sc = |i: usize| atol + rtol * y[i].abs();
-            let d0 = (0..NX).map(|i| (y[i] / sc(i)).powi(2)).sum::<f64>().sqrt();
-            let d1 = (0..NX).map(|i| (k1[i] / sc(i)).powi(2)).sum::<f64>().sqrt();
-            self.h = if d0 < 1e-5 || d1 < 1e-5 { 1e-6 } else { 0.01 * d0 / d1 };
+            let d0 = (0..NX).map(|i| m::sq(y[i] / sc(i))).sum::<f64>().sqrt();
+            let d1 = (0..NX).map(|i| m::sq(k1[i] / sc(i))).sum::<f64>().sqrt();
+            self.h = if d0 < 1e-5 || d1 < 1e-5 {
+                1e-6
+            } else {
+                0.01 * d0 / d1
+            };
             self.h = self.h.min(self.h_max);
         }
         let mut rejected_last = false;
@@ -190,21 +215,41 @@ impl Integrator {
             let last = self.h >= remaining;
             let h = if last { remaining } else { self.h };
             if h < 1e-12 {
-                return Advance::Failed(format!("step size underflow at t = {t:.4} s (the model may be diverging)"));
+                return Advance::Failed(format!(
+                    "step size underflow at t = {t:.4} s (the model may be diverging)"
+                ));
             }
             let k2 = f(t + C2 * h, &comb(y, h, &[(A21, &k1)]));
             let k3 = f(t + C3 * h, &comb(y, h, &[(A31, &k1), (A32, &k2)]));
-            let k4 = f(t + C4 * h, &comb(y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]));
-            let k5 = f(t + C5 * h, &comb(y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]));
-            let k6 = f(t + h, &comb(y, h, &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]));
-            let y1 = comb(y, h, &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)]);
+            let k4 = f(
+                t + C4 * h,
+                &comb(y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
+            );
+            let k5 = f(
+                t + C5 * h,
+                &comb(y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+            );
+            let k6 = f(
+                t + h,
+                &comb(
+                    y,
+                    h,
+                    &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
+                ),
+            );
+            let y1 = comb(
+                y,
+                h,
+                &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
+            );
             let k7 = f(t + h, &y1);
             self.stats.rhs_evals += 6;
             let mut err = 0.0;
             for i in 0..NX {
-                let e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
+                let e = h
+                    * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
                 let sc = atol + rtol * y[i].abs().max(y1[i].abs());
-                err += (e / sc).powi(2);
+                err += m::sq(e / sc);
             }
             let err = (err / NX as f64).sqrt();
             if !err.is_finite() {
@@ -224,7 +269,14 @@ impl Integrator {
                         ydiff,
                         bspl,
                         std::array::from_fn(|i| ydiff[i] - h * k7[i] - bspl[i]),
-                        std::array::from_fn(|i| h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i])),
+                        std::array::from_fn(|i| {
+                            h * (D1 * k1[i]
+                                + D3 * k3[i]
+                                + D4 * k4[i]
+                                + D5 * k5[i]
+                                + D6 * k6[i]
+                                + D7 * k7[i])
+                        }),
                     ],
                 };
                 on_step(&dense);
@@ -232,18 +284,22 @@ impl Integrator {
                 k1 = k7;
                 t = if last { t1 } else { t + h };
                 self.stats.steps += 1;
-                let mut fac = 0.9 * err.max(1e-10).powf(-0.2);
+                let mut fac = 0.9 * m::pow(err.max(1e-10), -0.2);
                 fac = fac.clamp(0.2, 10.0);
                 if rejected_last {
                     fac = fac.min(1.0);
                 }
                 rejected_last = false;
                 // keep the natural step (not the clipped last one) for the next interval
-                let hn = if last && h < self.h { self.h.max(h * fac) } else { h * fac };
+                let hn = if last && h < self.h {
+                    self.h.max(h * fac)
+                } else {
+                    h * fac
+                };
                 self.h = hn.min(self.h_max);
             } else {
                 self.stats.rejected += 1;
-                self.h = h * (0.9 * err.powf(-0.2)).max(0.2);
+                self.h = h * (0.9 * m::pow(err, -0.2)).max(0.2);
                 rejected_last = true;
             }
         }
@@ -262,7 +318,13 @@ mod tests {
 
     #[test]
     fn dopri5_matches_exponential_and_dense_output() {
-        let mut integ = Integrator::new(Method::Dopri5 { rel_tol: 1e-9, abs_tol: 1e-12 }, 1.0);
+        let mut integ = Integrator::new(
+            Method::Dopri5 {
+                rel_tol: 1e-9,
+                abs_tol: 1e-12,
+            },
+            1.0,
+        );
         let mut y = [1.0; NX];
         let mut worst_dense: f64 = 0.0;
         integ.advance(&mut decay, 0.0, 3.0, &mut y, |d| {

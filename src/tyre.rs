@@ -4,6 +4,7 @@
 //! Sign convention (ISO, GUIDE): a positive slip angle gives a positive (leftward) force. Tables
 //! printed with the opposite convention (Dunlop D8) are mirrored when loaded.
 
+use crate::math as m;
 use serde::{Deserialize, Serialize};
 
 pub const G_MPS2: f64 = 9.81;
@@ -67,16 +68,30 @@ impl TyreTable {
             u => return Err(format!("load_unit must be \"n\" or \"kg\", got \"{u}\"")),
         };
         if f.slip_deg.len() < 2 || f.load.is_empty() {
-            return Err(format!("table needs >= 2 slip angles and >= 1 load, got {} and {}", f.slip_deg.len(), f.load.len()));
+            return Err(format!(
+                "table needs >= 2 slip angles and >= 1 load, got {} and {}",
+                f.slip_deg.len(),
+                f.load.len()
+            ));
         }
         if !strictly_increasing(&f.slip_deg) {
-            return Err(format!("slip_deg must be strictly increasing, got {:?}", f.slip_deg));
+            return Err(format!(
+                "slip_deg must be strictly increasing, got {:?}",
+                f.slip_deg
+            ));
         }
         if !strictly_increasing(&f.load) {
-            return Err(format!("load must be strictly increasing (monotonic in load), got {:?}", f.load));
+            return Err(format!(
+                "load must be strictly increasing (monotonic in load), got {:?}",
+                f.load
+            ));
         }
         if f.values.len() != f.load.len() || f.values.iter().any(|r| r.len() != f.slip_deg.len()) {
-            return Err(format!("values must have {} rows (loads) of {} numbers (slip angles)", f.load.len(), f.slip_deg.len()));
+            return Err(format!(
+                "values must have {} rows (loads) of {} numbers (slip angles)",
+                f.load.len(),
+                f.slip_deg.len()
+            ));
         }
         let all = f.values.iter().flatten().chain(&f.slip_deg).chain(&f.load);
         if all.clone().any(|x| !x.is_finite()) {
@@ -88,13 +103,21 @@ impl TyreTable {
         if f.load[0] <= 0.0 {
             return Err(format!("loads must be > 0, got {}", f.load[0]));
         }
-        let sign = if f.quantity == TableQuantity::LateralForceN { f.force_sign } else { 1.0 };
+        let sign = if f.quantity == TableQuantity::LateralForceN {
+            f.force_sign
+        } else {
+            1.0
+        };
         Ok(TyreTable {
             name: f.name.clone(),
             quantity: f.quantity,
             slip_deg: f.slip_deg.clone(),
             load_n: f.load.iter().map(|l| l * scale).collect(),
-            values: f.values.iter().map(|r| r.iter().map(|v| v * sign).collect()).collect(),
+            values: f
+                .values
+                .iter()
+                .map(|r| r.iter().map(|v| v * sign).collect())
+                .collect(),
             odd_part,
         })
     }
@@ -105,8 +128,18 @@ impl TyreTable {
         let (i, ti, ci) = bracket(&self.load_n, load_n);
         let (j, tj, cj) = bracket(&self.slip_deg, slip_deg);
         let v = &self.values;
-        let row = |r: usize| if self.slip_deg.len() == 1 { v[r][0] } else { v[r][j] * (1.0 - tj) + v[r][j + 1] * tj };
-        let val = if self.load_n.len() == 1 { row(0) } else { row(i) * (1.0 - ti) + row(i + 1) * ti };
+        let row = |r: usize| {
+            if self.slip_deg.len() == 1 {
+                v[r][0]
+            } else {
+                v[r][j] * (1.0 - tj) + v[r][j + 1] * tj
+            }
+        };
+        let val = if self.load_n.len() == 1 {
+            row(0)
+        } else {
+            row(i) * (1.0 - ti) + row(i + 1) * ti
+        };
         (val, ci || cj)
     }
 
@@ -175,9 +208,11 @@ pub struct MagicFormula {
 
 impl MagicFormula {
     pub fn lateral_force_n(&self, slip_rad: f64, fz_n: f64) -> f64 {
-        let d = self.mu * fz_n * (1.0 + self.load_sensitivity * (fz_n - self.fz_nominal_n) / self.fz_nominal_n);
+        let d = self.mu
+            * fz_n
+            * (1.0 + self.load_sensitivity * (fz_n - self.fz_nominal_n) / self.fz_nominal_n);
         let ba = self.b * slip_rad;
-        d * (self.c * (ba - self.e * (ba - ba.atan())).atan()).sin()
+        d * m::sin(self.c * m::atan(ba - self.e * (ba - m::atan(ba))))
     }
 }
 
@@ -185,8 +220,14 @@ impl MagicFormula {
 #[derive(Clone, Debug, PartialEq)]
 pub enum Tyre {
     /// cornering stiffness per axle (both tyres together), N/rad
-    Linear { front_n_per_rad: f64, rear_n_per_rad: f64 },
-    Table { front: TyreTable, rear: TyreTable },
+    Linear {
+        front_n_per_rad: f64,
+        rear_n_per_rad: f64,
+    },
+    Table {
+        front: TyreTable,
+        rear: TyreTable,
+    },
     Magic(MagicFormula),
 }
 
@@ -202,8 +243,15 @@ impl Tyre {
     #[inline]
     pub fn wheel_force_n(&self, axle: Axle, slip_rad: f64, fz_n: f64) -> (f64, bool) {
         match self {
-            Tyre::Linear { front_n_per_rad, rear_n_per_rad } => {
-                let c = if axle == Axle::Front { *front_n_per_rad } else { *rear_n_per_rad };
+            Tyre::Linear {
+                front_n_per_rad,
+                rear_n_per_rad,
+            } => {
+                let c = if axle == Axle::Front {
+                    *front_n_per_rad
+                } else {
+                    *rear_n_per_rad
+                };
                 (0.5 * c * slip_rad, false)
             }
             Tyre::Table { front, rear } => {
@@ -217,10 +265,13 @@ impl Tyre {
     /// Cornering stiffness of one tyre (N/rad) at load `fz_n`, at zero slip.
     pub fn wheel_cornering_stiffness_n_per_rad(&self, axle: Axle, fz_n: f64) -> f64 {
         match self {
-            Tyre::Table { front, rear } => (if axle == Axle::Front { front } else { rear }).cornering_stiffness_n_per_rad(fz_n),
+            Tyre::Table { front, rear } => {
+                (if axle == Axle::Front { front } else { rear }).cornering_stiffness_n_per_rad(fz_n)
+            }
             _ => {
                 let h = 1e-4;
-                (self.wheel_force_n(axle, h, fz_n).0 - self.wheel_force_n(axle, -h, fz_n).0) / (2.0 * h)
+                (self.wheel_force_n(axle, h, fz_n).0 - self.wheel_force_n(axle, -h, fz_n).0)
+                    / (2.0 * h)
             }
         }
     }
@@ -267,8 +318,17 @@ mod tests {
 
     #[test]
     fn magic_formula_peak() {
-        let m = MagicFormula { b: 10.0, c: 1.3, mu: 1.0, e: 0.0, load_sensitivity: 0.0, fz_nominal_n: 1000.0 };
-        let peak = (0..2000).map(|i| m.lateral_force_n(i as f64 * 1e-3, 1000.0)).fold(0.0, f64::max);
+        let m = MagicFormula {
+            b: 10.0,
+            c: 1.3,
+            mu: 1.0,
+            e: 0.0,
+            load_sensitivity: 0.0,
+            fz_nominal_n: 1000.0,
+        };
+        let peak = (0..2000)
+            .map(|i| m.lateral_force_n(i as f64 * 1e-3, 1000.0))
+            .fold(0.0, f64::max);
         assert!((peak - 1000.0).abs() < 1e-3);
     }
 }

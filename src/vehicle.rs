@@ -90,7 +90,11 @@ impl Vehicle {
     /// Brake force at one wheel, N, for line pressure `p_pa` (3.4, 3.5), pressure limited.
     pub fn brake_force_n(&self, p_pa: f64, front: bool) -> f64 {
         let p = p_pa.clamp(0.0, self.max_brake_pressure_pa);
-        let share = if front { self.brake_balance_front } else { 1.0 - self.brake_balance_front };
+        let share = if front {
+            self.brake_balance_front
+        } else {
+            1.0 - self.brake_balance_front
+        };
         // balance 0.5 -> gain as given at every wheel
         self.brake_gain_nm_per_pa * p * 2.0 * share / self.wheel_radius_m
     }
@@ -99,7 +103,9 @@ impl Vehicle {
         let l = self.wheelbase_m();
         let w = self.mass_kg * G_MPS2;
         let mu = self.road_friction;
-        mu * w * (self.a_m - self.rolling_resistance_coeff * self.cg_height_m) / l / (1.0 - mu * self.cg_height_m / l)
+        mu * w * (self.a_m - self.rolling_resistance_coeff * self.cg_height_m)
+            / l
+            / (1.0 - mu * self.cg_height_m / l)
     }
     /// Total rear drive force, N, for throttle 0..1.
     pub fn drive_force_n(&self, throttle: f64) -> f64 {
@@ -120,8 +126,12 @@ impl Vehicle {
         use crate::tyre::Axle;
         let (wf, wr) = self.static_axle_loads_n();
         (
-            2.0 * self.tyre.wheel_cornering_stiffness_n_per_rad(Axle::Front, wf / 2.0),
-            2.0 * self.tyre.wheel_cornering_stiffness_n_per_rad(Axle::Rear, wr / 2.0),
+            2.0 * self
+                .tyre
+                .wheel_cornering_stiffness_n_per_rad(Axle::Front, wf / 2.0),
+            2.0 * self
+                .tyre
+                .wheel_cornering_stiffness_n_per_rad(Axle::Rear, wr / 2.0),
         )
     }
 }

@@ -85,11 +85,19 @@ impl FuzzyPilot {
         self.x[self.i_e2] = g.error2_deg;
         self.x[self.i_dist] = g.distance_m;
         // turn direction: from the reference yaw rate where yaw control runs, else from the error
-        let dir = if fb.yaw_rate_ref_radps != 0.0 { fb.yaw_rate_ref_radps.signum() } else { g.error1_deg.signum() };
+        let dir = if fb.yaw_rate_ref_radps != 0.0 {
+            fb.yaw_rate_ref_radps.signum()
+        } else {
+            g.error1_deg.signum()
+        };
         if let (Some(i), true) = (self.i_yaw, self.cfg.yaw_control) {
             // positive = the car yaws less than the neutral-steer reference (in the turn's sense)
             let e = (fb.yaw_rate_ref_radps - fb.yaw_rate_radps) * dir;
-            self.x[i] = if self.cfg.yaw_error_unit == YawErrorUnit::DegPerS { e.to_degrees() } else { e };
+            self.x[i] = if self.cfg.yaw_error_unit == YawErrorUnit::DegPerS {
+                e.to_degrees()
+            } else {
+                e
+            };
         }
         if let (Some(i), true) = (self.i_speed_err, self.cfg.speed_control) {
             let e = fb.speed_mps - fb.target_speed_mps;
@@ -113,7 +121,9 @@ impl FuzzyPilot {
             let out = self.y[self.o_steer];
             c.swa_deg = match self.cfg.output {
                 OutputMode::Absolute => out,
-                OutputMode::Incremental => c.swa_deg + out * self.cfg.incremental_rate_per_s * self.cfg.sample_time_s,
+                OutputMode::Incremental => {
+                    c.swa_deg + out * self.cfg.incremental_rate_per_s * self.cfg.sample_time_s
+                }
             };
         }
         c.swa_deg = c.swa_deg.clamp(-lim, lim);
@@ -121,7 +131,10 @@ impl FuzzyPilot {
             (Some(o), true) => self.y[o].clamp(0.0, 1.0),
             _ => 0.0,
         };
-        c.brake_mpa = match (self.o_brakes, self.cfg.speed_control || self.cfg.yaw_control) {
+        c.brake_mpa = match (
+            self.o_brakes,
+            self.cfg.speed_control || self.cfg.yaw_control,
+        ) {
             (Some([bif, bir, bof, bor]), true) => {
                 let p = |o: usize| self.y[o].max(0.0);
                 // inner = left in a left turn

@@ -3,10 +3,12 @@
 //! All angles in degrees at this edge (the fuzzy systems are written in degrees); positions in
 //! metres, earth-fixed; yaw `psi_rad` positive to the left.
 
+use crate::math as m;
+
 /// Target `(x, y)` in body axes of a car at `(x_m, y_m)` with yaw `psi_rad` (5.4, 5.5).
 #[inline]
 pub fn to_body(p: [f64; 2], x_m: f64, y_m: f64, psi_rad: f64) -> (f64, f64) {
-    let (s, c) = psi_rad.sin_cos();
+    let (s, c) = m::sin_cos(psi_rad);
     let (dx, dy) = (p[0] - x_m, p[1] - y_m);
     (dx * c + dy * s, dy * c - dx * s)
 }
@@ -35,7 +37,15 @@ pub struct PilotInputs {
 /// Error1, Error2 and Distance for the first target `points[k]`; the second target is
 /// `points[k+1]`, or for the last target the continuation of the last segment (so the pilot
 /// aims to pass straight through it).
-pub fn pilot_inputs(points: &[[f64; 2]], k: usize, x_m: f64, y_m: f64, psi_rad: f64, wrap: bool, error2_sign: f64) -> PilotInputs {
+pub fn pilot_inputs(
+    points: &[[f64; 2]],
+    k: usize,
+    x_m: f64,
+    y_m: f64,
+    psi_rad: f64,
+    wrap: bool,
+    error2_sign: f64,
+) -> PilotInputs {
     let p1 = points[k];
     let p2 = if k + 1 < points.len() {
         points[k + 1]
@@ -45,18 +55,27 @@ pub fn pilot_inputs(points: &[[f64; 2]], k: usize, x_m: f64, y_m: f64, psi_rad: 
     };
     let (x1, y1) = to_body(p1, x_m, y_m, psi_rad);
     let (x2, y2) = to_body(p2, x_m, y_m, psi_rad);
-    let e1 = y1.atan2(x1).to_degrees();
-    let seg = (y2 - y1).atan2(x2 - x1).to_degrees();
+    let e1 = m::atan2(y1, x1).to_degrees();
+    let seg = m::atan2(y2 - y1, x2 - x1).to_degrees();
     let e2 = error2_sign * (e1 - seg);
-    PilotInputs { error1_deg: e1, error2_deg: if wrap { wrap_deg(e2) } else { e2 }, distance_m: x1.hypot(y1), x1_body_m: x1 }
+    PilotInputs {
+        error1_deg: e1,
+        error2_deg: if wrap { wrap_deg(e2) } else { e2 },
+        distance_m: m::hypot(x1, y1),
+        x1_body_m: x1,
+    }
 }
 
 /// Shortest distance from point `q` to the segment `a`-`b`.
 pub fn point_segment_distance(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let l2 = dx * dx + dy * dy;
-    let t = if l2 > 0.0 { (((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / l2).clamp(0.0, 1.0) } else { 0.0 };
-    (q[0] - a[0] - t * dx).hypot(q[1] - a[1] - t * dy)
+    let t = if l2 > 0.0 {
+        (((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    m::hypot(q[0] - a[0] - t * dx, q[1] - a[1] - t * dy)
 }
 
 #[cfg(test)]
@@ -77,7 +96,12 @@ mod tests {
     #[test]
     fn four_quadrants_and_wrap() {
         let pts = |p: [f64; 2]| vec![[0.0, 0.0], p, [p[0] * 2.0, p[1] * 2.0]];
-        for (p, e1) in [([10.0, 10.0], 45.0), ([-10.0, 10.0], 135.0), ([-10.0, -10.0], -135.0), ([10.0, -10.0], -45.0)] {
+        for (p, e1) in [
+            ([10.0, 10.0], 45.0),
+            ([-10.0, 10.0], 135.0),
+            ([-10.0, -10.0], -135.0),
+            ([10.0, -10.0], -45.0),
+        ] {
             let r = pilot_inputs(&pts(p), 1, 0.0, 0.0, 0.0, true, 1.0);
             assert!((r.error1_deg - e1).abs() < 1e-9, "{p:?}: {}", r.error1_deg);
             // second target straight on: Error2 = 0
@@ -102,7 +126,15 @@ mod tests {
     fn error2_sign_of_a_left_turn_after_the_target() {
         // heading +x, target 1 straight ahead at (10,0), target 2 up-left at (20,10): the path
         // turns left by 45 deg after the target -> Error1 = 0, Error2 = 0 - 45 = -45
-        let r = pilot_inputs(&[[0.0, 0.0], [10.0, 0.0], [20.0, 10.0]], 1, 0.0, 0.0, 0.0, true, 1.0);
+        let r = pilot_inputs(
+            &[[0.0, 0.0], [10.0, 0.0], [20.0, 10.0]],
+            1,
+            0.0,
+            0.0,
+            0.0,
+            true,
+            1.0,
+        );
         assert!(r.error1_deg.abs() < 1e-12 && (r.error2_deg + 45.0).abs() < 1e-9);
     }
 }

@@ -51,22 +51,68 @@ impl Engine {
             .map(|o| {
                 let (lo, hi) = (o.range[0], o.range[1]);
                 let step = (hi - lo) / (points - 1) as f64;
-                (0..points).map(|i| if i == points - 1 { hi } else { lo + step * i as f64 }).collect()
+                (0..points)
+                    .map(|i| {
+                        if i == points - 1 {
+                            hi
+                        } else {
+                            lo + step * i as f64
+                        }
+                    })
+                    .collect()
             })
             .collect();
         let samples = fis
             .outputs
             .iter()
             .zip(&grid)
-            .map(|(o, g)| o.terms.iter().map(|t| if mamdani { g.iter().map(|&x| t.mf.eval(x)).collect() } else { Vec::new() }).collect())
+            .map(|(o, g)| {
+                o.terms
+                    .iter()
+                    .map(|t| {
+                        if mamdani {
+                            g.iter().map(|&x| t.mf.eval(x)).collect()
+                        } else {
+                            Vec::new()
+                        }
+                    })
+                    .collect()
+            })
             .collect();
-        let in_mu = fis.inputs.iter().map(|v| vec![0.0; v.terms.len()]).collect();
-        let level_pos = fis.outputs.iter().map(|v| vec![0.0; v.terms.len()]).collect();
-        let level_neg = fis.outputs.iter().map(|v| vec![0.0; v.terms.len()]).collect();
-        let agg = fis.outputs.iter().map(|_| vec![0.0; if mamdani { points } else { 0 }]).collect();
+        let in_mu = fis
+            .inputs
+            .iter()
+            .map(|v| vec![0.0; v.terms.len()])
+            .collect();
+        let level_pos = fis
+            .outputs
+            .iter()
+            .map(|v| vec![0.0; v.terms.len()])
+            .collect();
+        let level_neg = fis
+            .outputs
+            .iter()
+            .map(|v| vec![0.0; v.terms.len()])
+            .collect();
+        let agg = fis
+            .outputs
+            .iter()
+            .map(|_| vec![0.0; if mamdani { points } else { 0 }])
+            .collect();
         let firing = vec![0.0; fis.rules.len()];
         let grouped = fis.agg_method == AggMethod::Max;
-        Ok(Engine { fis, points, grid, samples, in_mu, firing, level_pos, level_neg, agg, grouped })
+        Ok(Engine {
+            fis,
+            points,
+            grid,
+            samples,
+            in_mu,
+            firing,
+            level_pos,
+            level_neg,
+            agg,
+            grouped,
+        })
     }
 
     pub fn fis(&self) -> &Fis {
@@ -149,7 +195,10 @@ impl Engine {
                     num / den
                 };
             }
-            return EvalStatus { no_rule_fired: no_rule, out_of_range };
+            return EvalStatus {
+                no_rule_fired: no_rule,
+                out_of_range,
+            };
         }
 
         let imp_prod = self.fis.imp_method == ImpMethod::Prod;
@@ -229,7 +278,10 @@ impl Engine {
                 }
             };
         }
-        EvalStatus { no_rule_fired: no_rule, out_of_range }
+        EvalStatus {
+            no_rule_fired: no_rule,
+            out_of_range,
+        }
     }
 }
 
@@ -265,8 +317,20 @@ pub fn defuzz(method: Defuzz, x: &[f64], mu: &[f64]) -> Option<f64> {
                     s / n as f64
                 }
                 // defuzz.m: smallest / largest of maximum by absolute value
-                Defuzz::Som => at_max.fold(f64::NAN, |b, a| if b.is_nan() || a.abs() < b.abs() { a } else { b }),
-                _ => at_max.fold(f64::NAN, |b, a| if b.is_nan() || a.abs() > b.abs() { a } else { b }),
+                Defuzz::Som => at_max.fold(f64::NAN, |b, a| {
+                    if b.is_nan() || a.abs() < b.abs() {
+                        a
+                    } else {
+                        b
+                    }
+                }),
+                _ => at_max.fold(f64::NAN, |b, a| {
+                    if b.is_nan() || a.abs() > b.abs() {
+                        a
+                    } else {
+                        b
+                    }
+                }),
             }
         }
     })
@@ -277,7 +341,11 @@ mod tests {
     use super::*;
 
     fn d1() -> Engine {
-        Engine::new(Fis::parse(include_str!("../../presets/fis/path-2dof.fis")).unwrap(), 101).unwrap()
+        Engine::new(
+            Fis::parse(include_str!("../../presets/fis/path-2dof.fis")).unwrap(),
+            101,
+        )
+        .unwrap()
     }
 
     #[test]

@@ -102,7 +102,10 @@ impl std::fmt::Display for FisProblem {
 
 /// Joins problems into one message, one per line.
 pub fn problems_to_string(p: &[FisProblem]) -> String {
-    p.iter().map(|x| x.to_string()).collect::<Vec<_>>().join("\n")
+    p.iter()
+        .map(|x| x.to_string())
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 #[derive(Default)]
@@ -115,7 +118,9 @@ struct RawSection {
 
 fn unquote(v: &str) -> String {
     let v = v.trim();
-    if v.len() >= 2 && (v.starts_with('\'') && v.ends_with('\'') || v.starts_with('"') && v.ends_with('"')) {
+    if v.len() >= 2
+        && (v.starts_with('\'') && v.ends_with('\'') || v.starts_with('"') && v.ends_with('"'))
+    {
         v[1..v.len() - 1].to_string()
     } else {
         v.to_string()
@@ -139,7 +144,10 @@ fn parse_vector(s: &str) -> Result<Vec<f64>, String> {
         .and_then(|x| x.strip_suffix(']'))
         .ok_or_else(|| format!("expected a vector in brackets like [0 1], got '{t}'"))?;
     let mut out = Vec::new();
-    for tok in inner.split(|c: char| c.is_whitespace() || c == ',' || c == ';').filter(|x| !x.is_empty()) {
+    for tok in inner
+        .split(|c: char| c.is_whitespace() || c == ',' || c == ';')
+        .filter(|x| !x.is_empty())
+    {
         out.push(parse_number(tok).ok_or_else(|| format!("'{tok}' is not a number"))?);
     }
     Ok(out)
@@ -156,8 +164,13 @@ fn parse_mf_value(v: &str) -> Result<(String, String, Vec<f64>), String> {
         let i = v.find(':').ok_or("expected 'name':'type',[params]")?;
         (v[..i].trim().to_string(), &v[i..])
     };
-    let rest = rest.strip_prefix(':').ok_or("expected ':' after the MF name")?.trim_start();
-    let comma = rest.find(',').ok_or("expected ',' between the MF type and its parameters")?;
+    let rest = rest
+        .strip_prefix(':')
+        .ok_or("expected ':' after the MF name")?
+        .trim_start();
+    let comma = rest
+        .find(',')
+        .ok_or("expected ',' between the MF type and its parameters")?;
     let kind = unquote(&rest[..comma]).to_ascii_lowercase();
     let params = parse_vector(&rest[comma + 1..])?;
     Ok((name, kind, params))
@@ -165,15 +178,24 @@ fn parse_mf_value(v: &str) -> Result<(String, String, Vec<f64>), String> {
 
 /// Parses a rule line `i1 i2 ... , o1 ... (w) : c` (the comma is optional in old files).
 fn parse_rule(line: &str, ni: usize, no: usize) -> Result<Rule, String> {
-    let (body, conn) = line.rsplit_once(':').ok_or("expected ': connection' at the end of the rule")?;
+    let (body, conn) = line
+        .rsplit_once(':')
+        .ok_or("expected ': connection' at the end of the rule")?;
     let conn = conn.trim();
     let or = match conn {
         "1" => false,
         "2" => true,
-        _ => return Err(format!("connection must be 1 (AND) or 2 (OR), got '{conn}'")),
+        _ => {
+            return Err(format!(
+                "connection must be 1 (AND) or 2 (OR), got '{conn}'"
+            ))
+        }
     };
     let open = body.rfind('(').ok_or("expected '(weight)' in the rule")?;
-    let close = body.rfind(')').filter(|c| *c > open).ok_or("expected ')' after the weight")?;
+    let close = body
+        .rfind(')')
+        .filter(|c| *c > open)
+        .ok_or("expected ')' after the weight")?;
     let wtxt = body[open + 1..close].trim();
     let weight = parse_number(wtxt).ok_or_else(|| format!("weight '{wtxt}' is not a number"))?;
     if !(0.0..=1.0).contains(&weight) {
@@ -181,7 +203,10 @@ fn parse_rule(line: &str, ni: usize, no: usize) -> Result<Rule, String> {
     }
     let idx_txt = &body[..open];
     let mut nums = Vec::new();
-    for tok in idx_txt.split(|c: char| c.is_whitespace() || c == ',').filter(|x| !x.is_empty()) {
+    for tok in idx_txt
+        .split(|c: char| c.is_whitespace() || c == ',')
+        .filter(|x| !x.is_empty())
+    {
         let v = parse_number(tok).ok_or_else(|| format!("index '{tok}' is not a number"))?;
         if v.fract() != 0.0 || v.abs() > 1e6 {
             return Err(format!("index '{tok}' is not an integer"));
@@ -195,7 +220,12 @@ fn parse_rule(line: &str, ni: usize, no: usize) -> Result<Rule, String> {
             nums.len()
         ));
     }
-    Ok(Rule { antecedent: nums[..ni].to_vec(), consequent: nums[ni..].to_vec(), weight, or })
+    Ok(Rule {
+        antecedent: nums[..ni].to_vec(),
+        consequent: nums[ni..].to_vec(),
+        weight,
+        or,
+    })
 }
 
 impl Fis {
@@ -210,27 +240,47 @@ impl Fis {
                 continue;
             }
             if line.starts_with('[') && line.ends_with(']') && !line.contains('=') {
-                sections.push(RawSection { header: line[1..line.len() - 1].trim().to_string(), line: ln, ..Default::default() });
+                sections.push(RawSection {
+                    header: line[1..line.len() - 1].trim().to_string(),
+                    line: ln,
+                    ..Default::default()
+                });
                 continue;
             }
             let Some(sec) = sections.last_mut() else {
-                problems.push(FisProblem { line: ln, message: "text before the first [Section]".into() });
+                problems.push(FisProblem {
+                    line: ln,
+                    message: "text before the first [Section]".into(),
+                });
                 continue;
             };
             if sec.header.eq_ignore_ascii_case("Rules") {
                 sec.rule_lines.push((line.to_string(), ln));
             } else if let Some((k, v)) = line.split_once('=') {
-                sec.keys.push((k.trim().to_string(), v.trim().to_string(), ln));
+                sec.keys
+                    .push((k.trim().to_string(), v.trim().to_string(), ln));
             } else {
-                problems.push(FisProblem { line: ln, message: format!("expected Key=Value, got '{line}'") });
+                problems.push(FisProblem {
+                    line: ln,
+                    message: format!("expected Key=Value, got '{line}'"),
+                });
             }
         }
 
         let get = |s: &RawSection, key: &str| -> Option<(String, usize)> {
-            s.keys.iter().find(|(k, _, _)| k.eq_ignore_ascii_case(key)).map(|(_, v, l)| (v.clone(), *l))
+            s.keys
+                .iter()
+                .find(|(k, _, _)| k.eq_ignore_ascii_case(key))
+                .map(|(_, v, l)| (v.clone(), *l))
         };
-        let Some(system) = sections.iter().find(|s| s.header.eq_ignore_ascii_case("System")) else {
-            problems.push(FisProblem { line: 0, message: "no [System] section".into() });
+        let Some(system) = sections
+            .iter()
+            .find(|s| s.header.eq_ignore_ascii_case("System"))
+        else {
+            problems.push(FisProblem {
+                line: 0,
+                message: "no [System] section".into(),
+            });
             return Err(problems);
         };
         let mut method = |key: &str, default: &str, allowed: &[&str]| -> String {
@@ -238,7 +288,10 @@ impl Fis {
                 Some((v, l)) => {
                     let v = unquote(&v).to_ascii_lowercase();
                     if !allowed.contains(&v.as_str()) {
-                        problems.push(FisProblem { line: l, message: format!("{key} '{v}' is not one of {allowed:?}") });
+                        problems.push(FisProblem {
+                            line: l,
+                            message: format!("{key} '{v}' is not one of {allowed:?}"),
+                        });
                         default.to_string()
                     } else {
                         v
@@ -248,17 +301,29 @@ impl Fis {
             }
         };
         let type_s = method("Type", "mamdani", &["mamdani", "sugeno"]);
-        let kind = if type_s == "sugeno" { FisType::Sugeno } else { FisType::Mamdani };
+        let kind = if type_s == "sugeno" {
+            FisType::Sugeno
+        } else {
+            FisType::Mamdani
+        };
         let and_s = method("AndMethod", "min", &["min", "prod"]);
         let or_s = method("OrMethod", "max", &["max", "probor"]);
         let imp_s = method("ImpMethod", "min", &["min", "prod"]);
         let agg_s = method("AggMethod", "max", &["max", "sum", "probor"]);
         let def_s = method(
             "DefuzzMethod",
-            if kind == FisType::Sugeno { "wtaver" } else { "centroid" },
-            &["centroid", "bisector", "mom", "lom", "som", "wtaver", "wtsum"],
+            if kind == FisType::Sugeno {
+                "wtaver"
+            } else {
+                "centroid"
+            },
+            &[
+                "centroid", "bisector", "mom", "lom", "som", "wtaver", "wtsum",
+            ],
         );
-        let name = get(system, "Name").map(|(v, _)| unquote(&v)).unwrap_or_default();
+        let name = get(system, "Name")
+            .map(|(v, _)| unquote(&v))
+            .unwrap_or_default();
         let defuzz = match def_s.as_str() {
             "centroid" => Defuzz::Centroid,
             "bisector" => Defuzz::Bisector,
@@ -281,7 +346,10 @@ impl Fis {
             get(system, key).and_then(|(v, l)| match v.trim().parse::<usize>() {
                 Ok(n) => Some(n),
                 Err(_) => {
-                    problems.push(FisProblem { line: l, message: format!("{key} '{v}' is not a whole number") });
+                    problems.push(FisProblem {
+                        line: l,
+                        message: format!("{key} '{v}' is not a whole number"),
+                    });
                     None
                 }
             })
@@ -295,7 +363,9 @@ impl Fis {
                 .iter()
                 .filter_map(|s| {
                     let h = s.header.to_ascii_lowercase();
-                    h.strip_prefix(prefix).and_then(|n| n.parse::<usize>().ok()).map(|n| (n, s))
+                    h.strip_prefix(prefix)
+                        .and_then(|n| n.parse::<usize>().ok())
+                        .map(|n| (n, s))
                 })
                 .collect();
             v.sort_by_key(|x| x.0);
@@ -304,52 +374,88 @@ impl Fis {
         let in_secs = collect("input");
         let out_secs = collect("output");
         let n_inputs = in_secs.len();
-        for (decl, found, what, key) in [(n_in_decl, n_inputs, "[InputN]", "NumInputs"), (n_out_decl, out_secs.len(), "[OutputN]", "NumOutputs")] {
+        for (decl, found, what, key) in [
+            (n_in_decl, n_inputs, "[InputN]", "NumInputs"),
+            (n_out_decl, out_secs.len(), "[OutputN]", "NumOutputs"),
+        ] {
             if let Some(d) = decl {
                 if d != found {
                     let l = get(system, key).map(|x| x.1).unwrap_or(sys_line);
-                    problems.push(FisProblem { line: l, message: format!("{key}={d} but the file has {found} {what} sections") });
+                    problems.push(FisProblem {
+                        line: l,
+                        message: format!("{key}={d} but the file has {found} {what} sections"),
+                    });
                 }
             }
         }
 
-        let parse_var = |s: &RawSection, is_output: bool, problems: &mut Vec<FisProblem>| -> Variable {
+        let parse_var = |s: &RawSection,
+                         is_output: bool,
+                         problems: &mut Vec<FisProblem>|
+         -> Variable {
             let name = get(s, "Name").map(|(v, _)| unquote(&v)).unwrap_or_else(|| {
-                problems.push(FisProblem { line: s.line, message: format!("[{}] has no Name", s.header) });
+                problems.push(FisProblem {
+                    line: s.line,
+                    message: format!("[{}] has no Name", s.header),
+                });
                 String::new()
             });
             let mut range = [0.0, 1.0];
             match get(s, "Range") {
                 Some((v, l)) => match parse_vector(&v) {
-                    Ok(r) if r.len() == 2 && r[0].is_finite() && r[1].is_finite() && r[0] < r[1] => range = [r[0], r[1]],
-                    Ok(r) => problems.push(FisProblem { line: l, message: format!("Range must be [min max] with min < max, got {r:?}") }),
-                    Err(e) => problems.push(FisProblem { line: l, message: format!("Range: {e}") }),
+                    Ok(r)
+                        if r.len() == 2 && r[0].is_finite() && r[1].is_finite() && r[0] < r[1] =>
+                    {
+                        range = [r[0], r[1]]
+                    }
+                    Ok(r) => problems.push(FisProblem {
+                        line: l,
+                        message: format!("Range must be [min max] with min < max, got {r:?}"),
+                    }),
+                    Err(e) => problems.push(FisProblem {
+                        line: l,
+                        message: format!("Range: {e}"),
+                    }),
                 },
-                None => problems.push(FisProblem { line: s.line, message: format!("[{}] has no Range", s.header) }),
+                None => problems.push(FisProblem {
+                    line: s.line,
+                    message: format!("[{}] has no Range", s.header),
+                }),
             }
             let mut mf_keys: Vec<(usize, &(String, String, usize))> = s
                 .keys
                 .iter()
                 .filter_map(|kv| {
                     let k = kv.0.to_ascii_lowercase();
-                    k.strip_prefix("mf").and_then(|n| n.parse::<usize>().ok()).map(|n| (n, kv))
+                    k.strip_prefix("mf")
+                        .and_then(|n| n.parse::<usize>().ok())
+                        .map(|n| (n, kv))
                 })
                 .collect();
             mf_keys.sort_by_key(|x| x.0);
             let mut terms = Vec::new();
             for (n, (_, v, l)) in &mf_keys {
                 if *n != terms.len() + 1 {
-                    problems.push(FisProblem { line: *l, message: format!("MF{n} out of sequence (expected MF{})", terms.len() + 1) });
+                    problems.push(FisProblem {
+                        line: *l,
+                        message: format!("MF{n} out of sequence (expected MF{})", terms.len() + 1),
+                    });
                 }
                 match parse_mf_value(v) {
                     Ok((tname, kind, params)) => {
                         if params.iter().any(|p| !p.is_finite()) {
-                            problems.push(FisProblem { line: *l, message: format!("MF '{tname}' has a non-finite parameter") });
+                            problems.push(FisProblem {
+                                line: *l,
+                                message: format!("MF '{tname}' has a non-finite parameter"),
+                            });
                             continue;
                         }
                         let sugeno_term = kind == "constant" || kind == "linear";
                         if sugeno_term && !(is_output && kind_is_sugeno(&type_s)) {
-                            problems.push(FisProblem { line: *l, message: format!("'{kind}' terms belong to Sugeno outputs only") });
+                            problems.push(FisProblem {
+                                line: *l,
+                                message: format!("'{kind}' terms belong to Sugeno outputs only"),
+                            });
                             continue;
                         }
                         if !sugeno_term && is_output && kind_is_sugeno(&type_s) {
@@ -358,29 +464,53 @@ impl Fis {
                         }
                         match MembershipFn::from_matlab(&kind, &params, n_inputs) {
                             Ok(mf) => terms.push(Term { name: tname, mf }),
-                            Err(e) => problems.push(FisProblem { line: *l, message: format!("MF '{tname}': {e}") }),
+                            Err(e) => problems.push(FisProblem {
+                                line: *l,
+                                message: format!("MF '{tname}': {e}"),
+                            }),
                         }
                     }
-                    Err(e) => problems.push(FisProblem { line: *l, message: e }),
+                    Err(e) => problems.push(FisProblem {
+                        line: *l,
+                        message: e,
+                    }),
                 }
             }
             if let Some((v, l)) = get(s, "NumMFs") {
                 match v.trim().parse::<usize>() {
                     Ok(n) if n == mf_keys.len() => {}
-                    Ok(n) => problems.push(FisProblem { line: l, message: format!("NumMFs={n} but {} MF lines follow", mf_keys.len()) }),
-                    Err(_) => problems.push(FisProblem { line: l, message: format!("NumMFs '{v}' is not a whole number") }),
+                    Ok(n) => problems.push(FisProblem {
+                        line: l,
+                        message: format!("NumMFs={n} but {} MF lines follow", mf_keys.len()),
+                    }),
+                    Err(_) => problems.push(FisProblem {
+                        line: l,
+                        message: format!("NumMFs '{v}' is not a whole number"),
+                    }),
                 }
             }
             Variable { name, range, terms }
         };
-        let inputs: Vec<Variable> = in_secs.iter().map(|s| parse_var(s, false, &mut problems)).collect();
-        let outputs: Vec<Variable> = out_secs.iter().map(|s| parse_var(s, true, &mut problems)).collect();
+        let inputs: Vec<Variable> = in_secs
+            .iter()
+            .map(|s| parse_var(s, false, &mut problems))
+            .collect();
+        let outputs: Vec<Variable> = out_secs
+            .iter()
+            .map(|s| parse_var(s, true, &mut problems))
+            .collect();
         if outputs.is_empty() {
-            problems.push(FisProblem { line: 0, message: "the system has no [Output1] section".into() });
+            problems.push(FisProblem {
+                line: 0,
+                message: "the system has no [Output1] section".into(),
+            });
         }
 
         let mut rules = Vec::new();
-        if let Some(rs) = sections.iter().find(|s| s.header.eq_ignore_ascii_case("Rules")) {
+        if let Some(rs) = sections
+            .iter()
+            .find(|s| s.header.eq_ignore_ascii_case("Rules"))
+        {
             for (txt, l) in &rs.rule_lines {
                 match parse_rule(txt, inputs.len(), outputs.len()) {
                     Ok(r) => {
@@ -388,18 +518,35 @@ impl Fis {
                         for (j, &ix) in r.antecedent.iter().enumerate() {
                             let n = inputs[j].terms.len() as i32;
                             if ix.abs() > n {
-                                problems.push(FisProblem { line: *l, message: format!("input {} ('{}') has {n} MFs, rule uses {ix}", j + 1, inputs[j].name) });
+                                problems.push(FisProblem {
+                                    line: *l,
+                                    message: format!(
+                                        "input {} ('{}') has {n} MFs, rule uses {ix}",
+                                        j + 1,
+                                        inputs[j].name
+                                    ),
+                                });
                                 ok = false;
                             }
                         }
                         for (j, &ix) in r.consequent.iter().enumerate() {
                             let n = outputs[j].terms.len() as i32;
                             if ix.abs() > n {
-                                problems.push(FisProblem { line: *l, message: format!("output {} ('{}') has {n} MFs, rule uses {ix}", j + 1, outputs[j].name) });
+                                problems.push(FisProblem {
+                                    line: *l,
+                                    message: format!(
+                                        "output {} ('{}') has {n} MFs, rule uses {ix}",
+                                        j + 1,
+                                        outputs[j].name
+                                    ),
+                                });
                                 ok = false;
                             }
                             if ix < 0 && kind == FisType::Sugeno {
-                                problems.push(FisProblem { line: *l, message: "Sugeno consequents cannot be negated".into() });
+                                problems.push(FisProblem {
+                                    line: *l,
+                                    message: "Sugeno consequents cannot be negated".into(),
+                                });
                                 ok = false;
                             }
                         }
@@ -407,26 +554,50 @@ impl Fis {
                             rules.push(r);
                         }
                     }
-                    Err(e) => problems.push(FisProblem { line: *l, message: e }),
+                    Err(e) => problems.push(FisProblem {
+                        line: *l,
+                        message: e,
+                    }),
                 }
             }
             if let Some(n) = n_rules_decl {
                 if n != rs.rule_lines.len() {
                     let l = get(system, "NumRules").map(|x| x.1).unwrap_or(sys_line);
-                    problems.push(FisProblem { line: l, message: format!("NumRules={n} but [Rules] has {} lines", rs.rule_lines.len()) });
+                    problems.push(FisProblem {
+                        line: l,
+                        message: format!(
+                            "NumRules={n} but [Rules] has {} lines",
+                            rs.rule_lines.len()
+                        ),
+                    });
                 }
             }
         } else if n_rules_decl.unwrap_or(0) > 0 {
-            problems.push(FisProblem { line: 0, message: "no [Rules] section".into() });
+            problems.push(FisProblem {
+                line: 0,
+                message: "no [Rules] section".into(),
+            });
         }
 
         if problems.is_empty() {
             Ok(Fis {
                 name,
                 kind,
-                and_method: if and_s == "prod" { AndMethod::Prod } else { AndMethod::Min },
-                or_method: if or_s == "probor" { OrMethod::Probor } else { OrMethod::Max },
-                imp_method: if imp_s == "prod" { ImpMethod::Prod } else { ImpMethod::Min },
+                and_method: if and_s == "prod" {
+                    AndMethod::Prod
+                } else {
+                    AndMethod::Min
+                },
+                or_method: if or_s == "probor" {
+                    OrMethod::Probor
+                } else {
+                    OrMethod::Max
+                },
+                imp_method: if imp_s == "prod" {
+                    ImpMethod::Prod
+                } else {
+                    ImpMethod::Min
+                },
                 agg_method: match agg_s.as_str() {
                     "sum" => AggMethod::Sum,
                     "probor" => AggMethod::Probor,
@@ -446,11 +617,27 @@ impl Fis {
     /// Writes the system in MATLAB's `.fis` layout (MATLAB and Octave read it back).
     pub fn to_fis_string(&self) -> String {
         let mut s = String::new();
-        let kind = if self.kind == FisType::Sugeno { "sugeno" } else { "mamdani" };
+        let kind = if self.kind == FisType::Sugeno {
+            "sugeno"
+        } else {
+            "mamdani"
+        };
         let m = |a: &str| a.to_string();
-        let and = m(if self.and_method == AndMethod::Prod { "prod" } else { "min" });
-        let or = m(if self.or_method == OrMethod::Probor { "probor" } else { "max" });
-        let imp = m(if self.imp_method == ImpMethod::Prod { "prod" } else { "min" });
+        let and = m(if self.and_method == AndMethod::Prod {
+            "prod"
+        } else {
+            "min"
+        });
+        let or = m(if self.or_method == OrMethod::Probor {
+            "probor"
+        } else {
+            "max"
+        });
+        let imp = m(if self.imp_method == ImpMethod::Prod {
+            "prod"
+        } else {
+            "min"
+        });
         let agg = m(match self.agg_method {
             AggMethod::Max => "max",
             AggMethod::Sum => "sum",
@@ -465,13 +652,35 @@ impl Fis {
             Defuzz::WtAver => "wtaver",
             Defuzz::WtSum => "wtsum",
         });
-        let _ = writeln!(s, "[System]\nName='{}'\nType='{kind}'\nVersion=2.0", self.name);
-        let _ = writeln!(s, "NumInputs={}\nNumOutputs={}\nNumRules={}", self.inputs.len(), self.outputs.len(), self.rules.len());
+        let _ = writeln!(
+            s,
+            "[System]\nName='{}'\nType='{kind}'\nVersion=2.0",
+            self.name
+        );
+        let _ = writeln!(
+            s,
+            "NumInputs={}\nNumOutputs={}\nNumRules={}",
+            self.inputs.len(),
+            self.outputs.len(),
+            self.rules.len()
+        );
         let _ = writeln!(s, "AndMethod='{and}'\nOrMethod='{or}'\nImpMethod='{imp}'\nAggMethod='{agg}'\nDefuzzMethod='{def}'");
-        let fmt_vec = |v: &[f64]| v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(" ");
+        let fmt_vec = |v: &[f64]| {
+            v.iter()
+                .map(|x| format!("{x}"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
         for (label, vars) in [("Input", &self.inputs), ("Output", &self.outputs)] {
             for (i, v) in vars.iter().enumerate() {
-                let _ = writeln!(s, "\n[{label}{}]\nName='{}'\nRange=[{}]\nNumMFs={}", i + 1, v.name, fmt_vec(&v.range), v.terms.len());
+                let _ = writeln!(
+                    s,
+                    "\n[{label}{}]\nName='{}'\nRange=[{}]\nNumMFs={}",
+                    i + 1,
+                    v.name,
+                    fmt_vec(&v.range),
+                    v.terms.len()
+                );
                 for (j, t) in v.terms.iter().enumerate() {
                     let (k, p) = t.mf.to_matlab();
                     let _ = writeln!(s, "MF{}='{}':'{k}',[{}]", j + 1, t.name, fmt_vec(&p));
@@ -480,8 +689,18 @@ impl Fis {
         }
         let _ = writeln!(s, "\n[Rules]");
         for r in &self.rules {
-            let a = r.antecedent.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ");
-            let c = r.consequent.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" ");
+            let a = r
+                .antecedent
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(" ");
+            let c = r
+                .consequent
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(" ");
             let _ = writeln!(s, "{a}, {c} ({}) : {}", r.weight, if r.or { 2 } else { 1 });
         }
         s
@@ -509,10 +728,16 @@ mod tests {
     #[test]
     fn reads_thesis_systems() {
         let d1 = Fis::parse(D1).unwrap();
-        assert_eq!((d1.inputs.len(), d1.outputs.len(), d1.rules.len()), (3, 1, 105));
+        assert_eq!(
+            (d1.inputs.len(), d1.outputs.len(), d1.rules.len()),
+            (3, 1, 105)
+        );
         assert_eq!(d1.inputs[2].terms[1].name, "VL[SPEEDY]");
         let d2 = Fis::parse(D2).unwrap();
-        assert_eq!((d2.inputs.len(), d2.outputs.len(), d2.rules.len()), (6, 6, 126));
+        assert_eq!(
+            (d2.inputs.len(), d2.outputs.len(), d2.rules.len()),
+            (6, 6, 126)
+        );
     }
 
     #[test]
@@ -526,7 +751,9 @@ mod tests {
 
     #[test]
     fn crlf_and_unquoted_names() {
-        let t = D1.replace("Name='Error1'", "Name=Error1").replace('\n', "\r\n");
+        let t = D1
+            .replace("Name='Error1'", "Name=Error1")
+            .replace('\n', "\r\n");
         let f = Fis::parse(&t).unwrap();
         assert_eq!(f.inputs[0].name, "Error1");
     }

@@ -2,26 +2,83 @@
 //! (trimf.m, trapmf.m, ... and fuzzy.c): degenerate parameters such as a shoulder with
 //! `a == b` evaluate as MATLAB does, with no division by zero.
 
+use crate::math::{exp, pow, sq};
+
 /// One membership function (Mamdani) or output term (Sugeno `constant` / `linear`).
 #[derive(Clone, Debug, PartialEq)]
 pub enum MembershipFn {
-    Tri { a: f64, b: f64, c: f64 },
-    Trap { a: f64, b: f64, c: f64, d: f64 },
-    Gauss { sigma: f64, c: f64 },
-    Gauss2 { s1: f64, c1: f64, s2: f64, c2: f64 },
-    Gbell { a: f64, b: f64, c: f64 },
-    Sig { a: f64, c: f64 },
-    Dsig { a1: f64, c1: f64, a2: f64, c2: f64 },
-    Psig { a1: f64, c1: f64, a2: f64, c2: f64 },
-    Pi { a: f64, b: f64, c: f64, d: f64 },
-    S { a: f64, b: f64 },
-    Z { a: f64, b: f64 },
-    LinS { a: f64, b: f64 },
-    LinZ { a: f64, b: f64 },
+    Tri {
+        a: f64,
+        b: f64,
+        c: f64,
+    },
+    Trap {
+        a: f64,
+        b: f64,
+        c: f64,
+        d: f64,
+    },
+    Gauss {
+        sigma: f64,
+        c: f64,
+    },
+    Gauss2 {
+        s1: f64,
+        c1: f64,
+        s2: f64,
+        c2: f64,
+    },
+    Gbell {
+        a: f64,
+        b: f64,
+        c: f64,
+    },
+    Sig {
+        a: f64,
+        c: f64,
+    },
+    Dsig {
+        a1: f64,
+        c1: f64,
+        a2: f64,
+        c2: f64,
+    },
+    Psig {
+        a1: f64,
+        c1: f64,
+        a2: f64,
+        c2: f64,
+    },
+    Pi {
+        a: f64,
+        b: f64,
+        c: f64,
+        d: f64,
+    },
+    S {
+        a: f64,
+        b: f64,
+    },
+    Z {
+        a: f64,
+        b: f64,
+    },
+    LinS {
+        a: f64,
+        b: f64,
+    },
+    LinZ {
+        a: f64,
+        b: f64,
+    },
     /// Sugeno constant output.
-    Constant { value: f64 },
+    Constant {
+        value: f64,
+    },
     /// Sugeno linear output: `coeffs[0]*x1 + ... + coeffs[n-1]*xn + coeffs[n]`.
-    Linear { coeffs: Vec<f64> },
+    Linear {
+        coeffs: Vec<f64>,
+    },
 }
 
 /// MATLAB type names, in the order used by `MembershipFn::from_matlab`.
@@ -50,9 +107,9 @@ fn smf(x: f64, a: f64, b: f64) -> f64 {
     if x <= a {
         0.0
     } else if x <= m {
-        2.0 * ((x - a) / (b - a)).powi(2)
+        2.0 * sq((x - a) / (b - a))
     } else if x <= b {
-        1.0 - 2.0 * ((b - x) / (b - a)).powi(2)
+        1.0 - 2.0 * sq((b - x) / (b - a))
     } else {
         1.0
     }
@@ -66,20 +123,20 @@ fn zmf(x: f64, a: f64, b: f64) -> f64 {
     if x <= a {
         1.0
     } else if x <= m {
-        1.0 - 2.0 * ((x - a) / (b - a)).powi(2)
+        1.0 - 2.0 * sq((x - a) / (b - a))
     } else if x <= b {
-        2.0 * ((b - x) / (b - a)).powi(2)
+        2.0 * sq((b - x) / (b - a))
     } else {
         0.0
     }
 }
 
 fn sig(x: f64, a: f64, c: f64) -> f64 {
-    1.0 / (1.0 + (-a * (x - c)).exp())
+    1.0 / (1.0 + exp(-a * (x - c)))
 }
 
 fn gauss(x: f64, sigma: f64, c: f64) -> f64 {
-    (-(x - c) * (x - c) / (2.0 * sigma * sigma)).exp()
+    exp(-(x - c) * (x - c) / (2.0 * sigma * sigma))
 }
 
 impl MembershipFn {
@@ -99,35 +156,56 @@ impl MembershipFn {
                 if !(p[0] <= p[1] && p[1] <= p[2]) {
                     return Err(format!("trimf needs a <= b <= c, got {p:?}"));
                 }
-                MembershipFn::Tri { a: p[0], b: p[1], c: p[2] }
+                MembershipFn::Tri {
+                    a: p[0],
+                    b: p[1],
+                    c: p[2],
+                }
             }
             "trapmf" => {
                 need(4)?;
                 if !(p[0] <= p[1] && p[2] <= p[3]) {
                     return Err(format!("trapmf needs a <= b and c <= d, got {p:?}"));
                 }
-                MembershipFn::Trap { a: p[0], b: p[1], c: p[2], d: p[3] }
+                MembershipFn::Trap {
+                    a: p[0],
+                    b: p[1],
+                    c: p[2],
+                    d: p[3],
+                }
             }
             "gaussmf" => {
                 need(2)?;
                 if p[0] == 0.0 {
                     return Err("gaussmf sigma must be non-zero".into());
                 }
-                MembershipFn::Gauss { sigma: p[0], c: p[1] }
+                MembershipFn::Gauss {
+                    sigma: p[0],
+                    c: p[1],
+                }
             }
             "gauss2mf" => {
                 need(4)?;
                 if p[0] == 0.0 || p[2] == 0.0 {
                     return Err("gauss2mf sigmas must be non-zero".into());
                 }
-                MembershipFn::Gauss2 { s1: p[0], c1: p[1], s2: p[2], c2: p[3] }
+                MembershipFn::Gauss2 {
+                    s1: p[0],
+                    c1: p[1],
+                    s2: p[2],
+                    c2: p[3],
+                }
             }
             "gbellmf" => {
                 need(3)?;
                 if p[0] == 0.0 {
                     return Err("gbellmf a must be non-zero".into());
                 }
-                MembershipFn::Gbell { a: p[0], b: p[1], c: p[2] }
+                MembershipFn::Gbell {
+                    a: p[0],
+                    b: p[1],
+                    c: p[2],
+                }
             }
             "sigmf" => {
                 need(2)?;
@@ -135,15 +213,30 @@ impl MembershipFn {
             }
             "dsigmf" => {
                 need(4)?;
-                MembershipFn::Dsig { a1: p[0], c1: p[1], a2: p[2], c2: p[3] }
+                MembershipFn::Dsig {
+                    a1: p[0],
+                    c1: p[1],
+                    a2: p[2],
+                    c2: p[3],
+                }
             }
             "psigmf" => {
                 need(4)?;
-                MembershipFn::Psig { a1: p[0], c1: p[1], a2: p[2], c2: p[3] }
+                MembershipFn::Psig {
+                    a1: p[0],
+                    c1: p[1],
+                    a2: p[2],
+                    c2: p[3],
+                }
             }
             "pimf" => {
                 need(4)?;
-                MembershipFn::Pi { a: p[0], b: p[1], c: p[2], d: p[3] }
+                MembershipFn::Pi {
+                    a: p[0],
+                    b: p[1],
+                    c: p[2],
+                    d: p[3],
+                }
             }
             "smf" => {
                 need(2)?;
@@ -241,7 +334,7 @@ impl MembershipFn {
                 if t == 0.0 {
                     1.0
                 } else {
-                    1.0 / (1.0 + t.powf(2.0 * b))
+                    1.0 / (1.0 + pow(t, 2.0 * b))
                 }
             }
             Sig { a, c } => sig(x, a, c),
@@ -278,14 +371,22 @@ impl MembershipFn {
             MembershipFn::Constant { value } => *value,
             MembershipFn::Linear { coeffs } => {
                 let n = coeffs.len() - 1;
-                inputs.iter().zip(&coeffs[..n]).map(|(x, c)| x * c).sum::<f64>() + coeffs[n]
+                inputs
+                    .iter()
+                    .zip(&coeffs[..n])
+                    .map(|(x, c)| x * c)
+                    .sum::<f64>()
+                    + coeffs[n]
             }
             _ => f64::NAN,
         }
     }
 
     pub fn is_sugeno_term(&self) -> bool {
-        matches!(self, MembershipFn::Constant { .. } | MembershipFn::Linear { .. })
+        matches!(
+            self,
+            MembershipFn::Constant { .. } | MembershipFn::Linear { .. }
+        )
     }
 }
 
@@ -296,16 +397,29 @@ mod tests {
     #[test]
     fn shoulders_as_matlab() {
         // 'all' of the thesis: trapmf [0 0 12 12] is 1 on [0, 12], 0 outside.
-        let all = MembershipFn::Trap { a: 0.0, b: 0.0, c: 12.0, d: 12.0 };
+        let all = MembershipFn::Trap {
+            a: 0.0,
+            b: 0.0,
+            c: 12.0,
+            d: 12.0,
+        };
         assert_eq!(all.eval(0.0), 1.0);
         assert_eq!(all.eval(12.0), 1.0);
         assert_eq!(all.eval(12.0001), 0.0);
         assert_eq!(all.eval(-0.1), 0.0);
-        let low = MembershipFn::Tri { a: 0.0, b: 12.0, c: 12.0 };
+        let low = MembershipFn::Tri {
+            a: 0.0,
+            b: 12.0,
+            c: 12.0,
+        };
         assert_eq!(low.eval(12.0), 1.0);
         assert_eq!(low.eval(6.0), 0.5);
         assert_eq!(low.eval(13.0), 0.0);
-        let vl = MembershipFn::Tri { a: 0.0, b: 0.0, c: 12.0 };
+        let vl = MembershipFn::Tri {
+            a: 0.0,
+            b: 0.0,
+            c: 12.0,
+        };
         assert_eq!(vl.eval(0.0), 1.0);
         assert_eq!(vl.eval(3.0), 0.75);
     }
@@ -314,13 +428,22 @@ mod tests {
     fn smooth_functions_hand_values() {
         let g = MembershipFn::Gauss { sigma: 2.0, c: 5.0 };
         assert!((g.eval(7.0) - (-0.5f64).exp()).abs() < 1e-15);
-        let b = MembershipFn::Gbell { a: 2.0, b: 4.0, c: 6.0 };
+        let b = MembershipFn::Gbell {
+            a: 2.0,
+            b: 4.0,
+            c: 6.0,
+        };
         assert!((b.eval(8.0) - 0.5).abs() < 1e-15);
         let s = MembershipFn::S { a: 1.0, b: 8.0 };
         assert_eq!(s.eval(4.5), 0.5);
         let z = MembershipFn::Z { a: 1.0, b: 8.0 };
         assert_eq!(z.eval(4.5), 0.5);
-        let p = MembershipFn::Pi { a: 1.0, b: 4.0, c: 5.0, d: 10.0 };
+        let p = MembershipFn::Pi {
+            a: 1.0,
+            b: 4.0,
+            c: 5.0,
+            d: 10.0,
+        };
         assert_eq!(p.eval(4.5), 1.0);
     }
 }

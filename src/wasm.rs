@@ -1,0 +1,187 @@
+//! The wasm binding: a thin layer over `run`. A scenario (JSON text) comes in; the result goes
+//! out as one JS object `{names, columns: [Float64Array...], summary}`. Each Float64Array is a
+//! JS-owned copy that the worker transfers (not copies) to the page.
+#![cfg(target_arch = "wasm32")]
+
+use wasm_bindgen::prelude::*;
+
+fn now_ms() -> f64 {
+    js_sys::Date::now()
+}
+
+fn set(obj: &js_sys::Object, key: &str, v: &JsValue) -> Result<(), JsValue> {
+    js_sys::Reflect::set(obj, &JsValue::from_str(key), v).map(|_| ())
+}
+
+/// Runs a scenario. Throws a JS Error with a message a person can act on for bad input.
+#[wasm_bindgen]
+pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
+    let out = crate::run_json(scenario_json, &[], &now_ms)
+        .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;
+    let obj = js_sys::Object::new();
+    let names = js_sys::Array::new();
+    let cols = js_sys::Array::new();
+    for (n, c) in out.columns.names.iter().zip(&out.columns.data) {
+        names.push(&JsValue::from_str(n));
+        cols.push(&js_sys::Float64Array::from(c.as_slice()));
+    }
+    set(&obj, "names", &names)?;
+    set(&obj, "columns", &cols)?;
+    let summary =
+        serde_json::to_string(&out.summary).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    set(&obj, "summary", &js_sys::JSON::parse(&summary)?)?;
+    Ok(obj.into())
+}
+
+/// Validates a scenario without running it: `null` when valid, else the error message.
+#[wasm_bindgen]
+pub fn validate_scenario(scenario_json: &str) -> Option<String> {
+    crate::scenario::Scenario::from_json(scenario_json, &[])
+        .err()
+        .map(|e| e.0)
+}
+
+/// The text of a preset (kind: "scenarios", "vehicles", "tyres", "fis"), or undefined.
+#[wasm_bindgen]
+pub fn preset(kind: &str, name: &str) -> Option<String> {
+    crate::presets::get(kind, name).map(str::to_string)
+}
+
+/// Names of the presets of one kind.
+#[wasm_bindgen]
+pub fn preset_names(kind: &str) -> Vec<String> {
+    crate::presets::names(kind)
+        .into_iter()
+        .map(String::from)
+        .collect()
+}
+
+/// Parses a `.fis` text and returns a description for the page's fuzzy panel:
+/// `{ok, problems:[{line,message}], system:{name,type,inputs:[{name,range,terms:[{name,type,params}]}], outputs, rules}}`.
+#[wasm_bindgen]
+pub fn fis_describe(text: &str) -> String {
+    use crate::fuzzy::Fis;
+    match Fis::parse(text) {
+        Err(p) => serde_json::json!({
+            "ok": false,
+            "problems": p.iter().map(|x| serde_json::json!({"line": x.line, "message": x.message})).collect::<Vec<_>>()
+        })
+        .to_string(),
+        Ok(f) => {
+            let var = |v: &crate::fuzzy::fis::Variable| {
+                serde_json::json!({
+                    "name": v.name, "range": v.range,
+                    "terms": v.terms.iter().map(|t| { let (k, p) = t.mf.to_matlab(); serde_json::json!({"name": t.name, "type": k, "params": p}) }).collect::<Vec<_>>()
+                })
+            };
+            serde_json::json!({
+                "ok": true, "problems": [],
+                "system": {
+                    "name": f.name,
+                    "type": if f.kind == crate::fuzzy::fis::FisType::Sugeno { "sugeno" } else { "mamdani" },
+                    "inputs": f.inputs.iter().map(var).collect::<Vec<_>>(),
+                    "outputs": f.outputs.iter().map(var).collect::<Vec<_>>(),
+                    "rules": f.rules.iter().map(|r| serde_json::json!({"antecedent": r.antecedent, "consequent": r.consequent, "weight": r.weight, "or": r.or})).collect::<Vec<_>>(),
+                }
+            })
+            .to_string()
+        }
+    }
+}
+
+/// A fuzzy system held in the worker for interactive evaluation (sliders, surfaces).
+#[wasm_bindgen]
+pub struct FuzzySystem {
+    engine: crate::fuzzy::Engine,
+    n_out: usize,
+}
+
+#[wasm_bindgen]
+impl FuzzySystem {
+    #[wasm_bindgen(constructor)]
+    pub fn new(text: &str, points: usize) -> Result<FuzzySystem, JsValue> {
+        let f = crate::fuzzy::Fis::parse(text).map_err(|p| {
+            JsValue::from(js_sys::Error::new(&crate::fuzzy::fis::problems_to_string(
+                &p,
+            )))
+        })?;
+        let n_out = f.outputs.len();
+        let engine = crate::fuzzy::Engine::new(f, points)
+            .map_err(|e| JsValue::from(js_sys::Error::new(&e)))?;
+        Ok(FuzzySystem { engine, n_out })
+    }
+    /// Outputs for one input vector.
+    pub fn eval(&mut self, x: &[f64]) -> Vec<f64> {
+        let mut y = vec![0.0; self.n_out];
+        if x.len() >= self.engine.fis().inputs.len() {
+            self.engine.eval(x, &mut y);
+        }
+        y
+    }
+    /// Firing strength of every rule in the last evaluation.
+    pub fn firing(&self) -> Vec<f64> {
+        self.engine.last_firing().to_vec()
+    }
+    /// Aggregated output set of output j in the last evaluation (membership at the sample points).
+    pub fn aggregated(&self, j: usize) -> Vec<f64> {
+        if j < self.n_out {
+            self.engine.last_aggregated(j).1.to_vec()
+        } else {
+            Vec::new()
+        }
+    }
+    /// Membership curves of every term of input (`output` false) or output `var`, `n` samples
+    /// each over the variable's range, concatenated term after term.
+    pub fn term_curves(&self, output: bool, var: usize, n: usize) -> Vec<f64> {
+        let f = self.engine.fis();
+        let vars = if output { &f.outputs } else { &f.inputs };
+        let Some(v) = vars.get(var) else {
+            return Vec::new();
+        };
+        if !(2..=2000).contains(&n) {
+            return Vec::new();
+        }
+        let mut out = Vec::with_capacity(n * v.terms.len());
+        for t in &v.terms {
+            for i in 0..n {
+                out.push(
+                    t.mf.eval(v.range[0] + (v.range[1] - v.range[0]) * i as f64 / (n - 1) as f64),
+                );
+            }
+        }
+        out
+    }
+    /// Control surface of output `out` over inputs ix, iy (grid x grid, row-major in y), others fixed at `base`.
+    pub fn surface(
+        &mut self,
+        ix: usize,
+        iy: usize,
+        out: usize,
+        grid: usize,
+        base: &[f64],
+    ) -> Vec<f64> {
+        let fis = self.engine.fis();
+        let n_in = fis.inputs.len();
+        if ix >= n_in
+            || iy >= n_in
+            || out >= self.n_out
+            || base.len() < n_in
+            || !(2..=400).contains(&grid)
+        {
+            return Vec::new();
+        }
+        let (rx, ry) = (fis.inputs[ix].range, fis.inputs[iy].range);
+        let mut x = base[..n_in].to_vec();
+        let mut y = vec![0.0; self.n_out];
+        let mut z = Vec::with_capacity(grid * grid);
+        for j in 0..grid {
+            for i in 0..grid {
+                x[ix] = rx[0] + (rx[1] - rx[0]) * i as f64 / (grid - 1) as f64;
+                x[iy] = ry[0] + (ry[1] - ry[0]) * j as f64 / (grid - 1) as f64;
+                self.engine.eval(&x, &mut y);
+                z.push(y[out]);
+            }
+        }
+        z
+    }
+}

@@ -1,0 +1,211 @@
+// End-to-end tests of the page in real headless Chromium.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import path from 'node:path';
+import os from 'node:os';
+import { serve, launch, openPage, waitStatus, b64url, shot, ROOT } from './harness.mjs';
+
+const BIN = path.join(ROOT, 'target/release/handsim');
+let srv;
+let browser;
+before(async () => {
+  srv = await serve();
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+  srv?.server.close();
+});
+
+function native(scenario) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'handsim-'));
+  const sp = path.join(dir, 's.json');
+  const cp = path.join(dir, 'r.csv');
+  fs.writeFileSync(sp, JSON.stringify(scenario));
+  const summary = JSON.parse(execFileSync(BIN, ['run', sp, '--summary', '--out', cp], { encoding: 'utf8' }));
+  const lines = fs.readFileSync(cp, 'utf8').trim().split('\n');
+  const names = lines[0].split(',');
+  const cols = names.map(() => []);
+  for (const l of lines.slice(1)) l.split(',').forEach((v, i) => cols[i].push(Number(v)));
+  return { summary, names, cols };
+}
+
+function compareSummaries(a, b, tol) {
+  for (const [k, v] of Object.entries(b)) {
+    if (k === 'solver') continue; // run time differs
+    if (typeof v === 'number') assert.ok(Math.abs(a[k] - v) <= tol * Math.max(1, Math.abs(v)), `summary.${k}: page ${a[k]} vs native ${v}`);
+    else assert.deepEqual(a[k], v, `summary.${k}`);
+  }
+}
+
+test('page loads, the worker reports ready, a run is drawn, no console errors', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  await page.click('[data-testid=run]');
+  await waitStatus(page, 'done');
+  const s = JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
+  assert.equal(s.targets_total, 7);
+  // the track canvas has the run drawn (non-background pixels along the path)
+  const drawn = await page.evaluate(() => window.handsim.app.runs.length);
+  assert.equal(drawn, 1);
+  const plots = await page.locator('.plot-cell canvas').count();
+  assert.ok(plots >= 4, `${plots} plot canvases`);
+  await shot(page, 'main-1366x768.png');
+  assert.deepEqual(errors, []);
+});
+
+test('wasm in the worker gives the same numbers as the native CLI (<= 1e-12 relative)', async () => {
+  const scen = JSON.parse(fs.readFileSync(path.join(ROOT, '../shared/contract/constant_steer.json'), 'utf8'));
+  for (const sc of [scen, JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/scenarios/fs-table-5-1-45kmh-4dof.json'), 'utf8'))]) {
+    const ref = native(sc);
+    const { page, errors } = await openPage(browser, `${srv.url}#s=${b64url(sc)}`);
+    await waitStatus(page, 'done');
+    const got = await page.evaluate(() => {
+      const r = window.handsim.app.runs.at(-1);
+      return { names: r.names, cols: r.columns.map((c) => Array.from(c)), isF64: r.columns.every((c) => c instanceof Float64Array) };
+    });
+    assert.ok(got.isF64, 'columns arrive as Float64Array');
+    assert.deepEqual(got.names, ref.names);
+    let worst = 0;
+    ref.cols.forEach((c, i) => c.forEach((v, j) => {
+      const w = got.cols[i][j];
+      const rel = Math.abs(w - v) / Math.max(1e-300, Math.abs(v), Math.abs(w));
+      if (v !== w) worst = Math.max(worst, rel);
+    }));
+    assert.ok(worst <= 1e-12, `worst relative difference ${worst}`);
+    const s = JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
+    compareSummaries(s, ref.summary, 1e-9);
+    assert.deepEqual(errors, []);
+    await page.close();
+  }
+});
+
+test('dragging a target re-runs and overlays a second run', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  await page.click('[data-testid=run]');
+  await waitStatus(page, 'done');
+  const pos = await page.evaluate(() => {
+    const t = window.handsim.track;
+    const [x, y] = t.toScreen(t.points[2]);
+    const r = t.canvas.getBoundingClientRect();
+    return { x: r.left + x, y: r.top + y };
+  });
+  await page.mouse.move(pos.x, pos.y);
+  await page.mouse.down();
+  await page.mouse.move(pos.x + 15, pos.y - 20, { steps: 5 });
+  await page.mouse.up();
+  await page.waitForFunction(() => window.handsim.app.runs.length === 2, null, { timeout: 10000 });
+  await waitStatus(page, 'done');
+  const labels = await page.locator('#legend li').allTextContents();
+  assert.equal(labels.length, 2);
+  assert.match(labels[1], /targets moved/);
+  await shot(page, 'drag-overlay.png');
+  assert.deepEqual(errors, []);
+});
+
+test('a bad link shows an error and the default preset, never a blank page', async () => {
+  for (const bad of ['#s=%%%notbase64', '#s=' + Buffer.from('{ not json').toString('base64url'), '#s=' + 'A'.repeat(300000), '#s=' + b64url({ model: '2dof', speed_kmh: 40 })]) {
+    const { page } = await openPage(browser, srv.url + bad);
+    await page.waitForFunction(() => {
+      const s = document.querySelector('[data-testid=status]').textContent;
+      return s !== 'loading' && s !== 'running';
+    }, null, { timeout: 20000 });
+    const status = await page.textContent('[data-testid=status]');
+    const box = await page.textContent('#error-box');
+    assert.notEqual(status, 'done', `status for ${bad.slice(0, 30)}`);
+    assert.ok(box.length > 10, `error shown for ${bad.slice(0, 30)}: ${box}`);
+    const name = await page.textContent('#scenario-name');
+    assert.ok(name.length > 3);
+    const html = await page.evaluate(() => document.body.innerHTML.includes('<script>alert'));
+    assert.equal(html, false);
+    await page.close();
+  }
+});
+
+test('every preset runs in the page without console errors', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  const res = await page.evaluate(async () => {
+    const { bridge, app } = window.handsim;
+    const out = [];
+    for (const [name, text] of Object.entries(app.presets.scenarios)) {
+      try {
+        const m = await bridge.run(text);
+        out.push({ name, ok: true, rows: m.columns[0].length });
+      } catch (e) {
+        out.push({ name, ok: false, error: e.message });
+      }
+    }
+    return out;
+  });
+  const failed = res.filter((r) => !r.ok);
+  assert.deepEqual(failed, []);
+  assert.ok(res.length >= 40, `${res.length} presets`);
+  assert.deepEqual(errors, []);
+});
+
+test('fuzzy panel: load yaw_control.fis, move a slider, a rule row strength changes', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  await page.click('[data-testid=tab-fuzzy]');
+  await page.setInputFiles('[data-testid=fuzzy-file]', path.join(ROOT, '../shared/fis/yaw_control.fis'));
+  await page.waitForFunction(() => document.querySelectorAll('[data-testid=fuzzy-rules] tr').length === 127, null, { timeout: 10000 });
+  const before = await page.evaluate(() => [...document.querySelectorAll('[data-testid=fuzzy-rules] tr[data-rule]')].map((r) => Number(r.dataset.strength)));
+  await page.locator('[data-testid=fuzzy-slider-0]').fill('10');
+  await page.waitForFunction((b) => {
+    const now = [...document.querySelectorAll('[data-testid=fuzzy-rules] tr[data-rule]')].map((r) => Number(r.dataset.strength));
+    return now.some((v, i) => v !== b[i]);
+  }, before, { timeout: 5000 });
+  await shot(page, 'fuzzy-panel.png');
+  // a malformed file shows its problems in the panel
+  const bad = path.join(os.tmpdir(), 'bad.fis');
+  fs.writeFileSync(bad, fs.readFileSync(path.join(ROOT, '../shared/fis/path_2dof.fis'), 'utf8').replace("'trimf',[-2 0 2]", "'trimf',[2 0 -2]").replace('NumMFs=7', 'NumMFs=6'));
+  await page.setInputFiles('[data-testid=fuzzy-file]', bad);
+  await page.waitForFunction(() => /problem/.test(document.querySelector('.fz-msg').textContent), null, { timeout: 5000 });
+  const msg = await page.textContent('.fz-msg');
+  assert.match(msg, /line \d+/);
+  assert.deepEqual(errors, []);
+});
+
+test('sweep view: speed sweep with progress, and the 1920x1080 layout', async () => {
+  const { page, errors } = await openPage(browser, srv.url, { width: 1920, height: 1080 });
+  await waitStatus(page, 'ready');
+  await page.click('[data-testid=run]');
+  await waitStatus(page, 'done');
+  await shot(page, 'main-1920x1080.png');
+  await page.click('[data-testid=tab-sweep]');
+  await page.click('[data-testid=sweep-run]');
+  await waitStatus(page, 'done', 60000);
+  const v = await page.evaluate(() => document.getElementById('sweep-progress').value);
+  assert.equal(v, 1);
+  assert.ok((await page.locator('#sweep-plots canvas').count()) >= 4);
+  await shot(page, 'sweep.png');
+  assert.deepEqual(errors, []);
+});
+
+test('share button makes a #s= link that reproduces the scenario', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  await page.fill('#p-speed_kmh', '33');
+  await page.dispatchEvent('#p-speed_kmh', 'change');
+  await waitStatus(page, 'done');
+  await page.click('[data-testid=share]');
+  const link = await page.inputValue('[data-testid=share-link]');
+  assert.match(link, /#s=[A-Za-z0-9_-]+$/);
+  const { page: p2 } = await openPage(browser, link);
+  await waitStatus(p2, 'done');
+  const a = await page.getAttribute('[data-testid=summary]', 'data-summary');
+  const b = await p2.getAttribute('[data-testid=summary]', 'data-summary');
+  const [sa, sb] = [JSON.parse(a), JSON.parse(b)];
+  delete sa.solver;
+  delete sb.solver;
+  assert.deepEqual(sa, sb);
+  // an invalid field is not sent: inline error, status says so
+  await page.fill('#p-vehicle-mass_kg', '-3');
+  await page.dispatchEvent('#p-vehicle-mass_kg', 'change');
+  assert.match(await page.textContent('[data-testid=status]'), /Mass/);
+  assert.deepEqual(errors, []);
+});

@@ -1,0 +1,577 @@
+// HandSim Web page: wires the worker bridge, the parameter forms, the track editor and
+// animation, the plots, runs overlay, share links, export, sweeps, the fuzzy panel and lessons.
+// The page computes no physics: every number comes from the worker.
+import { SimBridge } from './bridge.js';
+import { PlotPanel, RUN_COLORS, CHANNELS } from './plots.js';
+import { Track } from './track.js';
+import { renderParams, getPath } from './params.js';
+import { decodeHash, shareUrl } from './share.js';
+import { FuzzyPanel } from './fuzzy-panel.js';
+import { LESSONS } from './lessons.js';
+import uPlot from '../vendor/uPlot.esm.js';
+
+const DEFAULT_PRESET = 'fs-table-5-1-40kmh-2dof';
+const MAX_RUNS = 5;
+const $ = (id) => document.getElementById(id);
+
+const app = {
+  scenario: null,
+  runs: [],
+  presets: null,
+  time: 0,
+  playing: false,
+  speed: 1,
+  fieldErrors: [],
+  runCounter: 0,
+  debounce: null,
+};
+
+function setStatus(text, kind = text) {
+  const s = $('status');
+  s.textContent = text;
+  s.dataset.kind = kind;
+  s.classList.toggle('error', kind === 'error');
+}
+function showError(msg) {
+  $('error-box').textContent = msg;
+  $('error-box').hidden = !msg;
+}
+
+class Run {
+  constructor(msg, scenario, n) {
+    this.names = msg.names;
+    this.columns = msg.columns;
+    this.summary = msg.summary;
+    this.scenario = scenario;
+    this.n = n;
+    this.index = new Map(this.names.map((nm, i) => [nm, i]));
+    this.color = RUN_COLORS[(n - 1) % RUN_COLORS.length];
+    this.label = `run ${n}`;
+  }
+  col(name) {
+    const i = this.index.get(name);
+    return i === undefined ? new Float64Array(0) : this.columns[i];
+  }
+  get tEnd() {
+    const t = this.col('t_s');
+    return t.length ? t[t.length - 1] : 0;
+  }
+}
+
+// ------------------------------------------------------------------ scenario handling
+function resolveVehicle(s) {
+  if (typeof s.vehicle === 'string') {
+    const text = app.presets.vehicles[s.vehicle];
+    if (!text) throw new Error(`vehicle: no preset named "${s.vehicle}"`);
+    s.vehicle = JSON.parse(text);
+  }
+  return s;
+}
+
+function loadScenario(s, { run = false } = {}) {
+  app.scenario = resolveVehicle(structuredClone(s));
+  $('scenario-name').textContent = app.scenario.name || 'custom scenario';
+  renderParams($('params'), app.scenario, onParamsChanged);
+  const pts = app.scenario.manoeuvre?.kind === 'path' ? app.scenario.manoeuvre.points_m : null;
+  track.setScenario(pts, app.scenario.vehicle, app.scenario.driver?.hit_radius_m ?? 1);
+  track.resetView();
+  if (run) runNow();
+}
+
+function onParamsChanged(scenario, errors, key) {
+  app.fieldErrors = errors;
+  if (errors.length) {
+    setStatus(`fix the parameters: ${errors[0]}`, 'error');
+    return;
+  }
+  if (['model', 'manoeuvre.kind', 'vehicle.tyre.kind'].includes(key)) {
+    renderParams($('params'), app.scenario, onParamsChanged);
+    const pts = app.scenario.manoeuvre?.kind === 'path' ? app.scenario.manoeuvre.points_m : null;
+    track.setScenario(pts, app.scenario.vehicle, app.scenario.driver?.hit_radius_m ?? 1);
+  }
+  scheduleRun();
+}
+
+function scheduleRun() {
+  clearTimeout(app.debounce);
+  app.debounce = setTimeout(runNow, 250);
+}
+
+async function runNow() {
+  clearTimeout(app.debounce);
+  if (app.fieldErrors.length) {
+    setStatus(`fix the parameters: ${app.fieldErrors[0]}`, 'error');
+    return;
+  }
+  const scenario = structuredClone(app.scenario);
+  setStatus('running');
+  const t0 = performance.now();
+  try {
+    const msg = await bridge.run(scenario);
+    const run = new Run(msg, scenario, ++app.runCounter);
+    app.runs.push(run);
+    while (app.runs.length > MAX_RUNS) app.runs.shift();
+    relabel();
+    showError('');
+    drawRuns();
+    showSummary(run);
+    app.lastRunMs = performance.now() - t0;
+    setStatus('done');
+    setTime(app.playing ? 0 : run.tEnd);
+  } catch (e) {
+    if (e.superseded) return;
+    showError(e.message);
+    setStatus(e.message, 'error');
+  }
+}
+
+function flatten(o, prefix = '', out = {}) {
+  for (const [k, v] of Object.entries(o ?? {})) {
+    const key = prefix ? `${prefix}.${k}` : k;
+    if (v && typeof v === 'object' && !Array.isArray(v)) flatten(v, key, out);
+    else out[key] = Array.isArray(v) ? JSON.stringify(v) : v;
+  }
+  return out;
+}
+
+/** Labels say what differs from the first run shown, e.g. "speed_kmh 45 → 50". */
+function relabel() {
+  const base = flatten(app.runs[0]?.scenario);
+  app.runs.forEach((r, k) => {
+    r.color = RUN_COLORS[k % RUN_COLORS.length];
+    if (k === 0) {
+      r.label = `run ${r.n}: ${r.scenario.name || 'scenario'}`;
+      return;
+    }
+    const f = flatten(r.scenario);
+    const keys = new Set([...Object.keys(base), ...Object.keys(f)]);
+    const diffs = [];
+    for (const key of keys) {
+      if (key === 'name' || key.startsWith('notes') || key.startsWith('vehicle.notes')) continue;
+      if (base[key] !== f[key]) {
+        diffs.push(key === 'manoeuvre.points_m' ? 'targets moved' : `${key.replace(/^vehicle\./, '')} ${short(base[key])} → ${short(f[key])}`);
+      }
+    }
+    r.label = `run ${r.n}: ${diffs.length ? diffs.slice(0, 3).join(', ') + (diffs.length > 3 ? ', …' : '') : 'same as run ' + app.runs[0].n}`;
+  });
+}
+function short(v) {
+  if (v === undefined) return '—';
+  const s = String(v);
+  return s.length > 18 ? s.slice(0, 16) + '…' : s;
+}
+
+function drawRuns() {
+  track.setRuns(app.runs);
+  plots.setRuns(app.runs);
+  const legend = $('legend');
+  legend.replaceChildren();
+  for (const r of app.runs) {
+    const li = document.createElement('li');
+    const sw = document.createElement('span');
+    sw.className = 'swatch';
+    sw.style.background = r.color;
+    const txt = document.createElement('span');
+    txt.textContent = r.label;
+    const x = document.createElement('button');
+    x.textContent = '×';
+    x.className = 'small';
+    x.title = `Remove ${r.label}`;
+    x.setAttribute('aria-label', `Remove run ${r.n}`);
+    x.onclick = () => {
+      app.runs = app.runs.filter((q) => q !== r);
+      relabel();
+      drawRuns();
+      if (app.runs.length) showSummary(app.runs[app.runs.length - 1]);
+    };
+    li.append(sw, txt, x);
+    legend.append(li);
+  }
+  $('run-count').textContent = `${app.runs.length} of ${MAX_RUNS} runs shown`;
+  if (app.runs.length === 1 || !track._viewed) {
+    track.resetView();
+    track._viewed = true;
+  }
+}
+
+function showSummary(run) {
+  const s = run.summary;
+  const el = $('summary');
+  el.dataset.summary = JSON.stringify(s);
+  const rows = [];
+  if (s.targets_total) {
+    rows.push(['Targets hit', `${s.targets_reached} of ${s.targets_total}${s.completed ? ' (completed)' : ''}`]);
+    rows.push(['Misses (m)', s.miss_m.map((m) => m.toFixed(2)).join(', ')]);
+  }
+  rows.push(['Time', `${s.time_s.toFixed(2)} s (${s.end_reason.replace('_', ' ')})`]);
+  rows.push(['Distance driven', `${s.distance_m.toFixed(2)} m`]);
+  rows.push(['Lost control', s.lost_control ? 'yes' : 'no']);
+  if (s.yaw_rate_ss_degps !== undefined) rows.push(['Steady yaw rate', `${s.yaw_rate_ss_degps.toFixed(3)} deg/s`]);
+  if (s.lat_acc_ss_mps2 !== undefined) rows.push(['Steady lat. acc.', `${s.lat_acc_ss_mps2.toFixed(3)} m/s²`]);
+  if (s.understeer_gradient_deg_per_g !== undefined) rows.push(['Understeer gradient', `${s.understeer_gradient_deg_per_g.toFixed(3)} deg/g`]);
+  rows.push(['Steer characteristic', `${s.steer_characteristic} (linear K ${s.understeer_gradient_linear_deg_per_g.toFixed(3)} deg/g)`]);
+  if (s.characteristic_speed_kmh) rows.push(['Characteristic speed', `${s.characteristic_speed_kmh.toFixed(1)} km/h`]);
+  if (s.critical_speed_kmh) rows.push(['Critical speed', `${s.critical_speed_kmh.toFixed(1)} km/h`]);
+  rows.push(['Max lat. acc.', `${s.max_lat_acc_mps2.toFixed(2)} m/s²`]);
+  if (s.max_roll_deg) rows.push(['Max roll', `${s.max_roll_deg.toFixed(2)} deg`]);
+  if (s.max_brake_pressure_mpa !== undefined) rows.push(['Max brake pressure', `${s.max_brake_pressure_mpa.toFixed(2)} MPa`]);
+  rows.push(['Solver', `${s.solver.steps} steps, ${s.solver.run_time_ms.toFixed(1)} ms`]);
+  const tbl = document.createElement('table');
+  for (const [k, v] of rows) {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.textContent = k;
+    const td = document.createElement('td');
+    td.textContent = v;
+    tr.append(th, td);
+    tbl.append(tr);
+  }
+  const warn = document.createElement('ul');
+  warn.className = 'warnings';
+  for (const w of s.warnings) {
+    const li = document.createElement('li');
+    li.textContent = w;
+    warn.append(li);
+  }
+  el.replaceChildren(tbl, warn);
+}
+
+// ------------------------------------------------------------------ animation
+function latest() {
+  return app.runs[app.runs.length - 1];
+}
+function setTime(t) {
+  const r = latest();
+  const tEnd = r ? r.tEnd : 0;
+  app.time = Math.max(0, Math.min(tEnd, t));
+  track.setTime(app.time);
+  plots.setTime(app.time);
+  $('scrub').max = tEnd;
+  $('scrub').value = app.time;
+  $('time-label').textContent = `${app.time.toFixed(2)} / ${tEnd.toFixed(2)} s`;
+  if (r && fuzzy && !$('view-fuzzy').hidden) {
+    const i = Math.round(app.time / (r.col('t_s')[1] - r.col('t_s')[0] || 0.01));
+    const v = {};
+    const map = { Error1: 'error1_deg', Error2: 'error2_deg', Distance: 'distance_to_target_m', Speed: 'speed_kmh' };
+    for (const [k, c] of Object.entries(map)) if (r.index.has(c)) v[k] = r.col(c)[i];
+    fuzzy.followInputs(v);
+  }
+}
+let lastFrame = 0;
+function frame(ts) {
+  if (!app.playing) return;
+  const dt = lastFrame ? (ts - lastFrame) / 1000 : 0;
+  lastFrame = ts;
+  const r = latest();
+  if (!r) return;
+  setTime(app.time + dt * app.speed);
+  if (app.time >= r.tEnd) {
+    app.playing = false;
+    $('play').textContent = '▶ Play';
+    return;
+  }
+  requestAnimationFrame(frame);
+}
+function togglePlay() {
+  const r = latest();
+  if (!r) return;
+  app.playing = !app.playing;
+  $('play').textContent = app.playing ? '❚❚ Pause' : '▶ Play';
+  if (app.playing) {
+    if (app.time >= r.tEnd) app.time = 0;
+    lastFrame = 0;
+    requestAnimationFrame(frame);
+  }
+}
+
+// ------------------------------------------------------------------ export, share, files
+function download(name, text, type) {
+  const a = document.createElement('a');
+  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.download = name;
+  a.click();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}
+function exportCsv() {
+  const r = latest();
+  if (!r) return setStatus('run a scenario first', 'error');
+  const n = r.col('t_s').length;
+  const lines = [r.names.join(',')];
+  for (let i = 0; i < n; i++) lines.push(r.columns.map((c) => String(c[i])).join(','));
+  download('handsim-run.csv', lines.join('\n') + '\n', 'text/csv');
+}
+function exportJson() {
+  const r = latest();
+  download('handsim-run.json', JSON.stringify({ scenario: r ? r.scenario : app.scenario, summary: r?.summary ?? null }, null, 2), 'application/json');
+}
+function exportPng() {
+  const a = document.createElement('a');
+  a.href = track.toPng();
+  a.download = 'handsim-track.png';
+  a.click();
+}
+async function share() {
+  const url = shareUrl(app.scenario);
+  const out = $('share-link');
+  out.value = url;
+  out.hidden = false;
+  out.select();
+  try {
+    await navigator.clipboard.writeText(url);
+    setStatus('done', 'done');
+    $('share-note').textContent = 'Link copied to the clipboard.';
+  } catch {
+    $('share-note').textContent = 'Copy the link from the box.';
+  }
+  history.replaceState(null, '', url);
+}
+
+function fileLoader(input, apply) {
+  input.onchange = async () => {
+    const f = input.files?.[0];
+    if (!f) return;
+    try {
+      apply(await f.text(), f.name);
+      renderParams($('params'), app.scenario, onParamsChanged);
+      runNow();
+    } catch (e) {
+      showError(`${f.name}: ${e.message}`);
+      setStatus(`${f.name}: ${e.message}`, 'error');
+    }
+    input.value = '';
+  };
+}
+
+// ------------------------------------------------------------------ sweep view
+async function runSweep() {
+  const key = $('sweep-key').value.trim();
+  const a = Number($('sweep-start').value);
+  const b = Number($('sweep-stop').value);
+  const st = Number($('sweep-step').value);
+  if (!key || !Number.isFinite(a) || !Number.isFinite(b) || !(st > 0) || b < a) return setStatus('sweep: give a key and start ≤ stop with step > 0', 'error');
+  const values = [];
+  for (let v = a; v <= b + 1e-9; v += st) values.push(Math.round(v * 1e6) / 1e6);
+  if (values.length > 200) return setStatus('sweep: at most 200 runs', 'error');
+  const bar = $('sweep-progress');
+  bar.value = 0;
+  setStatus('running');
+  const t0 = performance.now();
+  try {
+    const res = await bridge.request('sweep', { scenario: JSON.stringify(app.scenario), key, values }, { onProgress: (p) => (bar.value = p) });
+    bar.value = 1;
+    drawSweep(key, res.rows);
+    $('sweep-time').textContent = `${values.length} runs in ${(performance.now() - t0).toFixed(0)} ms`;
+    setStatus('done');
+  } catch (e) {
+    setStatus(e.message, 'error');
+  }
+}
+let sweepPlots = [];
+function drawSweep(key, rows) {
+  const box = $('sweep-plots');
+  sweepPlots.forEach((p) => p.destroy());
+  sweepPlots = [];
+  box.replaceChildren();
+  const x = rows.map((r) => r.value);
+  const pick = (f) => rows.map((r) => (r.summary ? f(r.summary) : null));
+  const path = rows.some((r) => r.summary?.targets_total > 0);
+  const steer = app.scenario.manoeuvre?.steer_deg;
+  const sets = path
+    ? [
+        ['Time to complete (s)', pick((s) => s.time_s)],
+        ['Distance driven (m)', pick((s) => s.distance_m)],
+        ['Largest miss (m)', pick((s) => Math.max(...s.miss_m))],
+        ['Targets hit', pick((s) => s.targets_reached)],
+      ]
+    : [
+        ['Yaw gain r/δ (1/s)', pick((s) => (s.yaw_rate_ss_degps !== undefined && steer ? s.yaw_rate_ss_degps / steer : null))],
+        ['Steady lateral acceleration (m/s²)', pick((s) => s.lat_acc_ss_mps2 ?? null)],
+        ['Understeer gradient (deg/g)', pick((s) => s.understeer_gradient_deg_per_g ?? null)],
+        ['Max sideslip (deg)', pick((s) => s.max_sideslip_deg)],
+      ];
+  const errs = rows.filter((r) => r.error);
+  if (errs.length) $('sweep-time').textContent = `${errs.length} runs failed: ${errs[0].error}`;
+  for (const [label, y] of sets) {
+    const cell = document.createElement('div');
+    cell.className = 'plot-cell';
+    box.append(cell);
+    const r = cell.getBoundingClientRect();
+    sweepPlots.push(new uPlot({
+      width: Math.max(220, r.width), height: 200, legend: { show: false }, scales: { x: { time: false } },
+      series: [{ label: key }, { label, stroke: RUN_COLORS[0], width: 2, points: { show: true, size: 6 } }],
+      axes: [{ label: key }, { label, size: 56 }],
+    }, [x, y], cell));
+  }
+}
+
+// ------------------------------------------------------------------ lessons
+function showLesson(id) {
+  const l = LESSONS.find((q) => q.id === id);
+  if (!l) return;
+  const box = $('lesson');
+  box.replaceChildren();
+  const h = document.createElement('h3');
+  h.textContent = l.title;
+  const ol = document.createElement('ol');
+  for (const s of l.steps) {
+    const li = document.createElement('li');
+    li.textContent = s;
+    ol.append(li);
+  }
+  const close = document.createElement('button');
+  close.textContent = 'Close lesson';
+  close.onclick = () => (box.hidden = true);
+  box.append(h, ol, close);
+  box.hidden = false;
+  app.runs = [];
+  loadScenario(JSON.parse(app.presets.scenarios[l.preset]), { run: true });
+}
+
+// ------------------------------------------------------------------ views
+function showView(name) {
+  for (const v of ['plots', 'fuzzy', 'sweep']) {
+    $(`view-${v}`).hidden = v !== name;
+    $(`tab-${v}`).setAttribute('aria-selected', String(v === name));
+  }
+  if (name === 'plots') plots.resize();
+  if (name === 'fuzzy' && !fuzzy.desc) {
+    const fisName = app.scenario.driver?.fis ?? (app.scenario.model === '4dof' ? 'yaw-control' : 'path-2dof');
+    const text = app.presets.fis[fisName] ?? (fisName.includes('[System]') ? fisName : app.presets.fis['path-2dof']);
+    fuzzy.pick.value = app.presets.fis[fisName] ? fisName : 'path-2dof';
+    fuzzy.load(text, fuzzy.pick.value);
+  }
+}
+
+// ------------------------------------------------------------------ boot
+const bridge = new SimBridge({
+  onStatus: (e) => {
+    if (e.kind === 'crash') {
+      showError(e.message + ' — restarting it.');
+      setStatus(e.message, 'error');
+    } else if (e.kind === 'restarted') setStatus('ready');
+  },
+});
+const track = new Track($('track'), {
+  onPointsChanged: (pts) => {
+    app.scenario.manoeuvre.points_m = pts;
+    scheduleRun();
+  },
+});
+const plots = new PlotPanel($('plots'), { onScrub: (t) => setTime(t) });
+let fuzzy = null;
+
+async function boot() {
+  setStatus('loading', 'running');
+  try {
+    await bridge.ready;
+    app.presets = (await bridge.request('presets', {})).presets;
+  } catch (e) {
+    setStatus(`the simulation core failed to load: ${e.message}`, 'error');
+    showError(`The simulation core failed to load: ${e.message}`);
+    return;
+  }
+  const presets = app.presets;
+  const sel = $('preset');
+  const groups = [
+    ['Fuzzy Pilot — Formula Student (Table 5.1/5.2)', (n) => n.startsWith('fs-')],
+    ['Fuzzy Pilot — passenger car (B1)', (n) => n.startsWith('b1-')],
+    ['Yaw control (ch. 7)', (n) => n.startsWith('yaw-') || n.startsWith('b2-')],
+    ['Car-201 suspension (ch. 6)', (n) => n.startsWith('car-201')],
+    ['Open loop and other', () => true],
+  ];
+  const used = new Set();
+  for (const [title, f] of groups) {
+    const og = document.createElement('optgroup');
+    og.label = title;
+    for (const n of Object.keys(presets.scenarios).sort()) {
+      if (used.has(n) || !f(n)) continue;
+      used.add(n);
+      const o = document.createElement('option');
+      o.value = n;
+      o.textContent = JSON.parse(presets.scenarios[n]).name || n;
+      og.append(o);
+    }
+    sel.append(og);
+  }
+  sel.onchange = () => {
+    app.runs = [];
+    drawRuns();
+    loadScenario(JSON.parse(presets.scenarios[sel.value]));
+    setStatus('ready');
+  };
+  const ls = $('lessons');
+  for (const l of LESSONS) {
+    const o = document.createElement('option');
+    o.value = l.id;
+    o.textContent = l.title;
+    ls.append(o);
+  }
+  ls.onchange = () => {
+    showLesson(ls.value);
+    ls.value = '';
+  };
+  fuzzy = new FuzzyPanel($('view-fuzzy'), bridge, { presets: { ...presets.fis } });
+
+  fileLoader($('load-vehicle'), (text) => {
+    const v = JSON.parse(text);
+    if (typeof v !== 'object' || Array.isArray(v)) throw new Error('a vehicle file holds one JSON object');
+    app.scenario.vehicle = v;
+  });
+  fileLoader($('load-tyre'), (text) => {
+    app.scenario.vehicle.tyre = { kind: 'table', table: JSON.parse(text) };
+  });
+  fileLoader($('load-fis'), (text) => {
+    if (app.scenario.manoeuvre?.kind !== 'path') throw new Error('a driver .fis is used by path scenarios only');
+    app.scenario.driver = { ...(app.scenario.driver ?? {}), fis: text };
+  });
+  fileLoader($('load-scenario'), (text) => {
+    app.runs = [];
+    loadScenario(JSON.parse(text));
+  });
+
+  const fromLink = decodeHash(location.hash);
+  if (fromLink.scenario) {
+    try {
+      loadScenario(fromLink.scenario, { run: true });
+      return;
+    } catch (e) {
+      fromLink.error = `The link's scenario cannot be used: ${e.message}`;
+    }
+  }
+  sel.value = DEFAULT_PRESET;
+  loadScenario(JSON.parse(presets.scenarios[DEFAULT_PRESET]));
+  if (fromLink.error) {
+    showError(`${fromLink.error} The default scenario is shown instead.`);
+    setStatus(fromLink.error, 'error');
+  } else setStatus('ready');
+}
+
+$('run').onclick = runNow;
+$('share').onclick = share;
+$('export-csv').onclick = exportCsv;
+$('export-json').onclick = exportJson;
+$('export-png').onclick = exportPng;
+$('reset-view').onclick = () => track.resetView();
+$('play').onclick = togglePlay;
+$('scrub').oninput = () => setTime(Number($('scrub').value));
+$('speed').onchange = () => (app.speed = Number($('speed').value));
+$('sweep-run').onclick = runSweep;
+$('clear-runs').onclick = () => {
+  app.runs = [];
+  drawRuns();
+};
+for (const v of ['plots', 'fuzzy', 'sweep']) $(`tab-${v}`).onclick = () => showView(v);
+window.addEventListener('hashchange', () => {
+  const d = decodeHash(location.hash);
+  if (d.scenario) loadScenario(d.scenario, { run: true });
+});
+window.addEventListener('resize', () => plots.resize());
+document.addEventListener('keydown', (e) => {
+  if (e.target.closest('input, select, textarea, canvas')) return;
+  if (e.key === ' ') {
+    e.preventDefault();
+    togglePlay();
+  }
+});
+window.handsim = { app, bridge, track, plots, CHANNELS, getPath };
+boot();

@@ -1,0 +1,157 @@
+// Time plots with uPlot: columns in, synced cursors, one series per run.
+import uPlot from '../vendor/uPlot.esm.js';
+
+export const RUN_COLORS = ['#1f6feb', '#d9480f', '#2f9e44', '#9c36b5', '#e8590c'];
+
+// label and unit of each channel (units on axes)
+export const CHANNELS = {
+  yaw_rate_degps: 'Yaw rate (deg/s)', yaw_deg: 'Yaw angle (deg)', yaw_acc_degps2: 'Yaw acceleration (deg/s²)',
+  lat_vel_mps: 'Lateral velocity (m/s)', lat_acc_mps2: 'Lateral acceleration (m/s²)', long_acc_mps2: 'Longitudinal acceleration (m/s²)',
+  speed_kmh: 'Speed (km/h)', steer_deg: 'Road-wheel steer (deg)', swa_deg: 'Steering-wheel angle (deg)', sideslip_deg: 'Sideslip (deg)',
+  yaw_gain_per_s: 'Yaw gain r/δ (1/s)', sideslip_gain: 'Sideslip gain β/δ (-)', curvature_gain_per_m: 'Curvature gain (1/m per rad)',
+  roll_deg: 'Roll angle (deg)', roll_rate_degps: 'Roll rate (deg/s)', roll_acc_degps2: 'Roll acceleration (deg/s²)', roll_gain_deg_per_mps2: 'Roll gain (deg per m/s²)',
+  fz_fl_n: 'Vertical load FL (N)', fz_fr_n: 'Vertical load FR (N)', fz_rl_n: 'Vertical load RL (N)', fz_rr_n: 'Vertical load RR (N)',
+  slip_front_deg: 'Slip angle front (deg)', slip_rear_deg: 'Slip angle rear (deg)', fy_front_n: 'Lateral force front axle (N)', fy_rear_n: 'Lateral force rear axle (N)',
+  cs_front_n_per_rad: 'Cornering stiffness front axle (N/rad)', cs_rear_n_per_rad: 'Cornering stiffness rear axle (N/rad)',
+  slip_fl_deg: 'Slip FL (deg)', slip_fr_deg: 'Slip FR (deg)', slip_rl_deg: 'Slip RL (deg)', slip_rr_deg: 'Slip RR (deg)',
+  fy_fl_n: 'Lateral force FL (N)', fy_fr_n: 'Lateral force FR (N)', fy_rl_n: 'Lateral force RL (N)', fy_rr_n: 'Lateral force RR (N)',
+  cs_fl_n_per_rad: 'Cornering stiffness FL (N/rad)', cs_fr_n_per_rad: 'Cornering stiffness FR (N/rad)', cs_rl_n_per_rad: 'Cornering stiffness RL (N/rad)', cs_rr_n_per_rad: 'Cornering stiffness RR (N/rad)',
+  brake_fl_mpa: 'Brake pressure FL (MPa)', brake_fr_mpa: 'Brake pressure FR (MPa)', brake_rl_mpa: 'Brake pressure RL (MPa)', brake_rr_mpa: 'Brake pressure RR (MPa)',
+  brake_force_fl_n: 'Brake force FL (N)', brake_force_fr_n: 'Brake force FR (N)', brake_force_rl_n: 'Brake force RL (N)', brake_force_rr_n: 'Brake force RR (N)',
+  throttle: 'Throttle (0-1)', drive_force_n: 'Drive force (N)', error1_deg: 'Error1 (deg)', error2_deg: 'Error2 (deg)',
+  distance_to_target_m: 'Distance to target (m)', target_index: 'Current target', no_rule_fired: 'No rule fired (0/1)', yaw_rate_ref_degps: 'Reference yaw rate (deg/s)',
+  x_m: 'X (m)', y_m: 'Y (m)',
+};
+export const DEFAULT_PLOTS = ['yaw_rate_degps', 'lat_acc_mps2', 'swa_deg', 'sideslip_deg'];
+
+export class PlotPanel {
+  /** container: element; onScrub(t) when the user moves the cursor over a plot */
+  constructor(container, { onScrub }) {
+    this.container = container;
+    this.onScrub = onScrub;
+    this.sync = uPlot.sync('handsim');
+    this.choices = [...DEFAULT_PLOTS];
+    this.plots = [];
+    this.runs = [];
+    this.programmatic = false;
+  }
+
+  setRuns(runs) {
+    this.runs = runs;
+    this.render();
+  }
+
+  available() {
+    const names = new Set();
+    for (const r of this.runs) for (const n of r.names) if (n !== 't_s') names.add(n);
+    return [...names];
+  }
+
+  render() {
+    this.container.replaceChildren();
+    this.plots.forEach((p) => p.destroy());
+    this.plots = [];
+    const avail = this.available();
+    this.choices.forEach((ch, k) => {
+      const cell = document.createElement('div');
+      cell.className = 'plot-cell';
+      const sel = document.createElement('select');
+      sel.setAttribute('aria-label', `Channel of plot ${k + 1}`);
+      sel.dataset.testid = `plot-channel-${k}`;
+      for (const n of avail.length ? avail : Object.keys(CHANNELS)) {
+        const o = document.createElement('option');
+        o.value = n;
+        o.textContent = CHANNELS[n] ?? n;
+        sel.append(o);
+      }
+      if (!avail.includes(ch) && avail.length) this.choices[k] = ch = avail.includes(DEFAULT_PLOTS[k]) ? DEFAULT_PLOTS[k] : avail[0];
+      sel.value = ch;
+      sel.onchange = () => {
+        this.choices[k] = sel.value;
+        this.render();
+      };
+      const png = document.createElement('button');
+      png.textContent = 'PNG';
+      png.title = 'Download this plot as PNG';
+      png.className = 'small';
+      png.onclick = () => this.exportPng(k);
+      const head = document.createElement('div');
+      head.className = 'plot-head';
+      head.append(sel, png);
+      const holder = document.createElement('div');
+      holder.className = 'plot-holder';
+      cell.append(head, holder);
+      this.container.append(cell);
+      this.plots.push(this.makePlot(holder, ch));
+    });
+  }
+
+  makePlot(holder, ch) {
+    // align runs on a common time base: uPlot needs one x array; use the longest run's t
+    const runs = this.runs.filter((r) => r.names.includes(ch));
+    const longest = runs.reduce((a, r) => (!a || r.col('t_s').length > a.col('t_s').length ? r : a), null);
+    const t = longest ? longest.col('t_s') : new Float64Array(0);
+    const data = [t];
+    const series = [{ label: 't (s)' }];
+    for (const r of runs) {
+      const y = r.col(ch);
+      const n = t.length;
+      const padded = new Array(n);
+      for (let i = 0; i < n; i++) padded[i] = i < y.length ? y[i] : null;
+      data.push(padded);
+      series.push({ label: r.label, stroke: r.color, width: r === this.runs[this.runs.length - 1] ? 2 : 1.25 });
+    }
+    const rect = holder.getBoundingClientRect();
+    const opts = {
+      width: Math.max(200, rect.width || 320),
+      height: Math.max(120, (rect.height || 200) - 4),
+      series,
+      legend: { show: false },
+      cursor: { sync: { key: this.sync.key }, drag: { x: true, y: false } },
+      scales: { x: { time: false } },
+      axes: [{ label: 'time (s)', size: 36 }, { label: CHANNELS[ch] ?? ch, size: 56 }],
+      hooks: {
+        setCursor: [
+          (u) => {
+            if (this.programmatic || u.cursor.idx == null || u.cursor.left < 0) return;
+            const tt = u.posToVal(u.cursor.left, 'x');
+            if (Number.isFinite(tt)) this.onScrub(tt);
+          },
+        ],
+      },
+    };
+    const u = new uPlot(opts, data, holder);
+    this.sync.sub(u);
+    return u;
+  }
+
+  /** Moves every plot's cursor to time t (from the animation). */
+  setTime(t) {
+    this.programmatic = true;
+    try {
+      for (const u of this.plots) {
+        if (!u.data[0].length) continue;
+        const left = u.valToPos(t, 'x');
+        u.setCursor({ left, top: 10 }, false);
+      }
+    } finally {
+      this.programmatic = false;
+    }
+  }
+
+  resize() {
+    this.plots.forEach((u) => {
+      const r = u.root.parentElement.getBoundingClientRect();
+      u.setSize({ width: Math.max(200, r.width), height: Math.max(120, r.height - 4) });
+    });
+  }
+
+  exportPng(k) {
+    const u = this.plots[k];
+    if (!u) return;
+    const a = document.createElement('a');
+    a.href = u.ctx.canvas.toDataURL('image/png');
+    a.download = `handsim-${this.choices[k]}.png`;
+    a.click();
+  }
+}

@@ -1,0 +1,119 @@
+// The simulation worker: a thin layer over the wasm core. One message in per request
+// ({id, type, ...}), one message out ({id, ok, ...}); result columns are transferred.
+import init, * as core from '../handsim.js';
+
+let ready = null;
+const fuzzy = new Map(); // handle -> FuzzySystem
+
+async function boot() {
+  await init();
+  return core;
+}
+
+function columnsOut(res) {
+  const columns = res.columns; // Array of Float64Array (JS-owned copies)
+  return { names: res.names, columns, summary: res.summary, transfer: columns.map((c) => c.buffer) };
+}
+
+const handlers = {
+  async run(msg) {
+    const res = core.run_scenario(msg.scenario);
+    const out = columnsOut(res);
+    return [{ names: out.names, columns: out.columns, summary: out.summary }, out.transfer];
+  },
+  async validate(msg) {
+    return [{ error: core.validate_scenario(msg.scenario) ?? null }, []];
+  },
+  async sweep(msg) {
+    // one summary per value; progress after each run
+    const base = JSON.parse(msg.scenario);
+    const rows = [];
+    const traces = [];
+    for (let i = 0; i < msg.values.length; i++) {
+      const s = structuredClone(base);
+      setPath(s, msg.key, msg.values[i]);
+      let summary = null;
+      let err = null;
+      try {
+        const res = core.run_scenario(JSON.stringify(s));
+        summary = res.summary;
+        if (msg.keepTraces) {
+          const ix = res.names.indexOf('x_m');
+          const iy = res.names.indexOf('y_m');
+          traces.push({ x: res.columns[ix], y: res.columns[iy] });
+        }
+      } catch (e) {
+        err = String(e.message ?? e);
+      }
+      rows.push({ value: msg.values[i], summary, error: err });
+      self.postMessage({ id: msg.id, progress: (i + 1) / msg.values.length });
+    }
+    return [{ rows, traces }, traces.flatMap((t) => [t.x.buffer, t.y.buffer])];
+  },
+  async presets(msg) {
+    const kinds = ['scenarios', 'vehicles', 'tyres', 'fis'];
+    const out = {};
+    for (const k of kinds) {
+      out[k] = {};
+      for (const n of core.preset_names(k)) out[k][n] = core.preset(k, n);
+    }
+    return [{ presets: out }, []];
+  },
+  async fisDescribe(msg) {
+    return [{ description: JSON.parse(core.fis_describe(msg.text)) }, []];
+  },
+  async fisLoad(msg) {
+    const sys = new core.FuzzySystem(msg.text, msg.points ?? 101);
+    fuzzy.get(msg.handle)?.free();
+    fuzzy.set(msg.handle, sys);
+    return [{ loaded: true }, []];
+  },
+  async fisEval(msg) {
+    const sys = fuzzy.get(msg.handle);
+    if (!sys) throw new Error('no fuzzy system loaded');
+    const y = sys.eval(Float64Array.from(msg.x));
+    const firing = sys.firing();
+    const agg = msg.aggregated ? Array.from({ length: y.length }, (_, j) => sys.aggregated(j)) : [];
+    return [{ y, firing, aggregated: agg }, []];
+  },
+  async fisCurves(msg) {
+    const sys = fuzzy.get(msg.handle);
+    if (!sys) throw new Error('no fuzzy system loaded');
+    const c = sys.term_curves(msg.output, msg.var, msg.n);
+    return [{ curves: c }, [c.buffer]];
+  },
+  async fisSurface(msg) {
+    const sys = fuzzy.get(msg.handle);
+    if (!sys) throw new Error('no fuzzy system loaded');
+    const z = sys.surface(msg.ix, msg.iy, msg.out, msg.grid, Float64Array.from(msg.base));
+    return [{ z }, [z.buffer]];
+  },
+};
+
+function setPath(obj, key, value) {
+  const parts = key.split('.');
+  let cur = obj;
+  for (let i = 0; i < parts.length - 1; i++) {
+    if (typeof cur[parts[i]] !== 'object' || cur[parts[i]] === null) cur[parts[i]] = {};
+    cur = cur[parts[i]];
+  }
+  cur[parts[parts.length - 1]] = value;
+}
+
+self.onmessage = async (ev) => {
+  const msg = ev.data;
+  try {
+    if (!ready) ready = boot();
+    await ready;
+    if (msg.type === 'hello') {
+      self.postMessage({ id: msg.id, ok: true, ready: true });
+      return;
+    }
+    const h = handlers[msg.type];
+    if (!h) throw new Error(`unknown request type ${msg.type}`);
+    const [payload, transfer] = await h(msg);
+    self.postMessage({ id: msg.id, ok: true, ...payload }, transfer);
+  } catch (e) {
+    self.postMessage({ id: msg.id, ok: false, error: String(e?.message ?? e) });
+  }
+};

@@ -156,7 +156,8 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
                 fy[i] = fy[i].clamp(-cap, cap);
             }
         }
-        let sum_fy_body = (fy[FL] + fy[FR]) * cd + (fx[FL] + fx[FR]) * sd + fy[RL] + fy[RR];
+        // sums are taken per axle (left + right) first, so a mirrored manoeuvre mirrors exactly
+        let sum_fy_body = ((fy[FL] + fy[FR]) * cd + (fx[FL] + fx[FR]) * sd) + (fy[RL] + fy[RR]);
         ay = sum_fy_body / v.mass_kg;
     }
     // body-frame forces and yaw moment of each wheel at (x_i, y_i) steered by delta_i
@@ -166,15 +167,17 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         (-v.b_m, 0.5 * v.track_rear_m),
         (-v.b_m, -0.5 * v.track_rear_m),
     ];
-    let mut fxb = 0.0;
-    let mut mz = 0.0;
+    let mut bxs = [0.0; 4];
+    let mut mzs = [0.0; 4];
     for i in 0..4 {
         let (s, c) = if i < 2 { (sd, cd) } else { (0.0, 1.0) };
         let bx = fx[i] * c - fy[i] * s;
         let by = fx[i] * s + fy[i] * c;
-        fxb += bx;
-        mz += pos[i].0 * by - pos[i].1 * bx;
+        bxs[i] = bx;
+        mzs[i] = pos[i].0 * by - pos[i].1 * bx;
     }
+    let fxb = (bxs[FL] + bxs[FR]) + (bxs[RL] + bxs[RR]);
+    let mz = (mzs[FL] + mzs[FR]) + (mzs[RL] + mzs[RR]);
     let uu = x[IU];
     let resist = v.rolling_resistance_coeff * v.mass_kg * G_MPS2
         + 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2 * uu * uu;

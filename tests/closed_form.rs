@@ -1,0 +1,290 @@
+//! The dynamics against results we did not write: the linear bicycle's closed-form steady
+//! state and the eigenvalues of its system matrix (nalgebra), symmetry, limits and load sums.
+use handsim_core::model::*;
+use handsim_core::run::run;
+use handsim_core::scenario::Scenario;
+use nalgebra::{Matrix2, Vector2};
+use serde_json::json;
+
+fn clock() -> f64 {
+    0.0
+}
+
+fn bicycle(
+    m: f64,
+    izz: f64,
+    a: f64,
+    b: f64,
+    cf: f64,
+    cr: f64,
+    u_kmh: f64,
+    steer_deg: f64,
+    duration: f64,
+) -> serde_json::Value {
+    json!({
+        "model": "2dof", "speed_kmh": u_kmh, "duration_s": duration,
+        "solver": {"method": "accurate"},
+        "vehicle": {"mass_kg": m, "izz_kgm2": izz, "a_m": a, "b_m": b, "steering_ratio": 16,
+            "tyre": {"kind": "linear", "cornering_stiffness_front_n_per_rad": cf, "cornering_stiffness_rear_n_per_rad": cr}},
+        "manoeuvre": {"kind": "constant_steer", "steer_deg": steer_deg}
+    })
+}
+
+// (m, Izz, a, b, Cf, Cr, speed km/h): understeering, neutral and an oversteering car below its
+// critical speed
+const CARS: &[(f64, f64, f64, f64, f64, f64, f64)] = &[
+    (1200.0, 1728.0, 1.1, 1.2, 74000.0, 69000.0, 60.0),
+    (1700.0, 3136.0, 1.112, 1.588, 80000.0, 90000.0, 80.0),
+    (300.0, 200.0, 0.821, 0.821, 40000.0, 40000.0, 45.0),
+    (1500.0, 2500.0, 1.4, 1.1, 70000.0, 50000.0, 50.0), // oversteer: a Cf > b Cr
+];
+
+#[test]
+fn steady_state_matches_closed_form() {
+    for &(m, izz, a, b, cf, cr, v) in CARS {
+        let sc = Scenario::from_value(bicycle(m, izz, a, b, cf, cr, v, 1.5, 30.0)).unwrap();
+        let out = run(&sc, &clock);
+        let u = v / 3.6;
+        let l = a + b;
+        let k = m / l * (b / cf - a / cr); // rad per m/s^2
+        let delta = 1.5f64.to_radians();
+        let r_ss = u * delta / (l + k * u * u);
+        // sideslip at the CG: beta = (b/L - m a U^2/(L^2 Cr)) / (1 + K U^2/L) * delta
+        let beta_ss = (b / l - m * a * u * u / (l * l * cr)) / (1.0 + k * u * u / l) * delta;
+        let r = out
+            .columns
+            .get("yaw_rate_degps")
+            .unwrap()
+            .last()
+            .unwrap()
+            .to_radians();
+        let vy = *out.columns.get("lat_vel_mps").unwrap().last().unwrap();
+        assert!(
+            (r - r_ss).abs() / r_ss.abs() < 1e-3,
+            "car {m}: r {r} vs {r_ss}"
+        );
+        assert!(
+            (vy / u - beta_ss).abs() / beta_ss.abs().max(1e-6) < 1e-3,
+            "car {m}: beta {} vs {beta_ss}",
+            vy / u
+        );
+        let k_sum = out.summary.understeer_gradient_linear_deg_per_g;
+        assert!((k_sum - k.to_degrees() * 9.81).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn transient_matches_eigenvalues() {
+    // the yaw-rate step response of a linear 2x2 system: x(t) = x_ss + sum c_i v_i exp(l_i t);
+    // compare the simulated r(t) with the modal solution built from nalgebra's eigen-decomposition
+    for &(m, izz, a, b, cf, cr, v) in CARS {
+        let u = v / 3.6;
+        let delta = 1.5f64.to_radians();
+        // x = [V, r]: C4 with cos(delta) on the front force (constant delta)
+        let cd = delta.cos();
+        let am = Matrix2::new(
+            -(cf * cd + cr) / (m * u),
+            -(a * cf * cd - b * cr) / (m * u) - u,
+            -(a * cf * cd - b * cr) / (izz * u),
+            -(a * a * cf * cd + b * b * cr) / (izz * u),
+        );
+        let bv = Vector2::new(cf * delta * cd / m, a * cf * delta * cd / izz);
+        let x_ss = -am.try_inverse().unwrap() * bv;
+        let eig = am.complex_eigenvalues();
+        // solve by the matrix exponential through the 2x2 Cayley-Hamilton formula (exact)
+        let expm = |t: f64| -> Matrix2<f64> {
+            let (l1, l2) = (eig[0], eig[1]);
+            let i2 = Matrix2::identity();
+            if (l1 - l2).norm() < 1e-12 {
+                let l = l1.re;
+                (l * t).exp() * (i2 + (am - i2 * l) * t)
+            } else if l1.im.abs() > 1e-12 {
+                let (s, w) = (l1.re, l1.im.abs());
+                (s * t).exp() * (i2 * (w * t).cos() + (am - i2 * s) * ((w * t).sin() / w))
+            } else {
+                let (l1, l2) = (l1.re, l2.re);
+                ((am - i2 * l2) * (l1 * t).exp() - (am - i2 * l1) * (l2 * t).exp()) / (l1 - l2)
+            }
+        };
+        let sc = Scenario::from_value(bicycle(m, izz, a, b, cf, cr, v, 1.5, 3.0)).unwrap();
+        let out = run(&sc, &clock);
+        let t = out.columns.get("t_s").unwrap();
+        let r = out.columns.get("yaw_rate_degps").unwrap();
+        let mut worst: f64 = 0.0;
+        for i in (0..t.len()).step_by(7) {
+            let x = x_ss - expm(t[i]) * x_ss;
+            worst = worst.max((r[i].to_radians() - x[1]).abs() / x_ss[1].abs());
+        }
+        assert!(worst < 1e-3, "car {m}: worst {worst}");
+        // eigenvalues have negative real parts (stable) for every car here
+        assert!(eig.iter().all(|l| l.re < 0.0));
+    }
+}
+
+#[test]
+fn left_and_right_steer_mirror_exactly() {
+    for model in ["2dof", "4dof"] {
+        let base = |s: f64| {
+            let text = std::fs::read_to_string(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/presets/scenarios/carsimed-constant-steer-40kmh.json"
+            ))
+            .unwrap();
+            Scenario::from_json(
+                &text,
+                &[format!("model={model}"), format!("manoeuvre.steer_deg={s}")],
+            )
+            .unwrap()
+        };
+        let l = run(&base(3.0), &clock);
+        let r = run(&base(-3.0), &clock);
+        for ch in ["y_m", "yaw_rate_degps", "lat_acc_mps2", "sideslip_deg"] {
+            let (a, b) = (l.columns.get(ch).unwrap(), r.columns.get(ch).unwrap());
+            assert!(a.iter().zip(b).all(|(x, y)| *x == -*y), "{model} {ch}");
+        }
+        let (a, b) = (l.columns.get("x_m").unwrap(), r.columns.get("x_m").unwrap());
+        assert_eq!(a, b);
+    }
+}
+
+#[test]
+fn zero_steer_drives_straight() {
+    for model in ["2dof", "4dof"] {
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/presets/scenarios/carsimed-constant-steer-40kmh.json"
+        ))
+        .unwrap();
+        let sc = Scenario::from_json(
+            &text,
+            &[format!("model={model}"), "manoeuvre.steer_deg=0".into()],
+        )
+        .unwrap();
+        let o = run(&sc, &clock);
+        assert!(o.columns.get("y_m").unwrap().iter().all(|y| *y == 0.0));
+        let x = *o.columns.get("x_m").unwrap().last().unwrap();
+        assert!((x - 40.0 / 3.6 * 4.0).abs() < 1e-9, "{x}");
+    }
+}
+
+#[test]
+fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
+    ))
+    .unwrap();
+    let common = [
+        "vehicle.tyre={\"kind\":\"linear\",\"cornering_stiffness_front_n_per_rad\":80000,\"cornering_stiffness_rear_n_per_rad\":90000}".to_string(),
+        "vehicle.suspension={\"roll_stiffness_front_nm_per_rad\":1e12,\"roll_stiffness_rear_nm_per_rad\":1e12,\"roll_damping_front_nms_per_rad\":1e5,\"roll_damping_rear_nms_per_rad\":1e5}".to_string(),
+        "solver.method=accurate".to_string(),
+    ];
+    let mut s4 = common.to_vec();
+    s4.push("model=4dof".into());
+    let mut s2 = common.to_vec();
+    s2.push("model=2dof".into());
+    let o4 = run(&Scenario::from_json(&text, &s4).unwrap(), &clock);
+    let o2 = run(&Scenario::from_json(&text, &s2).unwrap(), &clock);
+    let (a, b) = (
+        o4.columns.get("yaw_rate_degps").unwrap(),
+        o2.columns.get("yaw_rate_degps").unwrap(),
+    );
+    let peak = b.iter().cloned().fold(0.0, f64::max);
+    // U is a state in 4DOF (U' = F_x/m + r V, with the drag of -Fyf sin(delta)); the speed loss
+    // over 4 s is 0.5 % and the yaw rate follows it, so the trajectories agree to that order
+    let worst = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
+    let du = 1.0
+        - o4.columns.get("speed_kmh").unwrap().last().unwrap()
+            / o4.columns.get("speed_kmh").unwrap()[0];
+    assert!(
+        worst / peak < 2.0 * du,
+        "worst {worst} of {peak}, speed loss {du}"
+    );
+    // at the right-hand side, where U is the same for both, the reduction is exact: with
+    // linear tyres and zero roll, 4DOF's V' and r' are 2DOF's
+    let sc4 = Scenario::from_json(&text, &s4).unwrap();
+    let mut seed = 12345u64;
+    let mut rnd = |lo: f64, hi: f64| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+    };
+    for _ in 0..1000 {
+        let x: State = [
+            rnd(-50.0, 50.0),
+            rnd(-50.0, 50.0),
+            rnd(-3.0, 3.0),
+            rnd(3.0, 40.0),
+            rnd(-1.0, 1.0),
+            rnd(-0.6, 0.6),
+            0.0,
+            0.0,
+        ];
+        let u = Inputs {
+            steer_rad: rnd(-0.08, 0.08),
+            ..Default::default()
+        };
+        let (mut a4, mut a2) = (Aux::default(), Aux::default());
+        let d4 = derivatives(ModelKind::FourDof, &sc4.vehicle, &x, &u, &mut a4);
+        let d2 = derivatives(ModelKind::TwoDof, &sc4.vehicle, &x, &u, &mut a2);
+        for i in [IX, IY, IPSI, IV, IR] {
+            assert!(
+                (d4[i] - d2[i]).abs() <= 1e-12 * (1.0 + d2[i].abs()),
+                "state {x:?}: d[{i}] {} vs {}",
+                d4[i],
+                d2[i]
+            );
+        }
+    }
+}
+
+#[test]
+fn vertical_loads_sum_to_weight() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/presets/scenarios/fs-table-5-1-40kmh-4dof.json"
+    ))
+    .unwrap();
+    let sc = Scenario::from_json(&text, &[]).unwrap();
+    let o = run(&sc, &clock);
+    let w = sc.vehicle.mass_kg * 9.81;
+    let cols: Vec<&[f64]> = ["fz_fl_n", "fz_fr_n", "fz_rl_n", "fz_rr_n"]
+        .iter()
+        .map(|c| o.columns.get(c).unwrap())
+        .collect();
+    for i in 0..cols[0].len() {
+        let s: f64 = cols.iter().map(|c| c[i]).sum();
+        assert!((s - w).abs() < 1e-9 * w, "sample {i}: {s} vs {w}");
+    }
+    // and the car rolls: load moves between sides
+    assert!(cols[1]
+        .iter()
+        .zip(cols[0])
+        .any(|(r, l)| (r - l).abs() > 100.0));
+}
+
+#[test]
+fn rhs_is_pure() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/presets/scenarios/fs-table-5-1-40kmh-4dof.json"
+    ))
+    .unwrap();
+    let sc = Scenario::from_json(&text, &[]).unwrap();
+    let x: State = [1.0, 2.0, 0.3, 11.0, 0.2, 0.3, 0.02, 0.01];
+    let u = Inputs {
+        steer_rad: 0.05,
+        ..Default::default()
+    };
+    let mut a1 = Aux::default();
+    let mut a2 = Aux::default();
+    assert_eq!(
+        derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, &mut a1),
+        derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, &mut a2)
+    );
+}

@@ -1,0 +1,100 @@
+//! The engine against golden vectors from Octave's fuzzy-logic-toolkit (patched to MATLAB's
+//! semantics; see tests/golden/make_fis_goldens.py): max error <= 1e-9 of the output range.
+use handsim_core::fuzzy::{Engine, Fis};
+use std::path::Path;
+
+fn check(name: &str) -> (usize, f64) {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/fis");
+    let fis_text = std::fs::read_to_string(dir.join(format!("{name}.fis"))).unwrap();
+    let fis = Fis::parse(&fis_text).unwrap_or_else(|p| panic!("{name}: {p:?}"));
+    let ranges: Vec<f64> = fis
+        .outputs
+        .iter()
+        .map(|o| o.range[1] - o.range[0])
+        .collect();
+    let n_in = fis.inputs.len();
+    let mut e = Engine::new(fis, 101).unwrap();
+    let csv = std::fs::read_to_string(dir.join(format!("{name}.csv"))).unwrap();
+    let mut worst: f64 = 0.0;
+    let mut n = 0;
+    let mut y = vec![0.0; ranges.len()];
+    for (i, line) in csv.lines().enumerate().skip(1) {
+        let v: Vec<f64> = line.split(',').map(|s| s.parse().unwrap()).collect();
+        e.eval(&v[..n_in], &mut y);
+        for (j, r) in ranges.iter().enumerate() {
+            let err = (y[j] - v[n_in + j]).abs() / r;
+            assert!(
+                err <= 1e-9,
+                "{name} line {}: inputs {:?} output {j}: ours {} octave {}",
+                i + 1,
+                &v[..n_in],
+                y[j],
+                v[n_in + j]
+            );
+            worst = worst.max(err);
+        }
+        n += 1;
+    }
+    (n, worst)
+}
+
+#[test]
+fn thesis_d1_path_2dof() {
+    let (n, w) = check("path_2dof");
+    assert!(n > 5000, "{n} cases");
+    println!("D1: {n} cases, worst error {w:e} of the range");
+}
+
+#[test]
+fn thesis_d2_yaw_control() {
+    let (n, w) = check("yaw_control");
+    assert!(n > 5000, "{n} cases");
+    println!("D2: {n} cases, worst error {w:e} of the range");
+}
+
+#[test]
+fn toolkit_examples() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/fis");
+    let mut done = 0;
+    for name in [
+        "mamdani_tip_calculator",
+        "sugeno_tip_calculator",
+        "linear_tip_calculator",
+        "cubic_approximator",
+        "investment_portfolio",
+        "heart_disease_risk",
+    ] {
+        if !dir.join(format!("{name}.csv")).exists() {
+            continue; // the generator reports the systems Octave could not evaluate
+        }
+        let (n, w) = check(name);
+        println!("{name}: {n} cases, worst {w:e}");
+        done += 1;
+    }
+    assert!(
+        done >= 3,
+        "only {done} toolkit example systems have goldens"
+    );
+}
+
+#[test]
+fn bracket_names_and_octave_names_read_the_same() {
+    let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/fis");
+    if !shared.exists() {
+        return;
+    }
+    for (a, b) in [
+        ("path_2dof.fis", "path_2dof_octnames.fis"),
+        ("yaw_control.fis", "yaw_control_octnames.fis"),
+    ] {
+        let fa = Fis::parse(&std::fs::read_to_string(shared.join(a)).unwrap()).unwrap();
+        let fb = Fis::parse(&std::fs::read_to_string(shared.join(b)).unwrap()).unwrap();
+        assert_eq!(fa.rules, fb.rules);
+        for (va, vb) in fa.inputs.iter().zip(&fb.inputs) {
+            assert_eq!(
+                va.terms.iter().map(|t| &t.mf).collect::<Vec<_>>(),
+                vb.terms.iter().map(|t| &t.mf).collect::<Vec<_>>()
+            );
+        }
+    }
+}

@@ -64,12 +64,13 @@ for slug, veh, aux in [("car-201-constant-steer-43kmh-no-aux", "car-201", 0),
                        ("car-201-constant-steer-43kmh-aux-10000", "car-201", 10000),
                        ("car-201-rocker-a-constant-steer-43kmh-aux-2250", "car-201-rocker-a", 2250),
                        ("car-201-rocker-b-constant-steer-43kmh-aux-2250", "car-201-rocker-b", 2250)]:
+    v = json.load(open(f"presets/vehicles/{veh}.json"))
+    v["suspension"]["aux_damper_rate_ns_per_m"] = aux
     save(slug, dict(
         name=f"Car-201 ({veh}), 3 deg constant steer, 43 km/h, auxiliary damper {aux} Ns/m (Figs 6.17-6.21)",
-        notes="Ch. 6.6.1.1: 'a path improvement of up to 7 cm with 10000 Ns/m'. Set vehicle.suspension.aux_damper_rate_ns_per_m to vary it.",
-        model="4dof", speed_kmh=43, duration_s=4, vehicle=veh,
-        manoeuvre=dict(kind="constant_steer", steer_deg=3), **({} if aux == 0 else {}),
-    ) | {"vehicle": veh})
+        notes="Ch. 6.6.1.1: 'a path improvement of up to 7 cm with 10000 Ns/m'. Vary vehicle.suspension.aux_damper_rate_ns_per_m.",
+        model="4dof", speed_kmh=43, duration_s=4, vehicle=v,
+        manoeuvre=dict(kind="constant_steer", steer_deg=3)))
 # closed loop
 for v in [10, 20, 50, 60]:
     for m in ["2dof", "4dof"]:

@@ -15,6 +15,7 @@ pub mod fuzzy;
 pub mod math;
 pub mod model;
 pub mod presets;
+pub mod report;
 pub mod results;
 pub mod run;
 pub mod scenario;

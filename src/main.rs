@@ -18,6 +18,7 @@ const USAGE: &str = "usage:
   handsim fis check SYSTEM.fis
   handsim fis surface SYSTEM.fis --x IN1 --y IN2 [--fix IN=VALUE]... [--grid N] [--points N]
   handsim presets                                 (lists the presets by kind)
+  handsim report [OUT.md]                         (regenerates docs/reproduction.md)
 A preset name (e.g. fs-table-5-1-45kmh-2dof) may stand for SCENARIO.json.";
 
 struct Fail(String);
@@ -53,6 +54,16 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
             Some("surface") => cmd_fis_surface(&args[2..]),
             _ => Err(Fail(format!("fis needs eval, check or surface\n{USAGE}"))),
         },
+        Some("report") => {
+            let md = handsim_core::report::reproduction_markdown()?;
+            let path = args
+                .get(1)
+                .cloned()
+                .unwrap_or_else(|| "docs/reproduction.md".into());
+            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
+            println!("wrote {path}");
+            Ok(())
+        }
         Some("presets") => {
             for kind in ["scenarios", "vehicles", "tyres", "fis"] {
                 println!("{kind}: {}", handsim_core::presets::names(kind).join(", "));

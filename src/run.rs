@@ -387,6 +387,14 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
                 failed = Some(m);
             }
         }
+        // a budget, so that no input can make a run hang: ~1000 solver steps per output step
+        let budget = 20_000 + 1_000 * step as u64;
+        if failed.is_none() && integ.stats.steps + integ.stats.rejected > budget {
+            failed = Some(format!(
+                "more than {budget} steps by t = {t1:.2} s ({} rejected): the right-hand side is stiff or discontinuous here; try solver.method = \"rk4\"",
+                integ.stats.rejected
+            ));
+        }
         if let Some(m) = failed {
             lost = Some(format!("solver stopped: {m}"));
             end_reason = "solver_failed".into();

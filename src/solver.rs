@@ -199,7 +199,7 @@ impl Integrator {
             let sc = |i: usize| atol + rtol * y[i].abs();
             let d0 = (0..NX).map(|i| m::sq(y[i] / sc(i))).sum::<f64>().sqrt();
             let d1 = (0..NX).map(|i| m::sq(k1[i] / sc(i))).sum::<f64>().sqrt();
-            self.h = if d0 < 1e-5 || d1 < 1e-5 {
+            self.h = if d0 < 1e-5 || d1 < 1e-5 || !d1.is_finite() {
                 1e-6
             } else {
                 0.01 * d0 / d1
@@ -214,7 +214,8 @@ impl Integrator {
             }
             let last = self.h >= remaining;
             let h = if last { remaining } else { self.h };
-            if h < 1e-12 {
+            if !(h >= 1e-12) {
+                // also catches a NaN step (a non-finite right-hand side)
                 return Advance::Failed(format!(
                     "step size underflow at t = {t:.4} s (the model may be diverging)"
                 ));

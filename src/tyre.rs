@@ -163,6 +163,14 @@ impl TyreTable {
         } else {
             f_at(s)
         };
+        // below the lightest tabulated load the force falls linearly to zero with the load (a
+        // lifting wheel); clamping at the lightest row would make the force jump to 0 at lift-off
+        let fz_min = self.load_n[0];
+        let f = if fz_n < fz_min {
+            f * fz_n.max(0.0) / fz_min
+        } else {
+            f
+        };
         (f, c || clamped_slip)
     }
 

@@ -67,6 +67,21 @@ fn toolkit_examples() {
         if !dir.join(format!("{name}.csv")).exists() {
             continue; // the generator reports the systems Octave could not evaluate
         }
+        // some toolkit examples use Octave-only extensions (einstein/hamacher operators, hedges
+        // written as fractional rule indices such as 1.30); MATLAB has neither, so neither do we
+        let text = std::fs::read_to_string(dir.join(format!("{name}.fis"))).unwrap();
+        if let Err(p) = Fis::parse(&text) {
+            assert!(
+                p.iter().all(|x| x.message.contains("einstein")
+                    || x.message.contains("hamacher")
+                    || x.message.contains("not an integer")
+                    || x.message.contains("bounded")
+                    || x.message.contains("drastic")),
+                "{name}: unexpected problems {p:?}"
+            );
+            println!("{name}: skipped (Octave-only extensions: {})", p[0].message);
+            continue;
+        }
         let (n, w) = check(name);
         println!("{name}: {n} cases, worst {w:e}");
         done += 1;

@@ -10,6 +10,9 @@
 //! solver) -> results (columns, summary). `fuzzy` is a general engine that knows nothing about
 //! vehicles; `model` is a pure right-hand side. The wasm binding (`wasm`, wasm32 only) is a thin
 //! layer over `run`.
+// `!(x > 0.0)` is deliberate throughout: a NaN must fail a validation check, which
+// `x <= 0.0` would let through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 pub mod driver;
 pub mod fuzzy;
 pub mod math;

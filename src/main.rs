@@ -1,3 +1,4 @@
+#![allow(clippy::neg_cmp_op_on_partial_ord)] // NaN-safe checks: `!(x > 0.0)` rejects NaN
 //! `handsim`: the command-line front end over the same core the browser runs.
 //!
 //! Arguments are parsed by hand: the grammar is five subcommands with a few repeated flags,
@@ -79,11 +80,13 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
 }
 
 /// Splits `args` into positionals and (flag, value) pairs; `switches` take no value.
+type Flags = Vec<(String, String)>;
+
 fn parse_flags(
     args: &[String],
     with_value: &[&str],
     switches: &[&str],
-) -> Result<(Vec<String>, Vec<(String, String)>), Fail> {
+) -> Result<(Vec<String>, Flags), Fail> {
     let mut pos = Vec::new();
     let mut flags = Vec::new();
     let mut i = 0;

@@ -180,7 +180,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         let t = step as f64 * sc.output_dt_s;
         // ---- driver at its sample instants
         let closed_steer = if let Some(p) = pilot.as_mut() {
-            if step % steps_per_ctl == 0 && k_target < sc.path_m.len() {
+            if step.is_multiple_of(steps_per_ctl) && k_target < sc.path_m.len() {
                 let d = sc.driver.as_ref().unwrap();
                 let g = pilot_inputs(
                     &sc.path_m,

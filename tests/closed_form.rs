@@ -10,6 +10,7 @@ fn clock() -> f64 {
     0.0
 }
 
+#[allow(clippy::too_many_arguments)]
 fn bicycle(
     m: f64,
     izz: f64,

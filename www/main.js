@@ -115,9 +115,9 @@ async function runNow() {
     showError('');
     drawRuns();
     showSummary(run);
-    app.lastRunMs = performance.now() - t0;
-    setStatus('done');
     setTime(app.playing ? 0 : run.tEnd);
+    app.lastRunMs = performance.now() - t0; // from the request to the run drawn
+    setStatus('done');
   } catch (e) {
     if (e.superseded) return;
     showError(e.message);
@@ -453,8 +453,9 @@ const bridge = new SimBridge({
 });
 const track = new Track($('track'), {
   onPointsChanged: (pts) => {
+    // a drop is one deliberate edit: run at once (typing in the forms is debounced instead)
     app.scenario.manoeuvre.points_m = pts;
-    scheduleRun();
+    runNow();
   },
 });
 const plots = new PlotPanel($('plots'), { onScrub: (t) => setTime(t) });

@@ -203,6 +203,7 @@ impl Engine {
 
         let imp_prod = self.fis.imp_method == ImpMethod::Prod;
         let imp = |w: f64, mu: f64| if imp_prod { w * mu } else { w.min(mu) };
+        #[allow(clippy::needless_range_loop)] // j indexes five parallel per-output arrays
         for j in 0..self.fis.outputs.len() {
             let agg = &mut self.agg[j];
             agg.iter_mut().for_each(|a| *a = 0.0);
@@ -225,24 +226,26 @@ impl Engine {
                     }
                 }
                 if any {
+                    // the implication method is chosen outside the sample loops so that they
+                    // vectorise; f64::max equals the per-rule max here (all values finite)
                     for (k, s) in self.samples[j].iter().enumerate() {
                         let w = lp[k];
                         if w > 0.0 {
-                            for (a, &mu) in agg.iter_mut().zip(s) {
-                                let v = imp(w, mu);
-                                if v > *a {
-                                    *a = v;
-                                }
+                            if imp_prod {
+                                agg.iter_mut()
+                                    .zip(s)
+                                    .for_each(|(a, &mu)| *a = a.max(w * mu));
+                            } else {
+                                agg.iter_mut()
+                                    .zip(s)
+                                    .for_each(|(a, &mu)| *a = a.max(w.min(mu)));
                             }
                         }
                         let w = ln[k];
                         if w > 0.0 {
-                            for (a, &mu) in agg.iter_mut().zip(s) {
-                                let v = imp(w, 1.0 - mu);
-                                if v > *a {
-                                    *a = v;
-                                }
-                            }
+                            agg.iter_mut()
+                                .zip(s)
+                                .for_each(|(a, &mu)| *a = a.max(imp(w, 1.0 - mu)));
                         }
                     }
                 }
@@ -294,7 +297,11 @@ pub fn defuzz(method: Defuzz, x: &[f64], mu: &[f64]) -> Option<f64> {
     Some(match method {
         Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum => {
             // MATLAB: sum(x .* mu) / sum(mu) (not trapz)
-            x.iter().zip(mu).map(|(a, b)| a * b).sum::<f64>() / total
+            let mut num = 0.0;
+            for (a, b) in x.iter().zip(mu) {
+                num += a * b;
+            }
+            num / total
         }
         Defuzz::Bisector => {
             let mut acc = 0.0;

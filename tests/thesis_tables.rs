@@ -90,7 +90,10 @@ fn b1_table_2_path_lengths_2dof() {
 
 #[test]
 fn target_geometry_on_a_straight_line_of_targets() {
-    // targets on the x axis: the pilot drives straight, hits them all, no steering
+    // targets on the x axis: the pilot hits them all and stays near the line. It does not
+    // drive perfectly straight: within 12 m of a target D1 has no rule for Error2 'zero' (its
+    // zero-error rules need Distance 'not all', > 12 m), so the output snaps between regimes
+    // and the car weaves by centimetres (the 1e-16 asymmetry of the 101-point centroid starts it)
     let o = handsim_core::run_json(
         r#"{"model":"2dof","speed_kmh":40,"duration_s":30,"vehicle":"fs-table-5-1","manoeuvre":{"kind":"path","points_m":[[0,0],[20,0],[40,0],[60,0],[80,0]]}}"#,
         &[],
@@ -98,12 +101,14 @@ fn target_geometry_on_a_straight_line_of_targets() {
     )
     .unwrap();
     assert_eq!(o.summary.targets_reached, 4);
-    assert!(o.summary.miss_m.iter().all(|m| *m < 1e-9));
-    assert!(o
-        .columns
-        .get("swa_deg")
-        .unwrap()
-        .iter()
-        .all(|s| s.abs() < 1e-9));
-    assert!((o.summary.distance_m - 80.0).abs() < 0.12); // ends on passing the last target
+    assert!(o.summary.completed && o.summary.end_reason == "path_completed");
+    assert!(
+        o.summary.miss_m.iter().all(|m| *m < 0.5),
+        "{:?}",
+        o.summary.miss_m
+    );
+    assert!(o.columns.get("y_m").unwrap().iter().all(|y| y.abs() < 0.5));
+    // ends when the last target is reached (within reach_radius_m = 0.5) or passed
+    let x_end = *o.columns.get("x_m").unwrap().last().unwrap();
+    assert!((79.4..80.2).contains(&x_end), "{x_end}");
 }

@@ -360,7 +360,8 @@ async function runSweep() {
     const res = await bridge.request('sweep', { scenario: JSON.stringify(app.scenario), key, values }, { onProgress: (p) => (bar.value = p) });
     bar.value = 1;
     drawSweep(key, res.rows);
-    $('sweep-time').textContent = `${values.length} runs in ${(performance.now() - t0).toFixed(0)} ms`;
+    const scaled = key === 'speed_kmh' && app.scenario.manoeuvre?.kind === 'path' ? ' (time limit scaled with 1/speed)' : '';
+    $('sweep-time').textContent = `${values.length} runs in ${(performance.now() - t0).toFixed(0)} ms${scaled}`;
     setStatus('done');
   } catch (e) {
     setStatus(e.message, 'error');

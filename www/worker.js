@@ -32,6 +32,10 @@ const handlers = {
     for (let i = 0; i < msg.values.length; i++) {
       const s = structuredClone(base);
       setPath(s, msg.key, msg.values[i]);
+      // a slower car needs longer for the same path: scale the time limit with 1/speed
+      if (msg.key === 'speed_kmh' && base.manoeuvre?.kind === 'path' && msg.values[i] > 0) {
+        s.duration_s = Math.min(3600, Math.max(base.duration_s, (base.duration_s * base.speed_kmh) / msg.values[i]));
+      }
       let summary = null;
       let err = null;
       try {

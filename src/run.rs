@@ -178,10 +178,11 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     let mut step = 0usize;
     loop {
         let t = step as f64 * sc.output_dt_s;
-        // ---- driver at its sample instants
-        let closed_steer = if let Some(p) = pilot.as_mut() {
-            if step.is_multiple_of(steps_per_ctl) && k_target < sc.path_m.len() {
-                let d = sc.driver.as_ref().unwrap();
+        // ---- targets: advance past those reached (within the reach radius) or passed (x' < 0),
+        // then the geometry of the current one, which the driver uses at this sample
+        let mut g_now = None;
+        if let Some(d) = sc.driver.as_ref() {
+            while k_target < sc.path_m.len() {
                 let g = pilot_inputs(
                     &sc.path_m,
                     k_target,
@@ -191,6 +192,18 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
                     d.wrap_error2,
                     d.error2_sign,
                 );
+                if g.distance_m <= d.reach_radius_m || g.x1_body_m < 0.0 {
+                    k_target += 1;
+                } else {
+                    g_now = Some(g);
+                    break;
+                }
+            }
+            completed_path = k_target >= sc.path_m.len();
+        }
+        // ---- driver at its sample instants
+        let closed_steer = if let Some(p) = pilot.as_mut() {
+            if let (true, Some(g)) = (step.is_multiple_of(steps_per_ctl), g_now) {
                 let fb = Feedback {
                     speed_mps: x[IU],
                     target_speed_mps: sc.speed_mps,
@@ -332,30 +345,9 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             end_reason = "lost_control".into();
             break;
         }
-        if path {
-            let d = sc.driver.as_ref().unwrap();
-            // advance the targets: reached (within reach radius) or passed (x' < 0)
-            while k_target < sc.path_m.len() {
-                let g = pilot_inputs(
-                    &sc.path_m,
-                    k_target,
-                    x[IX],
-                    x[IY],
-                    x[IPSI],
-                    d.wrap_error2,
-                    d.error2_sign,
-                );
-                if g.distance_m <= d.reach_radius_m || g.x1_body_m < 0.0 {
-                    k_target += 1;
-                } else {
-                    break;
-                }
-            }
-            if k_target >= sc.path_m.len() {
-                completed_path = true;
-                end_reason = "path_completed".into();
-                break;
-            }
+        if completed_path {
+            end_reason = "path_completed".into();
+            break;
         }
         if step >= n_steps {
             break;

@@ -54,6 +54,10 @@ pub struct TyreTable {
     pub values: Vec<Vec<f64>>,
     /// use the odd part (T(a) - T(-a)) / 2 (default), or the table as printed
     pub odd_part: bool,
+    /// with `odd_part` on a slip grid symmetric about 0: the odd part (forces) or even part
+    /// (cornering stiffness) of the table, precomputed once, so one look-up replaces two
+    /// (interpolation commutes with the reflection on a symmetric grid)
+    sym_values: Option<Vec<Vec<f64>>>,
 }
 
 fn strictly_increasing(v: &[f64]) -> bool {
@@ -108,39 +112,39 @@ impl TyreTable {
         } else {
             1.0
         };
+        let values: Vec<Vec<f64>> = f
+            .values
+            .iter()
+            .map(|r| r.iter().map(|v| v * sign).collect())
+            .collect();
+        let n = f.slip_deg.len();
+        let symmetric_grid = (0..n).all(|j| f.slip_deg[j] == -f.slip_deg[n - 1 - j]);
+        let sym_values = (odd_part && symmetric_grid).then(|| {
+            let s = if f.quantity == TableQuantity::LateralForceN {
+                -1.0
+            } else {
+                1.0
+            };
+            values
+                .iter()
+                .map(|r| (0..n).map(|j| 0.5 * (r[j] + s * r[n - 1 - j])).collect())
+                .collect()
+        });
         Ok(TyreTable {
             name: f.name.clone(),
             quantity: f.quantity,
             slip_deg: f.slip_deg.clone(),
             load_n: f.load.iter().map(|l| l * scale).collect(),
-            values: f
-                .values
-                .iter()
-                .map(|r| r.iter().map(|v| v * sign).collect())
-                .collect(),
+            values,
             odd_part,
+            sym_values,
         })
     }
 
     /// Bilinear interpolation as interp2 (linear), with the point clamped into the table.
     /// Returns (value, clamped).
     pub fn interp2(&self, slip_deg: f64, load_n: f64) -> (f64, bool) {
-        let (i, ti, ci) = bracket(&self.load_n, load_n);
-        let (j, tj, cj) = bracket(&self.slip_deg, slip_deg);
-        let v = &self.values;
-        let row = |r: usize| {
-            if self.slip_deg.len() == 1 {
-                v[r][0]
-            } else {
-                v[r][j] * (1.0 - tj) + v[r][j + 1] * tj
-            }
-        };
-        let val = if self.load_n.len() == 1 {
-            row(0)
-        } else {
-            row(i) * (1.0 - ti) + row(i + 1) * ti
-        };
-        (val, ci || cj)
+        interp2_of(&self.values, &self.slip_deg, &self.load_n, slip_deg, load_n)
     }
 
     /// Lateral force of one tyre in N at slip angle `slip_deg` and vertical load `fz_n`.
@@ -156,7 +160,14 @@ impl TyreTable {
                 TableQuantity::CorneringStiffnessNPerDeg => (v * a, c),
             }
         };
-        let (f, c) = if self.odd_part {
+        let (f, c) = if let Some(sym) = &self.sym_values {
+            // looked up at |slip| and signed, so left and right mirror exactly
+            let (v, c) = interp2_of(sym, &self.slip_deg, &self.load_n, s.abs(), fz_n);
+            match self.quantity {
+                TableQuantity::LateralForceN => (if s < 0.0 { -v } else { v }, c),
+                TableQuantity::CorneringStiffnessNPerDeg => (v * s, c),
+            }
+        } else if self.odd_part {
             let (p, c1) = f_at(s);
             let (n, c2) = f_at(-s);
             (0.5 * (p - n), c1 || c2)
@@ -181,6 +192,31 @@ impl TyreTable {
         let (n, _) = self.lateral_force_n(-h, fz_n);
         (p - n) / (2.0 * h) * (180.0 / std::f64::consts::PI)
     }
+}
+
+/// Bilinear interpolation of `v[load][slip]` with the point clamped into the grid; (value, clamped).
+fn interp2_of(
+    v: &[Vec<f64>],
+    slips: &[f64],
+    loads: &[f64],
+    slip_deg: f64,
+    load_n: f64,
+) -> (f64, bool) {
+    let (i, ti, ci) = bracket(loads, load_n);
+    let (j, tj, cj) = bracket(slips, slip_deg);
+    let row = |r: usize| {
+        if slips.len() == 1 {
+            v[r][0]
+        } else {
+            v[r][j] * (1.0 - tj) + v[r][j + 1] * tj
+        }
+    };
+    let val = if loads.len() == 1 {
+        row(0)
+    } else {
+        row(i) * (1.0 - ti) + row(i + 1) * ti
+    };
+    (val, ci || cj)
 }
 
 /// Index i, fraction t in [0,1] and whether x was clamped, for x within sorted `v`.
@@ -225,6 +261,9 @@ impl MagicFormula {
 }
 
 /// The tyre model of a vehicle (the same tyre on all four wheels unless a rear table is given).
+// one Tyre per vehicle, never in a collection: its size does not matter, and boxing the tables
+// would add an indirection to every look-up in the right-hand side
+#[allow(clippy::large_enum_variant)]
 #[derive(Clone, Debug, PartialEq)]
 pub enum Tyre {
     /// cornering stiffness per axle (both tyres together), N/rad

@@ -170,6 +170,18 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             for i in 0..4 {
                 u.brake_n[i] = v.brake_force_n(c.brake_mpa[i] * 1e6, i < 2);
             }
+            // open-loop pulses (HANDSIM ch. 4.4): brake pressure through the brake model, or a drive force
+            for p in sc
+                .wheel_pulses
+                .iter()
+                .filter(|p| t >= p.start_s && t < p.start_s + p.duration_s)
+            {
+                if p.brake {
+                    u.brake_n[p.wheel] += v.brake_force_n(p.amount, p.wheel < 2);
+                } else {
+                    u.drive_n[p.wheel] += p.amount;
+                }
+            }
         }
         u
     };

@@ -52,6 +52,22 @@ struct RawScenario {
     output_dt_s: Option<f64>,
     #[serde(default)]
     limits: Option<RawLimits>,
+    #[serde(default)]
+    wheel_pulses: Vec<RawPulse>,
+}
+
+/// HANDSIM's open-loop brake or traction pulse on one wheel (ch. 4.4), 4DOF only.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawPulse {
+    wheel: String,
+    kind: String,
+    start_s: f64,
+    duration_s: f64,
+    #[serde(default)]
+    pressure_mpa: Option<f64>,
+    #[serde(default)]
+    force_n: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -308,6 +324,19 @@ pub struct Scenario {
     pub solver: crate::solver::Method,
     pub max_step_s: f64,
     pub limits: Limits,
+    pub wheel_pulses: Vec<WheelPulse>,
+}
+
+/// A brake (pressure) or drive (force) pulse on one wheel over [start_s, start_s + duration_s).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelPulse {
+    /// 0 FL, 1 FR, 2 RL, 3 RR
+    pub wheel: usize,
+    pub brake: bool,
+    pub start_s: f64,
+    pub duration_s: f64,
+    /// brake line pressure, Pa (brake) or drive force, N (drive)
+    pub amount: f64,
 }
 
 fn check(key: &str, v: f64, ok: bool, expect: &str) -> R<f64> {
@@ -990,7 +1019,61 @@ impl Scenario {
                 l.max_path_deviation_m.unwrap_or(50.0),
             )?,
         };
+        let mut wheel_pulses = Vec::new();
+        for (i, p) in raw.wheel_pulses.iter().enumerate() {
+            let key = |k: &str| format!("wheel_pulses[{i}].{k}");
+            if !four {
+                return err(format!(
+                    "{}: wheel pulses need the 4dof model",
+                    key("wheel")
+                ));
+            }
+            let wheel = match p.wheel.as_str() {
+                "fl" => 0,
+                "fr" => 1,
+                "rl" => 2,
+                "rr" => 3,
+                w => {
+                    return err(format!(
+                        "{} must be \"fl\", \"fr\", \"rl\" or \"rr\", got \"{w}\"",
+                        key("wheel")
+                    ))
+                }
+            };
+            let (brake, amount) = match (p.kind.as_str(), p.pressure_mpa, p.force_n) {
+                ("brake", Some(mpa), None) => {
+                    (true, within(&key("pressure_mpa"), mpa, 0.0, 100.0)? * 1e6)
+                }
+                ("drive", None, Some(f)) => (false, within(&key("force_n"), f, 0.0, 1e5)?),
+                ("brake", _, _) => {
+                    return err(format!(
+                        "{} needs pressure_mpa (and no force_n)",
+                        key("kind")
+                    ))
+                }
+                ("drive", _, _) => {
+                    return err(format!(
+                        "{} needs force_n (and no pressure_mpa)",
+                        key("kind")
+                    ))
+                }
+                (k, _, _) => {
+                    return err(format!(
+                        "{} must be \"brake\" or \"drive\", got \"{k}\"",
+                        key("kind")
+                    ))
+                }
+            };
+            wheel_pulses.push(WheelPulse {
+                wheel,
+                brake,
+                start_s: non_negative(&key("start_s"), p.start_s)?,
+                duration_s: positive(&key("duration_s"), p.duration_s)?,
+                amount,
+            });
+        }
         Ok(Scenario {
+            wheel_pulses,
             name: raw.name,
             model,
             speed_mps: speed_kmh / 3.6,
@@ -1068,5 +1151,12 @@ impl Scenario {
             Manoeuvre::Table => self.steer_table.iter().map(|p| p.0).collect(),
             _ => vec![],
         }
+        .into_iter()
+        .chain(
+            self.wheel_pulses
+                .iter()
+                .flat_map(|p| [p.start_s, p.start_s + p.duration_s]),
+        )
+        .collect()
     }
 }

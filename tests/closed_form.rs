@@ -289,3 +289,34 @@ fn rhs_is_pure() {
         derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, &mut a2)
     );
 }
+
+#[test]
+fn brake_pulse_on_one_wheel_yaws_toward_it_and_mirrors() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
+    ))
+    .unwrap();
+    let pulse = |w: &str| {
+        Scenario::from_json(
+            &text,
+            &["manoeuvre.steer_deg=0".into(), format!("wheel_pulses=[{{\"wheel\":\"{w}\",\"kind\":\"brake\",\"start_s\":0.5,\"duration_s\":1.0,\"pressure_mpa\":5}}]")],
+        )
+        .unwrap()
+    };
+    let l = run(&pulse("fl"), &clock);
+    let r = run(&pulse("fr"), &clock);
+    let yaw_l = *l.columns.get("yaw_deg").unwrap().last().unwrap();
+    let yaw_r = *r.columns.get("yaw_deg").unwrap().last().unwrap();
+    assert!(yaw_l > 0.1, "braking the left front yaws left: {yaw_l}");
+    assert_eq!(yaw_l, -yaw_r);
+    let v = l.columns.get("speed_kmh").unwrap();
+    assert!(v.last().unwrap() < &(v[0] - 1.0), "the pulse slows the car");
+    // before the pulse nothing happens
+    assert!(l.columns.get("yaw_deg").unwrap()[..50]
+        .iter()
+        .all(|y| *y == 0.0));
+    // bad pulses are rejected with the key
+    let e = Scenario::from_json(&text, &["wheel_pulses=[{\"wheel\":\"xx\",\"kind\":\"brake\",\"start_s\":0,\"duration_s\":1,\"pressure_mpa\":1}]".into()]).unwrap_err();
+    assert!(e.0.contains("wheel_pulses[0].wheel"), "{}", e.0);
+}

@@ -8,10 +8,62 @@ use serde_json::json;
 
 #[allow(clippy::type_complexity)]
 const CASES: &[(&str, f64, f64, f64, f64, f64, f64, f64, f64, bool, f64, f64)] = &[
-    ("b1_linear_constant_60kmh", 1200.0, 1728.0, 1.1, 1.2, 74000.0, 69000.0, 60.0, 2.0, false, 0.0, 5.0),
-    ("b1_linear_sine_40kmh", 1200.0, 1728.0, 1.1, 1.2, 74000.0, 69000.0, 40.0, 3.0, true, 3.0, 6.0),
-    ("fs_linear_sine_45kmh", 300.0, 200.0, 0.821, 0.821, 40000.0, 42000.0, 45.0, 2.0, true, 2.0, 6.0),
-    ("oversteer_constant_50kmh", 1500.0, 2500.0, 1.4, 1.1, 70000.0, 50000.0, 50.0, 1.5, false, 0.0, 4.0),
+    (
+        "b1_linear_constant_60kmh",
+        1200.0,
+        1728.0,
+        1.1,
+        1.2,
+        74000.0,
+        69000.0,
+        60.0,
+        2.0,
+        false,
+        0.0,
+        5.0,
+    ),
+    (
+        "b1_linear_sine_40kmh",
+        1200.0,
+        1728.0,
+        1.1,
+        1.2,
+        74000.0,
+        69000.0,
+        40.0,
+        3.0,
+        true,
+        3.0,
+        6.0,
+    ),
+    (
+        "fs_linear_sine_45kmh",
+        300.0,
+        200.0,
+        0.821,
+        0.821,
+        40000.0,
+        42000.0,
+        45.0,
+        2.0,
+        true,
+        2.0,
+        6.0,
+    ),
+    (
+        "oversteer_constant_50kmh",
+        1500.0,
+        2500.0,
+        1.4,
+        1.1,
+        70000.0,
+        50000.0,
+        50.0,
+        1.5,
+        false,
+        0.0,
+        4.0,
+    ),
 ];
 
 #[test]
@@ -30,20 +82,45 @@ fn two_dof_matches_thesis_c4_in_octave() {
         }))
         .unwrap();
         let o = run(&sc, &|| 0.0);
-        let text = std::fs::read_to_string(format!("{}/tests/golden/c4/{name}.csv", env!("CARGO_MANIFEST_DIR"))).unwrap();
-        let rows: Vec<Vec<f64>> = text.lines().skip(1).map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+        let text = std::fs::read_to_string(format!(
+            "{}/tests/golden/c4/{name}.csv",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        let rows: Vec<Vec<f64>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
         assert_eq!(rows.len(), o.columns.rows(), "{name}: sample count");
         let ours: Vec<Vec<f64>> = vec![
             o.columns.get("lat_vel_mps").unwrap().to_vec(),
-            o.columns.get("yaw_rate_degps").unwrap().iter().map(|v| v.to_radians()).collect(),
-            o.columns.get("yaw_deg").unwrap().iter().map(|v| v.to_radians()).collect(),
+            o.columns
+                .get("yaw_rate_degps")
+                .unwrap()
+                .iter()
+                .map(|v| v.to_radians())
+                .collect(),
+            o.columns
+                .get("yaw_deg")
+                .unwrap()
+                .iter()
+                .map(|v| v.to_radians())
+                .collect(),
             o.columns.get("x_m").unwrap().to_vec(),
             o.columns.get("y_m").unwrap().to_vec(),
         ];
         for (c, ch) in ["lat_vel", "yaw_rate", "yaw", "x", "y"].iter().enumerate() {
             let peak = rows.iter().map(|r| r[c + 1].abs()).fold(0.0, f64::max);
-            let worst = rows.iter().zip(&ours[c]).map(|(r, v)| (r[c + 1] - v).abs()).fold(0.0, f64::max);
-            assert!(worst <= 1e-7 * peak, "{name} {ch}: worst {worst:e} of peak {peak}");
+            let worst = rows
+                .iter()
+                .zip(&ours[c])
+                .map(|(r, v)| (r[c + 1] - v).abs())
+                .fold(0.0, f64::max);
+            assert!(
+                worst <= 1e-7 * peak,
+                "{name} {ch}: worst {worst:e} of peak {peak}"
+            );
         }
     }
 }

@@ -310,8 +310,14 @@ fn brake_pulse_on_one_wheel_yaws_toward_it_and_mirrors() {
     let yaw_r = *r.columns.get("yaw_deg").unwrap().last().unwrap();
     assert!(yaw_l > 0.1, "braking the left front yaws left: {yaw_l}");
     assert_eq!(yaw_l, -yaw_r);
+    // impulse: F dt / m with F = 5 MPa * 20 N m/MPa / 0.29 m = 344.8 N, 1 s, 1700 kg -> 0.731 km/h
     let v = l.columns.get("speed_kmh").unwrap();
-    assert!(v.last().unwrap() < &(v[0] - 1.0), "the pulse slows the car");
+    let dv = v[0] - v.last().unwrap();
+    let expect = 5.0 * 20.0 / 0.29 * 1.0 / 1700.0 * 3.6;
+    assert!(
+        (dv - expect).abs() < 0.02 * expect,
+        "speed loss {dv} vs impulse {expect}"
+    );
     // before the pulse nothing happens
     assert!(l.columns.get("yaw_deg").unwrap()[..50]
         .iter()

@@ -26,8 +26,15 @@ pub struct Engine {
     grid: Vec<Vec<f64>>,
     /// per output, per term: membership at the grid (Mamdani)
     samples: Vec<Vec<Vec<f64>>>,
+    // the rules compiled to flat arrays (built once): antecedent entries (index into `in_mu`,
+    // negated), each rule's span of them, and per output the (rule, consequent) pairs that
+    // are not 0
+    ante: Vec<(u32, bool)>,
+    ante_span: Vec<(u32, u32)>,
+    in_off: Vec<usize>,
+    cons: Vec<Vec<(u32, i32)>>,
     // scratch, reused every call
-    in_mu: Vec<Vec<f64>>,
+    in_mu: Vec<f64>,
     firing: Vec<f64>,
     level_pos: Vec<Vec<f64>>,
     level_neg: Vec<Vec<f64>>,
@@ -79,10 +86,36 @@ impl Engine {
                     .collect()
             })
             .collect();
-        let in_mu = fis
-            .inputs
-            .iter()
-            .map(|v| vec![0.0; v.terms.len()])
+        let mut in_off = Vec::with_capacity(fis.inputs.len());
+        let mut n_terms = 0;
+        for v in &fis.inputs {
+            in_off.push(n_terms);
+            n_terms += v.terms.len();
+        }
+        let in_mu = vec![0.0; n_terms];
+        let mut ante = Vec::new();
+        let mut ante_span = Vec::with_capacity(fis.rules.len());
+        for rule in &fis.rules {
+            let start = ante.len() as u32;
+            for (i, &ix) in rule.antecedent.iter().enumerate() {
+                if ix != 0 {
+                    ante.push((
+                        (in_off[i] + (ix.unsigned_abs() - 1) as usize) as u32,
+                        ix < 0,
+                    ));
+                }
+            }
+            ante_span.push((start, ante.len() as u32));
+        }
+        let cons = (0..fis.outputs.len())
+            .map(|j| {
+                fis.rules
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, r)| r.consequent[j] != 0)
+                    .map(|(r, rule)| (r as u32, rule.consequent[j]))
+                    .collect()
+            })
             .collect();
         let level_pos = fis
             .outputs
@@ -106,6 +139,10 @@ impl Engine {
             points,
             grid,
             samples,
+            ante,
+            ante_span,
+            in_off,
+            cons,
             in_mu,
             firing,
             level_pos,
@@ -137,20 +174,19 @@ impl Engine {
             if xi < v.range[0] || xi > v.range[1] {
                 oor |= 1 << i;
             }
+            let off = self.in_off[i];
             for (k, t) in v.terms.iter().enumerate() {
-                self.in_mu[i][k] = t.mf.eval(xi);
+                self.in_mu[off + k] = t.mf.eval(xi);
             }
         }
         let and_prod = self.fis.and_method == AndMethod::Prod;
         let or_probor = self.fis.or_method == OrMethod::Probor;
         for (r, rule) in self.fis.rules.iter().enumerate() {
+            let (a, b) = self.ante_span[r];
             let mut acc = if rule.or { 0.0 } else { 1.0 };
-            for (i, &ix) in rule.antecedent.iter().enumerate() {
-                if ix == 0 {
-                    continue;
-                }
-                let mu = self.in_mu[i][(ix.unsigned_abs() - 1) as usize];
-                let mu = if ix < 0 { 1.0 - mu } else { mu };
+            for &(ix, neg) in &self.ante[a as usize..b as usize] {
+                let mu = self.in_mu[ix as usize];
+                let mu = if neg { 1.0 - mu } else { mu };
                 acc = if rule.or {
                     if or_probor {
                         acc + mu - acc * mu
@@ -212,10 +248,9 @@ impl Engine {
                 let (lp, ln) = (&mut self.level_pos[j], &mut self.level_neg[j]);
                 lp.iter_mut().for_each(|a| *a = 0.0);
                 ln.iter_mut().for_each(|a| *a = 0.0);
-                for (r, rule) in self.fis.rules.iter().enumerate() {
-                    let c = rule.consequent[j];
-                    let w = self.firing[r];
-                    if c == 0 || w <= 0.0 {
+                for &(r, c) in &self.cons[j] {
+                    let w = self.firing[r as usize];
+                    if w <= 0.0 {
                         continue;
                     }
                     any = true;

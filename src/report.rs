@@ -178,6 +178,30 @@ pub fn reproduction_markdown() -> Result<String, String> {
         );
     }
 
+    // ---- yaw control
+    let _ = writeln!(w, "\n## Yaw control in the slalom (ch. 7): brake level\n");
+    let _ = writeln!(w, "The thesis: \"the level of braking force varies from about 1/40 to 1/10 of the maximum braking force applicable to the wheels\" (seed 2114).\n");
+    let _ = writeln!(w, "| speed | median front brake pressure with yaw control | as a fraction of 13 MPa | targets hit with / without yaw control |\n|---|---|---|---|");
+    for v in [30, 40] {
+        let with = run_preset(&format!("yaw-slalom-{v}kmh-with-yaw-control"), &[])?;
+        let without = run_preset(&format!("yaw-slalom-{v}kmh-without-yaw-control"), &[])?;
+        let (fl, fr) = (
+            with.columns.get("brake_fl_mpa").unwrap(),
+            with.columns.get("brake_fr_mpa").unwrap(),
+        );
+        let mut p: Vec<f64> = fl.iter().zip(fr).map(|(a, b)| a.max(*b)).collect();
+        p.sort_by(|a, b| a.total_cmp(b));
+        let med = p[p.len() / 2];
+        let _ = writeln!(
+            w,
+            "| {v} km/h | {med:.2} MPa | 1/{:.1} | {} / {} |",
+            13.0 / med,
+            hits(&with),
+            hits(&without)
+        );
+    }
+    let _ = writeln!(w, "\nOurs brakes at about 1/6 of the maximum, almost all the time. Cause (measured): the yaw-rate error stays within a few 0.001 rad/s, where D2's YawError sets give ZERO about 0.9 and LOW[+] or LOW[-] about 0.1; the brake outputs' ZERO set is 0.2 MPa wide and SOFT 5.5 MPa wide, so the centroid of their union is dominated by SOFT's area and comes out near 2.1 MPa for any error off ZERO's peak. The side is right (a car yawing more than the reference brakes its outer front wheel). The thesis's lower level would follow from a yaw error that sits exactly in ZERO, or from another defuzzification of the brake outputs; with YawError read in deg/s the braking is three times harder and the car leaves the path. Not tuned away.\n");
+
     // ---- Car-201
     let _ = writeln!(w, "\n## Car-201 rear load-transfer mechanism (ch. 6.6)\n");
     let n0 = crate::vehicle::rocker_n_phi_m("original").unwrap();

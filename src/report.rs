@@ -180,7 +180,7 @@ pub fn reproduction_markdown() -> Result<String, String> {
 
     // ---- yaw control
     let _ = writeln!(w, "\n## Yaw control in the slalom (ch. 7): brake level\n");
-    let _ = writeln!(w, "The thesis: \"the level of braking force varies from about 1/40 to 1/10 of the maximum braking force applicable to the wheels\" (seed 2114).\n");
+    let _ = writeln!(w, "The thesis: \"the level of braking force varies from about 1/40 to 1/10 of the maximum braking force applicable to the wheels\" (seed 2116).\n");
     let _ = writeln!(w, "| speed | median front brake pressure with yaw control | as a fraction of 13 MPa | targets hit with / without yaw control |\n|---|---|---|---|");
     for v in [30, 40] {
         let with = run_preset(&format!("yaw-slalom-{v}kmh-with-yaw-control"), &[])?;

@@ -496,6 +496,7 @@ async function boot() {
     sel.append(og);
   }
   sel.onchange = () => {
+    if (!presets.scenarios[sel.value]) return;
     app.runs = [];
     drawRuns();
     loadScenario(JSON.parse(presets.scenarios[sel.value]));
@@ -534,6 +535,11 @@ async function boot() {
   const fromLink = decodeHash(location.hash);
   if (fromLink.scenario) {
     try {
+      const o = document.createElement('option');
+      o.value = '';
+      o.textContent = '— scenario from the link —';
+      sel.prepend(o);
+      sel.value = '';
       loadScenario(fromLink.scenario, { run: true });
       return;
     } catch (e) {

@@ -1,5 +1,6 @@
 // Time plots with uPlot: columns in, synced cursors, one series per run.
 import uPlot from '../vendor/uPlot.esm.js';
+import { renderXY } from './xyplot.js';
 
 export const RUN_COLORS = ['#1f6feb', '#d9480f', '#2f9e44', '#9c36b5', '#e8590c'];
 
@@ -34,6 +35,7 @@ export class PlotPanel {
     this.plots = [];
     this.runs = [];
     this.programmatic = false;
+    this.xy = { x: 'lat_acc_mps2', y: 'steer_deg' }; // the handling characteristic
   }
 
   setRuns(runs) {
@@ -84,6 +86,11 @@ export class PlotPanel {
       this.container.append(cell);
       this.plots.push(this.makePlot(holder, ch));
     });
+    const xy = document.createElement('div');
+    xy.className = 'plot-cell xy';
+    this.container.append(xy);
+    this.drawXY = () => renderXY(xy, this.runs, this.xy, () => this.drawXY());
+    this.drawXY();
   }
 
   makePlot(holder, ch) {

@@ -24,7 +24,7 @@ fn load(name: &str) -> (Fis, Vec<Vec<f64>>) {
 /// centroid uses `resolution` midpoints; we give it 101 for the same work per evaluation).
 fn to_fll(f: &Fis) -> String {
     let mut s = format!("Engine: {}\n", f.name.replace(' ', "_"));
-    let term = |name: &str, t: &handsim_core::fuzzy::fis::Term, k: usize| {
+    let term = |t: &handsim_core::fuzzy::fis::Term, k: usize| {
         let (kind, p) = t.mf.to_matlab();
         let fl = match kind {
             "trimf" => "Triangle",
@@ -37,7 +37,6 @@ fn to_fll(f: &Fis) -> String {
         } else {
             p.iter().map(|v| v.to_string()).collect()
         };
-        let _ = name;
         format!("  term: t{k} {fl} {}\n", p.join(" "))
     };
     for v in &f.inputs {
@@ -46,13 +45,13 @@ fn to_fll(f: &Fis) -> String {
             v.name, v.range[0], v.range[1]
         );
         for (k, t) in v.terms.iter().enumerate() {
-            s += &term(&v.name, t, k + 1);
+            s += &term(t, k + 1);
         }
     }
     for v in &f.outputs {
         s += &format!("OutputVariable: {}\n  enabled: true\n  range: {} {}\n  aggregation: Maximum\n  defuzzifier: Centroid 101\n  default: nan\n", v.name, v.range[0], v.range[1]);
         for (k, t) in v.terms.iter().enumerate() {
-            s += &term(&v.name, t, k + 1);
+            s += &term(t, k + 1);
         }
     }
     s += "RuleBlock: rules\n  enabled: true\n  conjunction: AlgebraicProduct\n  disjunction: AlgebraicSum\n  implication: AlgebraicProduct\n  activation: General\n";

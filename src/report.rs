@@ -35,7 +35,8 @@ pub fn run_preset(name: &str, sets: &[String]) -> Result<RunOutput, String> {
     Ok(run(&sc, &clock_none))
 }
 
-fn pct(ours: f64, theirs: f64) -> f64 {
+/// (ours - theirs) / theirs in %.
+pub fn pct(ours: f64, theirs: f64) -> f64 {
     (ours - theirs) / theirs * 100.0
 }
 
@@ -49,7 +50,8 @@ fn hits(o: &RunOutput) -> String {
     )
 }
 
-fn kmh(v: f64) -> String {
+/// The speed part of a preset name: 47.5 -> "47p5kmh".
+pub fn kmh(v: f64) -> String {
     format!("{v}").replace('.', "p") + "kmh"
 }
 

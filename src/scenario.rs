@@ -38,6 +38,7 @@ struct RawScenario {
     #[serde(default)]
     name: String,
     #[serde(default)]
+    #[allow(dead_code)] // free text for people; accepted, not used
     notes: Value,
     model: String,
     speed_kmh: f64,
@@ -74,8 +75,10 @@ struct RawPulse {
 #[serde(deny_unknown_fields)]
 struct RawVehicle {
     #[serde(default)]
+    #[allow(dead_code)] // free text for people; accepted, not used
     name: String,
     #[serde(default)]
+    #[allow(dead_code)]
     notes: Value,
     mass_kg: f64,
     izz_kgm2: f64,
@@ -798,7 +801,6 @@ impl Scenario {
             ));
         }
         let vehicle = build_vehicle(&raw.vehicle, four)?;
-        let _ = (&raw.name, &raw.notes, &raw.vehicle.name, &raw.vehicle.notes);
         let mut steer_table = Vec::new();
         let mut path_m = Vec::new();
         let manoeuvre = match raw.manoeuvre {

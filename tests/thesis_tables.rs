@@ -1,13 +1,6 @@
 //! The reproduction goals of the closed-loop issue, checked against the thesis's own numbers
 //! (typed in src/report.rs from the seed, with line numbers; not our output).
-use handsim_core::report::{run_preset, B1_TABLE_2, TABLE_5_2};
-
-fn kmh(v: f64) -> String {
-    format!("{v}").replace('.', "p") + "kmh"
-}
-fn pct(a: f64, b: f64) -> f64 {
-    (a - b) / b * 100.0
-}
+use handsim_core::report::{kmh, pct, run_preset, B1_TABLE_2, TABLE_5_2};
 
 #[test]
 fn formula_student_all_targets_within_1m_up_to_40kmh() {

@@ -1,6 +1,7 @@
 // The simulation worker: a thin layer over the wasm core. One message in per request
 // ({id, type, ...}), one message out ({id, ok, ...}); result columns are transferred.
 import init, * as core from '../handsim.js';
+import { setPath } from './params.js';
 
 let ready = null;
 const fuzzy = new Map(); // handle -> FuzzySystem
@@ -94,15 +95,6 @@ const handlers = {
   },
 };
 
-function setPath(obj, key, value) {
-  const parts = key.split('.');
-  let cur = obj;
-  for (let i = 0; i < parts.length - 1; i++) {
-    if (typeof cur[parts[i]] !== 'object' || cur[parts[i]] === null) cur[parts[i]] = {};
-    cur = cur[parts[i]];
-  }
-  cur[parts[parts.length - 1]] = value;
-}
 
 self.onmessage = async (ev) => {
   const msg = ev.data;

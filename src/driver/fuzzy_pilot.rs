@@ -78,7 +78,7 @@ impl FuzzyPilot {
         &self.engine
     }
 
-    /// One controller sample: geometry + feedback in, controls out. `dt_s` is the sample time.
+    /// One controller sample: geometry + feedback in, controls out (held until the next sample).
     pub fn step(&mut self, g: &PilotInputs, fb: &Feedback) -> Controls {
         self.x.iter_mut().for_each(|v| *v = 0.0);
         self.x[self.i_e1] = g.error1_deg;

@@ -413,7 +413,6 @@ mod tests {
         let fis = Fis::parse(include_str!("../../presets/fis/path-2dof.fis")).unwrap();
         let mut a = Engine::new(fis.clone(), 101).unwrap();
         let mut b = Engine::new(fis, 101).unwrap();
-        b.grouped = false; // per-rule path, but it sums: compare against a manual max instead
         let mut o = [0.0];
         let x = [7.0, -15.0, 30.0];
         a.eval(&x, &mut o);

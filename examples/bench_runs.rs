@@ -6,13 +6,21 @@ use handsim_core::report::run_preset;
 use handsim_core::scenario::Scenario;
 use std::time::Instant;
 
+/// Median of 7 batches of `reps` runs, in ms per run (the VM's noise is large; the median of
+/// batches is stable to a few %).
 fn time_it<F: FnMut()>(reps: usize, mut f: F) -> f64 {
     f(); // warm up
-    let t = Instant::now();
-    for _ in 0..reps {
-        f();
-    }
-    t.elapsed().as_secs_f64() * 1e3 / reps as f64
+    let mut batches: Vec<f64> = (0..7)
+        .map(|_| {
+            let t = Instant::now();
+            for _ in 0..reps {
+                f();
+            }
+            t.elapsed().as_secs_f64() * 1e3 / reps as f64
+        })
+        .collect();
+    batches.sort_by(f64::total_cmp);
+    batches[3]
 }
 
 fn main() {
@@ -36,7 +44,7 @@ fn main() {
         "4DOF RHS (table tyres, 4 load passes): {:.1} ns per evaluation ({s:.1})",
         t.elapsed().as_secs_f64() * 1e9 / n as f64
     );
-    let ms = time_it(50, || {
+    let ms = time_it(10, || {
         run_preset(
             "carsimed-constant-steer-40kmh",
             &[
@@ -48,13 +56,13 @@ fn main() {
     });
     println!("10 s 4DOF open-loop run, Dunlop table tyres (1001 samples): {ms:.3} ms");
     for m in ["2dof", "4dof"] {
-        let ms = time_it(20, || {
+        let ms = time_it(5, || {
             run_preset(&format!("fs-table-5-1-45kmh-{m}"), &[]).unwrap();
         });
         println!("Formula Student Table 5.1 path, 45 km/h, {m}: {ms:.3} ms per run");
     }
     for m in ["2dof", "4dof"] {
-        let ms = time_it(3, || {
+        let ms = time_it(1, || {
             for v in (10..=60).step_by(5) {
                 run_preset(
                     &format!("fs-table-5-1-45kmh-{m}"),

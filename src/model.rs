@@ -132,6 +132,11 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     let mut clamped = false;
     // first guess of the lateral acceleration: the steady turn r*U
     let mut ay = x[IR] * x[IU];
+    // the slip part of the tyre look-ups is the same in every load pass
+    let sections = [
+        v.tyre.at_slip(Axle::Front, af),
+        v.tyre.at_slip(Axle::Rear, ar),
+    ];
     for _ in 0..LOAD_PASSES {
         let dfz_f = (arm_f * ay + elastic_f) / v.track_front_m;
         let dfz_r = (arm_r * ay + elastic_r) / v.track_rear_m;
@@ -144,8 +149,7 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         ];
         clamped = false;
         for i in 0..4 {
-            let axle = if i < 2 { Axle::Front } else { Axle::Rear };
-            let (f, c) = v.tyre.wheel_force_n(axle, slip[i], fz[i]);
+            let (f, c) = sections[i / 2].force_n(fz[i]);
             clamped |= c;
             fy[i] = if fz[i] > 0.0 { f } else { 0.0 };
             if v.friction_ellipse {

@@ -149,40 +149,37 @@ impl TyreTable {
 
     /// Lateral force of one tyre in N at slip angle `slip_deg` and vertical load `fz_n`.
     pub fn lateral_force_n(&self, slip_deg: f64, fz_n: f64) -> (f64, bool) {
+        self.at_slip(slip_deg).force_n(self, fz_n)
+    }
+
+    /// The part of a look-up that depends on the slip angle only (its brackets), so that the
+    /// load passes of the 4DOF model, where only the loads change, repeat just the load part.
+    pub fn at_slip(&self, slip_deg: f64) -> TableSlip {
         let lo = self.slip_deg[0];
         let hi = *self.slip_deg.last().unwrap();
         let s = slip_deg.clamp(lo, hi);
-        let clamped_slip = s != slip_deg;
-        let f_at = |a: f64| -> (f64, bool) {
-            let (v, c) = self.interp2(a, fz_n);
-            match self.quantity {
-                TableQuantity::LateralForceN => (v, c),
-                TableQuantity::CorneringStiffnessNPerDeg => (v * a, c),
-            }
-        };
-        let (f, c) = if let Some(sym) = &self.sym_values {
+        let clamped = s != slip_deg;
+        let (mode, a) = if self.sym_values.is_some() {
             // looked up at |slip| and signed, so left and right mirror exactly
-            let (v, c) = interp2_of(sym, &self.slip_deg, &self.load_n, s.abs(), fz_n);
-            match self.quantity {
-                TableQuantity::LateralForceN => (if s < 0.0 { -v } else { v }, c),
-                TableQuantity::CorneringStiffnessNPerDeg => (v * s, c),
-            }
+            (SlipMode::Symmetric, s.abs())
         } else if self.odd_part {
-            let (p, c1) = f_at(s);
-            let (n, c2) = f_at(-s);
-            (0.5 * (p - n), c1 || c2)
+            (SlipMode::OddPart, s)
         } else {
-            f_at(s)
+            (SlipMode::AsPrinted, s)
         };
-        // below the lightest tabulated load the force falls linearly to zero with the load (a
-        // lifting wheel); clamping at the lightest row would make the force jump to 0 at lift-off
-        let fz_min = self.load_n[0];
-        let f = if fz_n < fz_min {
-            f * fz_n.max(0.0) / fz_min
+        let (j, tj, c) = bracket(&self.slip_deg, a);
+        let neg = if mode == SlipMode::OddPart {
+            bracket(&self.slip_deg, -s)
         } else {
-            f
+            (0, 0.0, false)
         };
-        (f, c || clamped_slip)
+        TableSlip {
+            slip_deg: s,
+            at: (j, tj),
+            neg_at: (neg.0, neg.1),
+            mode,
+            clamped: clamped || c || neg.2,
+        }
     }
 
     /// Slope dFy/dalpha (N/rad) of one tyre at small slip and load `fz_n` (central difference).
@@ -202,24 +199,88 @@ fn interp2_of(
     slip_deg: f64,
     load_n: f64,
 ) -> (f64, bool) {
-    let (i, ti, ci) = bracket(loads, load_n);
     let (j, tj, cj) = bracket(slips, slip_deg);
-    let row = |r: usize| {
-        if slips.len() == 1 {
-            v[r][0]
-        } else {
-            v[r][j] * (1.0 - tj) + v[r][j + 1] * tj
-        }
-    };
+    let (val, ci) = interp_load(v, loads, (j, tj), load_n);
+    (val, ci || cj)
+}
+
+/// Second half of a bilinear look-up: the slip bracket `(j, tj)` is given, the load is not.
+#[inline]
+fn interp_load(v: &[Vec<f64>], loads: &[f64], (j, tj): (usize, f64), load_n: f64) -> (f64, bool) {
+    let (i, ti, ci) = bracket(loads, load_n);
+    let row = |r: usize| v[r][j] * (1.0 - tj) + v[r][j + 1] * tj;
     let val = if loads.len() == 1 {
         row(0)
     } else {
         row(i) * (1.0 - ti) + row(i + 1) * ti
     };
-    (val, ci || cj)
+    (val, ci)
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum SlipMode {
+    Symmetric,
+    OddPart,
+    AsPrinted,
+}
+
+/// A table look-up with the slip angle fixed (from `TyreTable::at_slip`).
+#[derive(Clone, Copy, Debug)]
+pub struct TableSlip {
+    /// the slip angle clamped into the table, degrees
+    slip_deg: f64,
+    at: (usize, f64),
+    neg_at: (usize, f64),
+    mode: SlipMode,
+    clamped: bool,
+}
+
+impl TableSlip {
+    /// Force of one tyre at load `fz_n` (N) and whether the point was clamped into `t`, the
+    /// table this section was taken from.
+    #[inline]
+    pub fn force_n(&self, t: &TyreTable, fz_n: f64) -> (f64, bool) {
+        let s = self.slip_deg;
+        let per_deg = t.quantity == TableQuantity::CorneringStiffnessNPerDeg;
+        let (f, c) = match (self.mode, &t.sym_values) {
+            (SlipMode::Symmetric, Some(sym)) => {
+                let (v, c) = interp_load(sym, &t.load_n, self.at, fz_n);
+                (
+                    if per_deg {
+                        v * s
+                    } else if s < 0.0 {
+                        -v
+                    } else {
+                        v
+                    },
+                    c,
+                )
+            }
+            (SlipMode::OddPart, _) => {
+                let (p, c1) = interp_load(&t.values, &t.load_n, self.at, fz_n);
+                let (n, c2) = interp_load(&t.values, &t.load_n, self.neg_at, fz_n);
+                let (p, n) = if per_deg { (p * s, n * -s) } else { (p, n) };
+                (0.5 * (p - n), c1 || c2)
+            }
+            _ => {
+                let (v, c) = interp_load(&t.values, &t.load_n, self.at, fz_n);
+                (if per_deg { v * s } else { v }, c)
+            }
+        };
+        // below the lightest tabulated load the force falls linearly to zero with the load (a
+        // lifting wheel); clamping at the lightest row would make the force jump to 0 at lift-off
+        let fz_min = t.load_n[0];
+        let f = if fz_n < fz_min {
+            f * fz_n.max(0.0) / fz_min
+        } else {
+            f
+        };
+        (f, c || self.clamped)
+    }
 }
 
 /// Index i, fraction t in [0,1] and whether x was clamped, for x within sorted `v`.
+#[inline]
 fn bracket(v: &[f64], x: f64) -> (usize, f64, bool) {
     let n = v.len();
     if n == 1 {
@@ -231,7 +292,13 @@ fn bracket(v: &[f64], x: f64) -> (usize, f64, bool) {
     if x >= v[n - 1] {
         return (n - 2, 1.0, x > v[n - 1]);
     }
-    let i = v.partition_point(|&a| a <= x) - 1;
+    // v[0] < x < v[n-1] here, so i is the number of inner breakpoints <= x; tyre tables have
+    // a few dozen breakpoints at most, where counting (branch-free) beats a binary search
+    let i = if n <= 32 {
+        v[1..n - 1].iter().map(|&a| (a <= x) as usize).sum()
+    } else {
+        v.partition_point(|&a| a <= x) - 1
+    };
     let i = i.min(n - 2);
     (i, (x - v[i]) / (v[i + 1] - v[i]), false)
 }
@@ -252,11 +319,20 @@ pub struct MagicFormula {
 
 impl MagicFormula {
     pub fn lateral_force_n(&self, slip_rad: f64, fz_n: f64) -> f64 {
-        let d = self.mu
-            * fz_n
-            * (1.0 + self.load_sensitivity * (fz_n - self.fz_nominal_n) / self.fz_nominal_n);
+        self.peak_n(fz_n) * self.shape(slip_rad)
+    }
+
+    /// sin(C atan(B a - E (B a - atan(B a)))): the part that depends on the slip only
+    pub fn shape(&self, slip_rad: f64) -> f64 {
         let ba = self.b * slip_rad;
-        d * m::sin(self.c * m::atan(ba - self.e * (ba - m::atan(ba))))
+        m::sin(self.c * m::atan(ba - self.e * (ba - m::atan(ba))))
+    }
+
+    /// D, the peak force, N
+    pub fn peak_n(&self, fz_n: f64) -> f64 {
+        self.mu
+            * fz_n
+            * (1.0 + self.load_sensitivity * (fz_n - self.fz_nominal_n) / self.fz_nominal_n)
     }
 }
 
@@ -284,11 +360,39 @@ pub enum Axle {
     Rear,
 }
 
+/// A wheel's slip fixed, its load not yet (from `Tyre::at_slip`).
+#[derive(Clone, Copy, Debug)]
+pub enum WheelSlip<'a> {
+    /// linear tyre: the force does not depend on the load
+    Force(f64),
+    Table(&'a TyreTable, TableSlip),
+    /// Magic Formula shape factor (times the peak force D(Fz))
+    Shape(&'a MagicFormula, f64),
+}
+
+impl WheelSlip<'_> {
+    /// Force of one tyre at load `fz_n`, and whether the point was clamped into a table.
+    #[inline]
+    pub fn force_n(&self, fz_n: f64) -> (f64, bool) {
+        match self {
+            WheelSlip::Force(f) => (*f, false),
+            WheelSlip::Table(t, s) => s.force_n(t, fz_n),
+            WheelSlip::Shape(m, k) => (m.peak_n(fz_n.max(0.0)) * k, false),
+        }
+    }
+}
+
 impl Tyre {
     /// Lateral force of ONE tyre on `axle`, N, at slip `slip_rad` and load `fz_n`; the flag says
     /// whether the point fell outside a table and was clamped.
     #[inline]
     pub fn wheel_force_n(&self, axle: Axle, slip_rad: f64, fz_n: f64) -> (f64, bool) {
+        self.at_slip(axle, slip_rad).force_n(fz_n)
+    }
+
+    /// The slip-only part of `wheel_force_n`, for repeated look-ups at changing loads.
+    #[inline]
+    pub fn at_slip(&self, axle: Axle, slip_rad: f64) -> WheelSlip<'_> {
         match self {
             Tyre::Linear {
                 front_n_per_rad,
@@ -299,13 +403,13 @@ impl Tyre {
                 } else {
                     *rear_n_per_rad
                 };
-                (0.5 * c * slip_rad, false)
+                WheelSlip::Force(0.5 * c * slip_rad)
             }
             Tyre::Table { front, rear } => {
                 let t = if axle == Axle::Front { front } else { rear };
-                t.lateral_force_n(slip_rad.to_degrees(), fz_n)
+                WheelSlip::Table(t, t.at_slip(slip_rad.to_degrees()))
             }
-            Tyre::Magic(m) => (m.lateral_force_n(slip_rad, fz_n.max(0.0)), false),
+            Tyre::Magic(m) => WheelSlip::Shape(m, m.shape(slip_rad)),
         }
     }
 

@@ -29,10 +29,17 @@ pub struct Engine {
     // the rules compiled to flat arrays (built once): antecedent entries (index into `in_mu`,
     // negated), each rule's span of them, and per output the (rule, consequent) pairs that
     // are not 0
-    ante: Vec<(u32, bool)>,
+    // (a negated antecedent indexes the complement 1 - mu, stored after the memberships)
+    ante: Vec<u32>,
     ante_span: Vec<(u32, u32)>,
+    rule_weight: Vec<f64>,
+    any_or: bool,
     in_off: Vec<usize>,
+    n_in_terms: usize,
     cons: Vec<Vec<(u32, i32)>>,
+    /// per output, per term: the index range where the sampled set is > 0 (outside it a
+    /// positive consequent adds nothing to a max or sum aggregate)
+    support: Vec<Vec<(usize, usize)>>,
     // scratch, reused every call
     in_mu: Vec<f64>,
     firing: Vec<f64>,
@@ -69,7 +76,7 @@ impl Engine {
                     .collect()
             })
             .collect();
-        let samples = fis
+        let samples: Vec<Vec<Vec<f64>>> = fis
             .outputs
             .iter()
             .zip(&grid)
@@ -92,21 +99,37 @@ impl Engine {
             in_off.push(n_terms);
             n_terms += v.terms.len();
         }
-        let in_mu = vec![0.0; n_terms];
+        let in_mu = vec![0.0; 2 * n_terms];
         let mut ante = Vec::new();
         let mut ante_span = Vec::with_capacity(fis.rules.len());
         for rule in &fis.rules {
             let start = ante.len() as u32;
             for (i, &ix) in rule.antecedent.iter().enumerate() {
                 if ix != 0 {
-                    ante.push((
-                        (in_off[i] + (ix.unsigned_abs() - 1) as usize) as u32,
-                        ix < 0,
-                    ));
+                    let k = in_off[i] + (ix.unsigned_abs() - 1) as usize;
+                    ante.push((if ix < 0 { n_terms + k } else { k }) as u32);
                 }
             }
             ante_span.push((start, ante.len() as u32));
         }
+        let rule_weight = fis.rules.iter().map(|r| r.weight).collect();
+        let any_or = fis.rules.iter().any(|r| r.or);
+        let support = samples
+            .iter()
+            .map(|terms| {
+                terms
+                    .iter()
+                    .map(|mu| {
+                        let lo = mu.iter().position(|&v| v > 0.0);
+                        let hi = mu.iter().rposition(|&v| v > 0.0);
+                        match (lo, hi) {
+                            (Some(lo), Some(hi)) => (lo, hi + 1),
+                            _ => (0, 0),
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
         let cons = (0..fis.outputs.len())
             .map(|j| {
                 fis.rules
@@ -141,8 +164,12 @@ impl Engine {
             samples,
             ante,
             ante_span,
+            rule_weight,
+            any_or,
             in_off,
+            n_in_terms: n_terms,
             cons,
+            support,
             in_mu,
             firing,
             level_pos,
@@ -169,6 +196,7 @@ impl Engine {
 
     fn fire_rules(&mut self, x: &[f64]) -> u64 {
         let mut oor = 0u64;
+        let n = self.n_in_terms;
         for (i, v) in self.fis.inputs.iter().enumerate() {
             let xi = x[i];
             if xi < v.range[0] || xi > v.range[1] {
@@ -176,30 +204,51 @@ impl Engine {
             }
             let off = self.in_off[i];
             for (k, t) in v.terms.iter().enumerate() {
-                self.in_mu[off + k] = t.mf.eval(xi);
+                let mu = t.mf.eval(xi);
+                self.in_mu[off + k] = mu;
+                self.in_mu[n + off + k] = 1.0 - mu;
             }
         }
         let and_prod = self.fis.and_method == AndMethod::Prod;
         let or_probor = self.fis.or_method == OrMethod::Probor;
-        for (r, rule) in self.fis.rules.iter().enumerate() {
-            let (a, b) = self.ante_span[r];
-            let mut acc = if rule.or { 0.0 } else { 1.0 };
-            for &(ix, neg) in &self.ante[a as usize..b as usize] {
-                let mu = self.in_mu[ix as usize];
-                let mu = if neg { 1.0 - mu } else { mu };
-                acc = if rule.or {
-                    if or_probor {
-                        acc + mu - acc * mu
-                    } else {
-                        acc.max(mu)
-                    }
-                } else if and_prod {
-                    acc * mu
-                } else {
-                    acc.min(mu)
-                };
+        let (mu, ante) = (&self.in_mu, &self.ante);
+        let spans = self.ante_span.iter().zip(&self.rule_weight);
+        let firing = self.firing.iter_mut();
+        // the connective is chosen outside the loops (all-AND systems, the usual case, run a
+        // branch-free product or minimum); each rule combines its antecedents in order
+        if !self.any_or && and_prod {
+            for (f, (&(a, b), w)) in firing.zip(spans) {
+                let acc = ante[a as usize..b as usize]
+                    .iter()
+                    .fold(1.0, |acc, &ix| acc * mu[ix as usize]);
+                *f = acc * w;
             }
-            self.firing[r] = acc * rule.weight;
+        } else if !self.any_or {
+            for (f, (&(a, b), w)) in firing.zip(spans) {
+                let acc = ante[a as usize..b as usize]
+                    .iter()
+                    .fold(1.0f64, |acc, &ix| acc.min(mu[ix as usize]));
+                *f = acc * w;
+            }
+        } else {
+            for ((f, (&(a, b), w)), rule) in firing.zip(spans).zip(&self.fis.rules) {
+                let mut acc = if rule.or { 0.0 } else { 1.0 };
+                for &ix in &ante[a as usize..b as usize] {
+                    let m = mu[ix as usize];
+                    acc = if rule.or {
+                        if or_probor {
+                            acc + m - acc * m
+                        } else {
+                            acc.max(m)
+                        }
+                    } else if and_prod {
+                        acc * m
+                    } else {
+                        acc.min(m)
+                    };
+                }
+                *f = acc * w;
+            }
         }
         oor
     }
@@ -244,6 +293,10 @@ impl Engine {
             let agg = &mut self.agg[j];
             agg.iter_mut().for_each(|a| *a = 0.0);
             let mut any = false;
+            // the index range where the aggregate can be > 0 (the union of the fired sets'
+            // supports); defuzzification sums over it only, which adds exactly the same terms
+            // as the full grid (the others are 0)
+            let (mut lo, mut hi) = (self.points, 0usize);
             if self.grouped {
                 let (lp, ln) = (&mut self.level_pos[j], &mut self.level_neg[j]);
                 lp.iter_mut().for_each(|a| *a = 0.0);
@@ -265,7 +318,11 @@ impl Engine {
                     // vectorise; f64::max equals the per-rule max here (all values finite)
                     for (k, s) in self.samples[j].iter().enumerate() {
                         let w = lp[k];
-                        if w > 0.0 {
+                        let (a, b) = self.support[j][k];
+                        if w > 0.0 && a < b {
+                            lo = lo.min(a);
+                            hi = hi.max(b);
+                            let (agg, s) = (&mut agg[a..b], &s[a..b]);
                             if imp_prod {
                                 agg.iter_mut()
                                     .zip(s)
@@ -278,6 +335,7 @@ impl Engine {
                         }
                         let w = ln[k];
                         if w > 0.0 {
+                            (lo, hi) = (0, self.points);
                             agg.iter_mut()
                                 .zip(s)
                                 .for_each(|(a, &mu)| *a = a.max(imp(w, 1.0 - mu)));
@@ -293,6 +351,7 @@ impl Engine {
                         continue;
                     }
                     any = true;
+                    (lo, hi) = (0, self.points);
                     let s = &self.samples[j][(c.unsigned_abs() - 1) as usize];
                     for (a, &mu) in agg.iter_mut().zip(s) {
                         let mu = if c < 0 { 1.0 - mu } else { mu };
@@ -307,7 +366,8 @@ impl Engine {
                 no_rule |= 1 << j;
                 mid
             } else {
-                match defuzz(self.fis.defuzz, &self.grid[j], agg) {
+                let hi = hi.max(lo);
+                match defuzz(self.fis.defuzz, &self.grid[j][lo..hi], &agg[lo..hi]) {
                     Some(v) => v,
                     None => {
                         no_rule |= 1 << j;
@@ -325,19 +385,20 @@ impl Engine {
 
 /// Defuzzifies a sampled set as MATLAB's defuzz.m / fuzzy.c; None when the set's area is zero.
 pub fn defuzz(method: Defuzz, x: &[f64], mu: &[f64]) -> Option<f64> {
+    if matches!(method, Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum) {
+        // MATLAB: sum(x .* mu) / sum(mu) (not trapz); both sums in one pass, each in order
+        let (mut total, mut num) = (0.0, 0.0);
+        for (a, b) in x.iter().zip(mu) {
+            total += b;
+            num += a * b;
+        }
+        return (total > 0.0).then(|| num / total);
+    }
     let total: f64 = mu.iter().sum();
     if total <= 0.0 {
         return None;
     }
     Some(match method {
-        Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum => {
-            // MATLAB: sum(x .* mu) / sum(mu) (not trapz)
-            let mut num = 0.0;
-            for (a, b) in x.iter().zip(mu) {
-                num += a * b;
-            }
-            num / total
-        }
         Defuzz::Bisector => {
             let mut acc = 0.0;
             let mut k = 0;
@@ -350,7 +411,8 @@ pub fn defuzz(method: Defuzz, x: &[f64], mu: &[f64]) -> Option<f64> {
             }
             x[k]
         }
-        Defuzz::Mom | Defuzz::Som | Defuzz::Lom => {
+        // mom, som, lom (the weighted averages returned above)
+        _ => {
             let max = mu.iter().cloned().fold(f64::MIN, f64::max);
             let at_max = x.iter().zip(mu).filter(|(_, &m)| m == max).map(|(&a, _)| a);
             match method {

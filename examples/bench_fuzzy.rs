@@ -97,19 +97,25 @@ fn main() {
         let fll = to_fll(&fis);
         let mut e = Engine::new(fis, 101).unwrap();
         let mut y = vec![0.0; no];
-        let reps = if name == "path_2dof" { 200 } else { 100 };
-        let t = Instant::now();
+        let reps = if name == "path_2dof" { 40 } else { 20 };
         let mut sink = 0.0;
-        for _ in 0..reps {
-            for r in &rows {
-                e.eval(r, &mut y);
-                sink += y[0];
-            }
-        }
-        let n = (reps * rows.len()) as f64;
-        let ours_us = t.elapsed().as_secs_f64() * 1e6 / n;
+        // median of 7 batches: this VM's run-to-run noise is large, the median is stable
+        let mut batches: Vec<f64> = (0..7)
+            .map(|_| {
+                let t = Instant::now();
+                for _ in 0..reps {
+                    for r in &rows {
+                        e.eval(r, &mut y);
+                        sink += y[0];
+                    }
+                }
+                t.elapsed().as_secs_f64() * 1e6 / (reps * rows.len()) as f64
+            })
+            .collect();
+        batches.sort_by(f64::total_cmp);
+        let ours_us = batches[3];
         print!(
-            "{name}: {} rules, {} cases x {reps}: ours {:.3} us/eval ({:.2e} eval/s)",
+            "{name}: {} rules, {} cases x {reps} x 7 batches: ours {:.3} us/eval (median; {:.2e} eval/s)",
             e.fis().rules.len(),
             rows.len(),
             ours_us,

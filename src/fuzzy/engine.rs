@@ -32,19 +32,25 @@ pub struct Engine {
     // (a negated antecedent indexes the complement 1 - mu, stored after the memberships)
     ante: Vec<u32>,
     ante_span: Vec<(u32, u32)>,
+    /// the same, every rule padded to `arity` entries with the index of a constant 1
+    /// (1 * mu == mu and min(1, mu) == mu exactly, for mu in [0, 1])
+    ante_padded: Vec<u32>,
+    arity: usize,
     rule_weight: Vec<f64>,
     any_or: bool,
     in_off: Vec<usize>,
     n_in_terms: usize,
-    cons: Vec<Vec<(u32, i32)>>,
+    /// per output: (rule, slot) for every rule with a consequent there; slot k is term k,
+    /// slot terms + k its negation
+    cons: Vec<Vec<(u32, u32)>>,
     /// per output, per term: the index range where the sampled set is > 0 (outside it a
     /// positive consequent adds nothing to a max or sum aggregate)
     support: Vec<Vec<(usize, usize)>>,
     // scratch, reused every call
     in_mu: Vec<f64>,
     firing: Vec<f64>,
-    level_pos: Vec<Vec<f64>>,
-    level_neg: Vec<Vec<f64>>,
+    /// per output: the largest firing strength of each slot of `cons`
+    level: Vec<Vec<f64>>,
     agg: Vec<Vec<f64>>,
     grouped: bool,
 }
@@ -99,7 +105,8 @@ impl Engine {
             in_off.push(n_terms);
             n_terms += v.terms.len();
         }
-        let in_mu = vec![0.0; 2 * n_terms];
+        let mut in_mu = vec![0.0; 2 * n_terms + 1];
+        in_mu[2 * n_terms] = 1.0;
         let mut ante = Vec::new();
         let mut ante_span = Vec::with_capacity(fis.rules.len());
         for rule in &fis.rules {
@@ -111,6 +118,15 @@ impl Engine {
                 }
             }
             ante_span.push((start, ante.len() as u32));
+        }
+        let arity = fis.inputs.len().max(1);
+        let mut ante_padded = Vec::with_capacity(arity * fis.rules.len());
+        for &(a, b) in &ante_span {
+            ante_padded.extend_from_slice(&ante[a as usize..b as usize]);
+            ante_padded.resize(
+                ante_padded.len() + arity - (b - a) as usize,
+                2 * n_terms as u32,
+            );
         }
         let rule_weight = fis.rules.iter().map(|r| r.weight).collect();
         let any_or = fis.rules.iter().any(|r| r.or);
@@ -130,25 +146,27 @@ impl Engine {
                     .collect()
             })
             .collect();
-        let cons = (0..fis.outputs.len())
-            .map(|j| {
+        let cons = fis
+            .outputs
+            .iter()
+            .enumerate()
+            .map(|(j, o)| {
                 fis.rules
                     .iter()
                     .enumerate()
                     .filter(|(_, r)| r.consequent[j] != 0)
-                    .map(|(r, rule)| (r as u32, rule.consequent[j]))
+                    .map(|(r, rule)| {
+                        let c = rule.consequent[j];
+                        let k = (c.unsigned_abs() - 1) as usize;
+                        (r as u32, (if c > 0 { k } else { o.terms.len() + k }) as u32)
+                    })
                     .collect()
             })
             .collect();
-        let level_pos = fis
+        let level = fis
             .outputs
             .iter()
-            .map(|v| vec![0.0; v.terms.len()])
-            .collect();
-        let level_neg = fis
-            .outputs
-            .iter()
-            .map(|v| vec![0.0; v.terms.len()])
+            .map(|v| vec![0.0; 2 * v.terms.len()])
             .collect();
         let agg = fis
             .outputs
@@ -164,6 +182,8 @@ impl Engine {
             samples,
             ante,
             ante_span,
+            ante_padded,
+            arity,
             rule_weight,
             any_or,
             in_off,
@@ -172,8 +192,7 @@ impl Engine {
             support,
             in_mu,
             firing,
-            level_pos,
-            level_neg,
+            level,
             agg,
             grouped,
         })
@@ -212,25 +231,38 @@ impl Engine {
         let and_prod = self.fis.and_method == AndMethod::Prod;
         let or_probor = self.fis.or_method == OrMethod::Probor;
         let (mu, ante) = (&self.in_mu, &self.ante);
-        let spans = self.ante_span.iter().zip(&self.rule_weight);
         let firing = self.firing.iter_mut();
         // the connective is chosen outside the loops (all-AND systems, the usual case, run a
         // branch-free product or minimum); each rule combines its antecedents in order
-        if !self.any_or && and_prod {
-            for (f, (&(a, b), w)) in firing.zip(spans) {
-                let acc = ante[a as usize..b as usize]
-                    .iter()
-                    .fold(1.0, |acc, &ix| acc * mu[ix as usize]);
-                *f = acc * w;
-            }
-        } else if !self.any_or {
-            for (f, (&(a, b), w)) in firing.zip(spans) {
-                let acc = ante[a as usize..b as usize]
-                    .iter()
-                    .fold(1.0f64, |acc, &ix| acc.min(mu[ix as usize]));
-                *f = acc * w;
+        if !self.any_or {
+            let (padded, w) = (&self.ante_padded, &self.rule_weight);
+            // fixed arities are unrolled (the product chains of successive rules overlap)
+            match (self.arity, and_prod) {
+                (1, true) => fire_and::<1, true>(padded, mu, w, &mut self.firing),
+                (2, true) => fire_and::<2, true>(padded, mu, w, &mut self.firing),
+                (3, true) => fire_and::<3, true>(padded, mu, w, &mut self.firing),
+                (4, true) => fire_and::<4, true>(padded, mu, w, &mut self.firing),
+                (5, true) => fire_and::<5, true>(padded, mu, w, &mut self.firing),
+                (6, true) => fire_and::<6, true>(padded, mu, w, &mut self.firing),
+                (1, false) => fire_and::<1, false>(padded, mu, w, &mut self.firing),
+                (2, false) => fire_and::<2, false>(padded, mu, w, &mut self.firing),
+                (3, false) => fire_and::<3, false>(padded, mu, w, &mut self.firing),
+                (4, false) => fire_and::<4, false>(padded, mu, w, &mut self.firing),
+                (5, false) => fire_and::<5, false>(padded, mu, w, &mut self.firing),
+                (6, false) => fire_and::<6, false>(padded, mu, w, &mut self.firing),
+                _ => {
+                    let rules = firing.zip(padded.chunks_exact(self.arity).zip(w));
+                    for (f, (ix, w)) in rules {
+                        *f = if and_prod {
+                            ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
+                        } else {
+                            ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
+                        } * w;
+                    }
+                }
             }
         } else {
+            let spans = self.ante_span.iter().zip(&self.rule_weight);
             for ((f, (&(a, b), w)), rule) in firing.zip(spans).zip(&self.fis.rules) {
                 let mut acc = if rule.or { 0.0 } else { 1.0 };
                 for &ix in &ante[a as usize..b as usize] {
@@ -298,21 +330,17 @@ impl Engine {
             // as the full grid (the others are 0)
             let (mut lo, mut hi) = (self.points, 0usize);
             if self.grouped {
-                let (lp, ln) = (&mut self.level_pos[j], &mut self.level_neg[j]);
-                lp.iter_mut().for_each(|a| *a = 0.0);
-                ln.iter_mut().for_each(|a| *a = 0.0);
-                for &(r, c) in &self.cons[j] {
+                let level = &mut self.level[j];
+                level.iter_mut().for_each(|a| *a = 0.0);
+                // branch-free: the levels start at 0 and the strengths are >= 0, so the max
+                // keeps exactly the fired ones (a NaN strength is dropped by f64::max)
+                for &(r, slot) in &self.cons[j] {
                     let w = self.firing[r as usize];
-                    if w <= 0.0 {
-                        continue;
-                    }
-                    any = true;
-                    let k = (c.unsigned_abs() - 1) as usize;
-                    let slot = if c > 0 { &mut lp[k] } else { &mut ln[k] };
-                    if w > *slot {
-                        *slot = w;
-                    }
+                    any |= w > 0.0;
+                    let l = &mut level[slot as usize];
+                    *l = l.max(w);
                 }
+                let (lp, ln) = level.split_at(level.len() / 2);
                 if any {
                     // the implication method is chosen outside the sample loops so that they
                     // vectorise; f64::max equals the per-rule max here (all values finite)
@@ -380,6 +408,26 @@ impl Engine {
             no_rule_fired: no_rule,
             out_of_range,
         }
+    }
+}
+
+/// Firing strengths of all-AND rules of N antecedents each (`ante` padded to N per rule):
+/// the product (PROD) or minimum, in antecedent order, times the rule weight.
+#[inline]
+fn fire_and<const N: usize, const PROD: bool>(
+    ante: &[u32],
+    mu: &[f64],
+    w: &[f64],
+    out: &mut [f64],
+) {
+    for ((ix, w), f) in ante.chunks_exact(N).zip(w).zip(out) {
+        let ix: &[u32; N] = ix.try_into().expect("chunks of N");
+        let mut acc = 1.0f64;
+        for &i in ix {
+            let m = mu[i as usize];
+            acc = if PROD { acc * m } else { acc.min(m) };
+        }
+        *f = acc * w;
     }
 }
 

@@ -10,7 +10,7 @@ use crate::math as m;
 use crate::model::*;
 use crate::results::{Columns, SolverSummary, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
-use crate::solver::{Advance, Integrator, Method};
+use crate::solver::{Integrator, Method};
 use crate::tyre::{Axle, G_MPS2};
 
 pub struct RunOutput {
@@ -120,6 +120,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         Method::Rk4 { step_s } => format!("rk4 step_s={step_s}"),
     };
     let mut integ = Integrator::new(sc.solver, sc.max_step_s);
+    integ.start(0.0, x);
 
     // reference 2DOF neutral-steer car (50/50 weight) for the yaw controller (ch. 7.2)
     let ref_vehicle = {
@@ -241,6 +242,8 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         // ---- record the sample at t
         let mut aux = Aux::default();
         let dx = derivatives(sc.model, v, &x, &u_now, &mut aux);
+        // the first stage of the next step, if the integration stands at t
+        integ.offer_derivative(t, dx);
         if aux.tyre_clamped {
             tyre_clamped_samples += 1;
         }
@@ -365,7 +368,9 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             break;
         }
 
-        // ---- integrate to the next sample
+        // ---- integrate to the next sample. Steps stop at the times where the inputs change
+        // (controller samples, input corners); in between, dopri5 may run ahead of the
+        // output samples, which are read from its dense output
         let t1 = (step + 1) as f64 * sc.output_dt_s;
         let mut f = |tt: f64, xx: &State| {
             let mut a = Aux::default();
@@ -377,18 +382,32 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
                 &mut a,
             )
         };
-        let mut ta = t;
         let mut failed = None;
-        for &b in breaks.iter().filter(|&&b| b > t && b < t1) {
-            if let Advance::Failed(m) = integ.advance(&mut f, ta, b, &mut x, |_| {}) {
+        let next_break = |after: f64| {
+            breaks
+                .iter()
+                .copied()
+                .filter(|&b| b > after)
+                .fold(f64::INFINITY, f64::min)
+        };
+        let mut nb = next_break(integ.time());
+        while failed.is_none() && nb < t1 {
+            if let Err(m) = integ.advance_to(&mut f, nb, nb) {
                 failed = Some(m);
             }
             integ.inputs_changed();
-            ta = b;
+            nb = next_break(integ.time());
         }
+        let ctl_stop = if pilot.is_some() {
+            ((step / steps_per_ctl + 1) * steps_per_ctl) as f64 * sc.output_dt_s
+        } else {
+            f64::INFINITY
+        };
+        let t_stop = ctl_stop.min(nb).min(n_steps as f64 * sc.output_dt_s);
         if failed.is_none() {
-            if let Advance::Failed(m) = integ.advance(&mut f, ta, t1, &mut x, |_| {}) {
-                failed = Some(m);
+            match integ.advance_to(&mut f, t1, t_stop) {
+                Ok(y) => x = y,
+                Err(m) => failed = Some(m),
             }
         }
         // a budget, so that no input can make a run hang: ~1000 solver steps per output step

@@ -91,13 +91,17 @@ impl Dense {
     }
 }
 
-/// An integrator that keeps its state between calls to `advance`.
+/// An integrator that keeps its state between calls to `advance` / `advance_to`.
 pub struct Integrator {
     pub method: Method,
     pub stats: Stats,
     h: f64,
     k1: Option<State>,
     pub h_max: f64,
+    // the state `advance_to` integrates (set by `start`): time, state, last accepted step
+    t: f64,
+    y: State,
+    dense: Option<Dense>,
 }
 
 /// Outcome of an `advance`.
@@ -116,12 +120,71 @@ impl Integrator {
             h: 0.0,
             k1: None,
             h_max,
+            t: 0.0,
+            y: [0.0; NX],
+            dense: None,
         }
     }
 
     /// Forget the FSAL derivative (call when the inputs change discontinuously).
     pub fn inputs_changed(&mut self) {
         self.k1 = None;
+    }
+
+    /// Sets the state that `advance_to` integrates.
+    pub fn start(&mut self, t0: f64, y0: State) {
+        self.t = t0;
+        self.y = y0;
+        self.k1 = None;
+        self.dense = None;
+    }
+
+    /// Time of the state `advance_to` has reached (it may lie past the last output time).
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// `k` is the right-hand side at (`t`, the current state) with the current inputs; used as
+    /// the first stage of the next step if `t` is where the integration stands (saves one
+    /// evaluation per step after an input change).
+    pub fn offer_derivative(&mut self, t: f64, k: State) {
+        if t == self.t {
+            self.k1 = Some(k);
+        }
+    }
+
+    /// Integrates until `t_out` is covered and returns the state there. Steps never cross
+    /// `t_stop` (>= `t_out`; the next time the inputs change): with dopri5 the integration
+    /// may run ahead of `t_out`, which is then read from the dense output as ode45 does (RK4
+    /// stops at `t_out`).
+    pub fn advance_to<F: FnMut(f64, &State) -> State>(
+        &mut self,
+        f: &mut F,
+        t_out: f64,
+        t_stop: f64,
+    ) -> Result<State, String> {
+        if let Method::Rk4 { .. } = self.method {
+            let mut y = self.y;
+            if let Advance::Failed(m) = self.advance(f, self.t, t_out, &mut y, |_| {}) {
+                return Err(m);
+            }
+            self.t = t_out;
+            self.y = y;
+            return Ok(y);
+        }
+        let t_stop = t_stop.max(t_out);
+        let span = (t_stop - self.t).abs().max(1.0);
+        while t_out - self.t > 1e-12 * span {
+            let (t, y) = (self.t, self.y);
+            let (t1, y1, d) = self.dopri5_step(f, t, &y, t_stop, span)?;
+            self.t = t1;
+            self.y = y1;
+            self.dense = Some(d);
+        }
+        Ok(match &self.dense {
+            Some(d) if t_out < self.t && t_out >= d.t0 => d.at(t_out),
+            _ => self.y,
+        })
     }
 
     /// Integrates `y` from `t0` to `t1` in place. `f(t, y)` is the right-hand side; `on_step`
@@ -165,29 +228,42 @@ impl Integrator {
                 }
                 Advance::Ok
             }
-            Method::Dopri5 { rel_tol, abs_tol } => {
-                self.dopri5(f, t0, t1, y, rel_tol, abs_tol, &mut on_step)
+            Method::Dopri5 { .. } => {
+                let span = (t1 - t0).max(1.0);
+                let mut t = t0;
+                while t1 - t > 1e-12 * span {
+                    match self.dopri5_step(f, t, y, t1, span) {
+                        Ok((tn, yn, d)) => {
+                            on_step(&d);
+                            t = tn;
+                            *y = yn;
+                        }
+                        Err(m) => return Advance::Failed(m),
+                    }
+                }
+                Advance::Ok
             }
         }
     }
 
-    #[allow(clippy::too_many_arguments)]
-    fn dopri5<F: FnMut(f64, &State) -> State, O: FnMut(&Dense)>(
+    /// One accepted dopri5 step from (t, y), ending at `t_stop` at the latest (exactly there
+    /// if the step reaches it). Keeps the step size and the FSAL derivative for the next step.
+    fn dopri5_step<F: FnMut(f64, &State) -> State>(
         &mut self,
         f: &mut F,
-        t0: f64,
-        t1: f64,
-        y: &mut State,
-        rtol: f64,
-        atol: f64,
-        on_step: &mut O,
-    ) -> Advance {
-        let mut t = t0;
-        let span = t1 - t0;
-        if span <= 0.0 {
-            return Advance::Ok;
-        }
-        let mut k1 = match self.k1 {
+        t: f64,
+        y: &State,
+        t_stop: f64,
+        span: f64,
+    ) -> Result<(f64, State, Dense), String> {
+        let Method::Dopri5 {
+            rel_tol: rtol,
+            abs_tol: atol,
+        } = self.method
+        else {
+            return Err("dopri5_step called for a fixed-step method".into());
+        };
+        let k1 = match self.k1 {
             Some(k) => k,
             None => {
                 self.stats.rhs_evals += 1;
@@ -208,15 +284,12 @@ impl Integrator {
         }
         let mut rejected_last = false;
         loop {
-            let remaining = t1 - t;
-            if remaining <= 1e-12 * span.max(1.0) {
-                break;
-            }
-            let last = self.h >= remaining;
+            let remaining = t_stop - t;
+            let last = self.h >= remaining || remaining <= 1e-12 * span;
             let h = if last { remaining } else { self.h };
             if !(h >= 1e-12) {
                 // also catches a NaN step (a non-finite right-hand side)
-                return Advance::Failed(format!(
+                return Err(format!(
                     "step size underflow at t = {t:.4} s (the model may be diverging)"
                 ));
             }
@@ -280,17 +353,13 @@ impl Integrator {
                         }),
                     ],
                 };
-                on_step(&dense);
-                *y = y1;
-                k1 = k7;
-                t = if last { t1 } else { t + h };
+                self.k1 = Some(k7);
                 self.stats.steps += 1;
                 let mut fac = 0.9 * m::pow(err.max(1e-10), -0.2);
                 fac = fac.clamp(0.2, 10.0);
                 if rejected_last {
                     fac = fac.min(1.0);
                 }
-                rejected_last = false;
                 // keep the natural step (not the clipped last one) for the next interval
                 let hn = if last && h < self.h {
                     self.h.max(h * fac)
@@ -298,14 +367,13 @@ impl Integrator {
                     h * fac
                 };
                 self.h = hn.min(self.h_max);
+                return Ok((if last { t_stop } else { t + h }, y1, dense));
             } else {
                 self.stats.rejected += 1;
                 self.h = h * (0.9 * m::pow(err, -0.2)).max(0.2);
                 rejected_last = true;
             }
         }
-        self.k1 = Some(k1);
-        Advance::Ok
     }
 }
 

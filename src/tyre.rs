@@ -205,7 +205,7 @@ fn interp2_of(
 }
 
 /// Second half of a bilinear look-up: the slip bracket `(j, tj)` is given, the load is not.
-#[inline]
+#[inline(always)]
 fn interp_load(v: &[Vec<f64>], loads: &[f64], (j, tj): (usize, f64), load_n: f64) -> (f64, bool) {
     let (i, ti, ci) = bracket(loads, load_n);
     let row = |r: usize| v[r][j] * (1.0 - tj) + v[r][j + 1] * tj;
@@ -280,7 +280,7 @@ impl TableSlip {
 }
 
 /// Index i, fraction t in [0,1] and whether x was clamped, for x within sorted `v`.
-#[inline]
+#[inline(always)]
 fn bracket(v: &[f64], x: f64) -> (usize, f64, bool) {
     let n = v.len();
     if n == 1 {

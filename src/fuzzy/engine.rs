@@ -19,6 +19,8 @@ pub struct EvalStatus {
     pub out_of_range: u64,
 }
 
+const NO_SLOT: u32 = u32::MAX;
+
 pub struct Engine {
     fis: Fis,
     points: usize,
@@ -40,9 +42,20 @@ pub struct Engine {
     any_or: bool,
     in_off: Vec<usize>,
     n_in_terms: usize,
-    /// per output: (rule, slot) for every rule with a consequent there; slot k is term k,
-    /// slot terms + k its negation
-    cons: Vec<Vec<(u32, u32)>>,
+    /// [rule * outputs + j]: the slot of the rule's consequent on output j (slot k is term k,
+    /// slot terms + k its negation), NO_SLOT if none
+    cons_slot: Vec<u32>,
+    // rule sets as bit masks of `words` u64 each: per input term, the rules that name it
+    // (not negated); per input, the rules that do not name it or name it negated. A rule can
+    // fire only if, on every input, it is in the mask of a term with membership != 0 or in
+    // the free mask (AND rules: a factor 0 makes the product and the minimum exactly 0)
+    words: usize,
+    term_rules: Vec<u64>,
+    free_rules: Vec<u64>,
+    active: Vec<u64>,
+    /// per output: the rules with a consequent there
+    out_rules: Vec<u64>,
+    out_active: Vec<u64>,
     /// per output, per term: the index range where the sampled set is > 0 (outside it a
     /// positive consequent adds nothing to a max or sum aggregate)
     support: Vec<Vec<(usize, usize)>>,
@@ -146,23 +159,38 @@ impl Engine {
                     .collect()
             })
             .collect();
-        let cons = fis
-            .outputs
-            .iter()
-            .enumerate()
-            .map(|(j, o)| {
-                fis.rules
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, r)| r.consequent[j] != 0)
-                    .map(|(r, rule)| {
-                        let c = rule.consequent[j];
-                        let k = (c.unsigned_abs() - 1) as usize;
-                        (r as u32, (if c > 0 { k } else { o.terms.len() + k }) as u32)
-                    })
-                    .collect()
-            })
-            .collect();
+        let n_out = fis.outputs.len();
+        let mut cons_slot = vec![NO_SLOT; fis.rules.len() * n_out];
+        for (r, rule) in fis.rules.iter().enumerate() {
+            for (j, o) in fis.outputs.iter().enumerate() {
+                let c = rule.consequent[j];
+                if c != 0 {
+                    let k = (c.unsigned_abs() - 1) as usize;
+                    cons_slot[r * n_out + j] = (if c > 0 { k } else { o.terms.len() + k }) as u32;
+                }
+            }
+        }
+        let words = fis.rules.len().div_ceil(64).max(1);
+        let mut term_rules = vec![0u64; n_terms * words];
+        let mut free_rules = vec![0u64; fis.inputs.len() * words];
+        for (r, rule) in fis.rules.iter().enumerate() {
+            let bit = 1u64 << (r % 64);
+            for (i, &ix) in rule.antecedent.iter().enumerate() {
+                if ix > 0 {
+                    term_rules[(in_off[i] + ix as usize - 1) * words + r / 64] |= bit;
+                } else {
+                    free_rules[i * words + r / 64] |= bit;
+                }
+            }
+        }
+        let active = vec![0u64; words];
+        let mut out_rules = vec![0u64; n_out * words];
+        for (k, &slot) in cons_slot.iter().enumerate() {
+            if slot != NO_SLOT {
+                let (r, j) = (k / n_out, k % n_out);
+                out_rules[j * words + r / 64] |= 1 << (r % 64);
+            }
+        }
         let level = fis
             .outputs
             .iter()
@@ -188,7 +216,13 @@ impl Engine {
             any_or,
             in_off,
             n_in_terms: n_terms,
-            cons,
+            cons_slot,
+            words,
+            term_rules,
+            free_rules,
+            active: active.clone(),
+            out_rules,
+            out_active: active,
             support,
             in_mu,
             firing,
@@ -235,32 +269,32 @@ impl Engine {
         // the connective is chosen outside the loops (all-AND systems, the usual case, run a
         // branch-free product or minimum); each rule combines its antecedents in order
         if !self.any_or {
-            let (padded, w) = (&self.ante_padded, &self.rule_weight);
-            // fixed arities are unrolled (the product chains of successive rules overlap)
-            match (self.arity, and_prod) {
-                (1, true) => fire_and::<1, true>(padded, mu, w, &mut self.firing),
-                (2, true) => fire_and::<2, true>(padded, mu, w, &mut self.firing),
-                (3, true) => fire_and::<3, true>(padded, mu, w, &mut self.firing),
-                (4, true) => fire_and::<4, true>(padded, mu, w, &mut self.firing),
-                (5, true) => fire_and::<5, true>(padded, mu, w, &mut self.firing),
-                (6, true) => fire_and::<6, true>(padded, mu, w, &mut self.firing),
-                (1, false) => fire_and::<1, false>(padded, mu, w, &mut self.firing),
-                (2, false) => fire_and::<2, false>(padded, mu, w, &mut self.firing),
-                (3, false) => fire_and::<3, false>(padded, mu, w, &mut self.firing),
-                (4, false) => fire_and::<4, false>(padded, mu, w, &mut self.firing),
-                (5, false) => fire_and::<5, false>(padded, mu, w, &mut self.firing),
-                (6, false) => fire_and::<6, false>(padded, mu, w, &mut self.firing),
-                _ => {
-                    let rules = firing.zip(padded.chunks_exact(self.arity).zip(w));
-                    for (f, (ix, w)) in rules {
-                        *f = if and_prod {
-                            ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
-                        } else {
-                            ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
-                        } * w;
+            // only the rules that can fire are evaluated; the others are exactly 0
+            let words = self.words;
+            all_rules(&mut self.active, self.fis.rules.len());
+            for (i, v) in self.fis.inputs.iter().enumerate() {
+                let off = self.in_off[i];
+                for w in 0..words {
+                    let mut can = self.free_rules[i * words + w];
+                    for k in 0..v.terms.len() {
+                        // branch-free: which terms are 0 changes from call to call
+                        let on = ((mu[off + k] != 0.0) as u64).wrapping_neg();
+                        can |= self.term_rules[(off + k) * words + w] & on;
                     }
+                    self.active[w] &= can;
                 }
             }
+            self.firing.iter_mut().for_each(|f| *f = 0.0);
+            let arity = self.arity;
+            for_each_bit(&self.active, |r| {
+                let ix = &self.ante_padded[r * arity..(r + 1) * arity];
+                let acc = if and_prod {
+                    ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
+                } else {
+                    ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
+                };
+                self.firing[r] = acc * self.rule_weight[r];
+            });
         } else {
             let spans = self.ante_span.iter().zip(&self.rule_weight);
             for ((f, (&(a, b), w)), rule) in firing.zip(spans).zip(&self.fis.rules) {
@@ -281,6 +315,7 @@ impl Engine {
                 }
                 *f = acc * w;
             }
+            all_rules(&mut self.active, self.fis.rules.len());
         }
         oor
     }
@@ -334,12 +369,18 @@ impl Engine {
                 level.iter_mut().for_each(|a| *a = 0.0);
                 // branch-free: the levels start at 0 and the strengths are >= 0, so the max
                 // keeps exactly the fired ones (a NaN strength is dropped by f64::max)
-                for &(r, slot) in &self.cons[j] {
-                    let w = self.firing[r as usize];
-                    any |= w > 0.0;
-                    let l = &mut level[slot as usize];
-                    *l = l.max(w);
+                let n_out = self.fis.outputs.len();
+                let words = self.words;
+                for (w, o) in self.out_active.iter_mut().enumerate() {
+                    *o = self.active[w] & self.out_rules[j * words + w];
                 }
+                let (firing, cons_slot) = (&self.firing, &self.cons_slot);
+                for_each_bit(&self.out_active, |r| {
+                    let w = firing[r];
+                    any |= w > 0.0;
+                    let l = &mut level[cons_slot[r * n_out + j] as usize];
+                    *l = l.max(w);
+                });
                 let (lp, ln) = level.split_at(level.len() / 2);
                 if any {
                     // the implication method is chosen outside the sample loops so that they
@@ -411,23 +452,23 @@ impl Engine {
     }
 }
 
-/// Firing strengths of all-AND rules of N antecedents each (`ante` padded to N per rule):
-/// the product (PROD) or minimum, in antecedent order, times the rule weight.
+/// Sets the bits of rules 0..n.
+fn all_rules(mask: &mut [u64], n: usize) {
+    for (w, m) in mask.iter_mut().enumerate() {
+        let left = n.saturating_sub(w * 64);
+        *m = if left >= 64 { !0 } else { (1u64 << left) - 1 };
+    }
+}
+
+/// Calls `f` with the index of every set bit of `mask`, in increasing order.
 #[inline]
-fn fire_and<const N: usize, const PROD: bool>(
-    ante: &[u32],
-    mu: &[f64],
-    w: &[f64],
-    out: &mut [f64],
-) {
-    for ((ix, w), f) in ante.chunks_exact(N).zip(w).zip(out) {
-        let ix: &[u32; N] = ix.try_into().expect("chunks of N");
-        let mut acc = 1.0f64;
-        for &i in ix {
-            let m = mu[i as usize];
-            acc = if PROD { acc * m } else { acc.min(m) };
+fn for_each_bit(mask: &[u64], mut f: impl FnMut(usize)) {
+    for (w, &word) in mask.iter().enumerate() {
+        let mut m = word;
+        while m != 0 {
+            f(w * 64 + m.trailing_zeros() as usize);
+            m &= m - 1;
         }
-        *f = acc * w;
     }
 }
 

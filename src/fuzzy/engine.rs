@@ -65,6 +65,8 @@ pub struct Engine {
     /// per output: the largest firing strength of each slot of `cons`
     level: Vec<Vec<f64>>,
     agg: Vec<Vec<f64>>,
+    /// per output: the index range of `agg` that may be non-zero
+    agg_dirty: Vec<(usize, usize)>,
     grouped: bool,
 }
 
@@ -202,6 +204,7 @@ impl Engine {
             .map(|_| vec![0.0; if mamdani { points } else { 0 }])
             .collect();
         let firing = vec![0.0; fis.rules.len()];
+        let agg_dirty = vec![(0, points); fis.outputs.len()];
         let grouped = fis.agg_method == AggMethod::Max;
         Ok(Engine {
             fis,
@@ -227,6 +230,7 @@ impl Engine {
             in_mu,
             firing,
             level,
+            agg_dirty,
             agg,
             grouped,
         })
@@ -358,7 +362,9 @@ impl Engine {
         #[allow(clippy::needless_range_loop)] // j indexes five parallel per-output arrays
         for j in 0..self.fis.outputs.len() {
             let agg = &mut self.agg[j];
-            agg.iter_mut().for_each(|a| *a = 0.0);
+            // only the part the last call wrote can be non-zero
+            let (d0, d1) = self.agg_dirty[j];
+            agg[d0..d1].iter_mut().for_each(|a| *a = 0.0);
             let mut any = false;
             // the index range where the aggregate can be > 0 (the union of the fired sets'
             // supports); defuzzification sums over it only, which adds exactly the same terms
@@ -429,13 +435,14 @@ impl Engine {
                     }
                 }
             }
+            let hi = hi.max(lo);
+            self.agg_dirty[j] = (lo.min(hi), hi);
             let range = self.fis.outputs[j].range;
             let mid = 0.5 * (range[0] + range[1]);
             out[j] = if !any {
                 no_rule |= 1 << j;
                 mid
             } else {
-                let hi = hi.max(lo);
                 match defuzz(self.fis.defuzz, &self.grid[j][lo..hi], &agg[lo..hi]) {
                     Some(v) => v,
                     None => {

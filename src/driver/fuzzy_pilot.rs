@@ -110,7 +110,18 @@ impl FuzzyPilot {
         if let Some(i) = self.i_speed {
             self.x[i] = fb.speed_mps * 3.6;
         }
-        let st = self.engine.eval(&self.x, &mut self.y);
+        // only the outputs this configuration uses are computed
+        let mut wanted = 1u64 << self.o_steer;
+        if let (Some(o), true) = (self.o_throttle, self.cfg.speed_control) {
+            wanted |= 1 << o;
+        }
+        if let (Some(b), true) = (
+            self.o_brakes,
+            self.cfg.speed_control || self.cfg.yaw_control,
+        ) {
+            wanted |= b.iter().fold(0u64, |m, &o| m | 1 << o);
+        }
+        let st = self.engine.eval_outputs(&self.x, &mut self.y, wanted);
         let steer_no_rule = st.no_rule_fired & (1 << self.o_steer) != 0;
         let mut c = self.last;
         c.no_rule_fired = steer_no_rule;

@@ -326,11 +326,21 @@ impl Engine {
 
     /// Evaluates the system at `x` (one value per input) into `out` (one per output).
     pub fn eval(&mut self, x: &[f64], out: &mut [f64]) -> EvalStatus {
+        self.eval_outputs(x, out, !0)
+    }
+
+    /// As `eval`, for the outputs whose bit is set in `wanted` only (bit j = output j); the
+    /// others are left as they are in `out` (and in `last_aggregated`). Their bits in the
+    /// status are 0.
+    pub fn eval_outputs(&mut self, x: &[f64], out: &mut [f64], wanted: u64) -> EvalStatus {
         assert!(x.len() >= self.fis.inputs.len() && out.len() >= self.fis.outputs.len());
         let out_of_range = self.fire_rules(x);
         let mut no_rule = 0u64;
         if self.fis.kind == FisType::Sugeno {
             for (j, o) in self.fis.outputs.iter().enumerate() {
+                if wanted & (1 << j) == 0 {
+                    continue;
+                }
                 let (mut num, mut den) = (0.0, 0.0);
                 for (r, rule) in self.fis.rules.iter().enumerate() {
                     let c = rule.consequent[j];
@@ -361,6 +371,9 @@ impl Engine {
         let imp = |w: f64, mu: f64| if imp_prod { w * mu } else { w.min(mu) };
         #[allow(clippy::needless_range_loop)] // j indexes five parallel per-output arrays
         for j in 0..self.fis.outputs.len() {
+            if wanted & (1 << j) == 0 {
+                continue;
+            }
             let agg = &mut self.agg[j];
             // only the part the last call wrote can be non-zero
             let (d0, d1) = self.agg_dirty[j];
@@ -401,11 +414,11 @@ impl Engine {
                             if imp_prod {
                                 agg.iter_mut()
                                     .zip(s)
-                                    .for_each(|(a, &mu)| *a = a.max(w * mu));
+                                    .for_each(|(a, &mu)| *a = max_num(*a, w * mu));
                             } else {
-                                agg.iter_mut()
-                                    .zip(s)
-                                    .for_each(|(a, &mu)| *a = a.max(w.min(mu)));
+                                agg.iter_mut().zip(s).for_each(|(a, &mu)| {
+                                    *a = max_num(*a, if mu < w { mu } else { w })
+                                });
                             }
                         }
                         let w = ln[k];
@@ -413,7 +426,7 @@ impl Engine {
                             (lo, hi) = (0, self.points);
                             agg.iter_mut()
                                 .zip(s)
-                                .for_each(|(a, &mu)| *a = a.max(imp(w, 1.0 - mu)));
+                                .for_each(|(a, &mu)| *a = max_num(*a, imp(w, 1.0 - mu)));
                         }
                     }
                 }
@@ -456,6 +469,17 @@ impl Engine {
             no_rule_fired: no_rule,
             out_of_range,
         }
+    }
+}
+
+/// max(a, b) for an `a` that is never NaN, written so that it compiles to the vector max
+/// instruction (f64::max's NaN handling keeps loops scalar); a NaN `b` is dropped, as by f64::max.
+#[inline(always)]
+fn max_num(a: f64, b: f64) -> f64 {
+    if b > a {
+        b
+    } else {
+        a
     }
 }
 

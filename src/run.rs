@@ -4,7 +4,7 @@
 //! evaluated inside the right-hand side (with step boundaries at their corners); the driver runs
 //! every `driver.sample_time_s` and its outputs are held in between (zero-order hold).
 
-use crate::driver::targets::{pilot_inputs, point_segment_distance};
+use crate::driver::targets::{pilot_inputs, point_segment_distance, point_segment_distance_sq};
 use crate::driver::{Controls, Feedback, FuzzyPilot};
 use crate::math as m;
 use crate::model::*;
@@ -140,7 +140,8 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     );
 
     let targets = if path { sc.path_m.len() - 1 } else { 0 };
-    let mut miss = vec![f64::INFINITY; targets];
+    // closest approach to every target, squared until the end of the run
+    let mut miss_sq = vec![f64::INFINITY; targets];
     let mut k_target = 1usize; // index into path_m of the first target
     let mut controls = Controls::default();
     let mut warnings: Vec<String> = Vec::new();
@@ -251,8 +252,8 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         if step > 0 {
             distance += m::hypot(pos[0] - prev_pos[0], pos[1] - prev_pos[1]);
         }
-        for (i, m) in miss.iter_mut().enumerate() {
-            let d = point_segment_distance(
+        for (i, m) in miss_sq.iter_mut().enumerate() {
+            let d = point_segment_distance_sq(
                 sc.path_m[i + 1],
                 if step > 0 { prev_pos } else { pos },
                 pos,
@@ -439,6 +440,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
 
     let t_end = cols.data[0].last().copied().unwrap_or(0.0);
     let hit_radius = sc.driver.as_ref().map_or(1.0, |d| d.hit_radius_m);
+    let miss: Vec<f64> = miss_sq.iter().map(|d| d.sqrt()).collect();
     let targets_reached = miss.iter().filter(|m| **m <= hit_radius).count();
     if path && !completed_path && lost.is_none() {
         warnings.push(format!(

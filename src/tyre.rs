@@ -292,14 +292,17 @@ fn bracket(v: &[f64], x: f64) -> (usize, f64, bool) {
     if x >= v[n - 1] {
         return (n - 2, 1.0, x > v[n - 1]);
     }
-    // v[0] < x < v[n-1] here, so i is the number of inner breakpoints <= x; tyre tables have
-    // a few dozen breakpoints at most, where counting (branch-free) beats a binary search
-    let i = if n <= 32 {
-        v[1..n - 1].iter().map(|&a| (a <= x) as usize).sum()
-    } else {
-        v.partition_point(|&a| a <= x) - 1
-    };
-    let i = i.min(n - 2);
+    // v[0] < x < v[n-1] here: i is the one index with v[i] <= x < v[i+1]. Guessed as if the
+    // grid were uniform (tyre tables nearly always are), then corrected by walking, so any
+    // sorted grid gives the index a search would
+    let guess = ((x - v[0]) / (v[n - 1] - v[0]) * (n - 1) as f64) as usize;
+    let mut i = guess.min(n - 2);
+    while i > 0 && v[i] > x {
+        i -= 1;
+    }
+    while i < n - 2 && v[i + 1] <= x {
+        i += 1;
+    }
     (i, (x - v[i]) / (v[i + 1] - v[i]), false)
 }
 

@@ -68,6 +68,11 @@ pub fn pilot_inputs(
 
 /// Shortest distance from point `q` to the segment `a`-`b`.
 pub fn point_segment_distance(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    point_segment_distance_sq(q, a, b).sqrt()
+}
+
+/// Its square (cheaper where only comparisons are needed: the per-sample miss distances).
+pub fn point_segment_distance_sq(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let l2 = dx * dx + dy * dy;
     let t = if l2 > 0.0 {
@@ -75,7 +80,7 @@ pub fn point_segment_distance(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     } else {
         0.0
     };
-    m::hypot(q[0] - a[0] - t * dx, q[1] - a[1] - t * dy)
+    m::sq(q[0] - a[0] - t * dx) + m::sq(q[1] - a[1] - t * dy)
 }
 
 #[cfg(test)]

@@ -39,7 +39,6 @@ pub struct Engine {
     ante_padded: Vec<u32>,
     arity: usize,
     rule_weight: Vec<f64>,
-    any_or: bool,
     in_off: Vec<usize>,
     n_in_terms: usize,
     /// [rule * outputs + j]: the slot of the rule's consequent on output j (slot k is term k,
@@ -144,7 +143,6 @@ impl Engine {
             );
         }
         let rule_weight = fis.rules.iter().map(|r| r.weight).collect();
-        let any_or = fis.rules.iter().any(|r| r.or);
         let support = samples
             .iter()
             .map(|terms| {
@@ -178,7 +176,8 @@ impl Engine {
         for (r, rule) in fis.rules.iter().enumerate() {
             let bit = 1u64 << (r % 64);
             for (i, &ix) in rule.antecedent.iter().enumerate() {
-                if ix > 0 {
+                // an OR rule can fire whatever one input does: free on every input
+                if ix > 0 && !rule.or {
                     term_rules[(in_off[i] + ix as usize - 1) * words + r / 64] |= bit;
                 } else {
                     free_rules[i * words + r / 64] |= bit;
@@ -216,7 +215,6 @@ impl Engine {
             ante_padded,
             arity,
             rule_weight,
-            any_or,
             in_off,
             n_in_terms: n_terms,
             cons_slot,
@@ -269,58 +267,47 @@ impl Engine {
         let and_prod = self.fis.and_method == AndMethod::Prod;
         let or_probor = self.fis.or_method == OrMethod::Probor;
         let (mu, ante) = (&self.in_mu, &self.ante);
-        let firing = self.firing.iter_mut();
-        // the connective is chosen outside the loops (all-AND systems, the usual case, run a
-        // branch-free product or minimum); each rule combines its antecedents in order
-        if !self.any_or {
-            // only the rules that can fire are evaluated; the others are exactly 0
-            let words = self.words;
-            all_rules(&mut self.active, self.fis.rules.len());
-            for (i, v) in self.fis.inputs.iter().enumerate() {
-                let off = self.in_off[i];
-                for w in 0..words {
-                    let mut can = self.free_rules[i * words + w];
-                    for k in 0..v.terms.len() {
-                        // branch-free: which terms are 0 changes from call to call
-                        let on = ((mu[off + k] != 0.0) as u64).wrapping_neg();
-                        can |= self.term_rules[(off + k) * words + w] & on;
-                    }
-                    self.active[w] &= can;
+        // only the rules that can fire are evaluated; the others are exactly 0 (an AND rule
+        // with a zero membership: the product and the minimum are 0)
+        let words = self.words;
+        all_rules(&mut self.active, self.fis.rules.len());
+        for (i, v) in self.fis.inputs.iter().enumerate() {
+            let off = self.in_off[i];
+            for w in 0..words {
+                let mut can = self.free_rules[i * words + w];
+                for k in 0..v.terms.len() {
+                    // branch-free: which terms are 0 changes from call to call
+                    let on = ((mu[off + k] != 0.0) as u64).wrapping_neg();
+                    can |= self.term_rules[(off + k) * words + w] & on;
                 }
+                self.active[w] &= can;
             }
-            self.firing.iter_mut().for_each(|f| *f = 0.0);
-            let arity = self.arity;
-            for_each_bit(&self.active, |r| {
+        }
+        self.firing.iter_mut().for_each(|f| *f = 0.0);
+        let arity = self.arity;
+        let rules = &self.fis.rules;
+        // each rule combines its antecedents in order; AND rules over the padded layout
+        for_each_bit(&self.active, |r| {
+            let acc = if rules[r].or {
+                let (a, b) = self.ante_span[r];
+                ante[a as usize..b as usize].iter().fold(0.0f64, |acc, &i| {
+                    let m = mu[i as usize];
+                    if or_probor {
+                        acc + m - acc * m
+                    } else {
+                        acc.max(m)
+                    }
+                })
+            } else {
                 let ix = &self.ante_padded[r * arity..(r + 1) * arity];
-                let acc = if and_prod {
+                if and_prod {
                     ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
                 } else {
                     ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
-                };
-                self.firing[r] = acc * self.rule_weight[r];
-            });
-        } else {
-            let spans = self.ante_span.iter().zip(&self.rule_weight);
-            for ((f, (&(a, b), w)), rule) in firing.zip(spans).zip(&self.fis.rules) {
-                let mut acc = if rule.or { 0.0 } else { 1.0 };
-                for &ix in &ante[a as usize..b as usize] {
-                    let m = mu[ix as usize];
-                    acc = if rule.or {
-                        if or_probor {
-                            acc + m - acc * m
-                        } else {
-                            acc.max(m)
-                        }
-                    } else if and_prod {
-                        acc * m
-                    } else {
-                        acc.min(m)
-                    };
                 }
-                *f = acc * w;
-            }
-            all_rules(&mut self.active, self.fis.rules.len());
-        }
+            };
+            self.firing[r] = acc * self.rule_weight[r];
+        });
         oor
     }
 

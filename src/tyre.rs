@@ -58,6 +58,9 @@ pub struct TyreTable {
     /// (cornering stiffness) of the table, precomputed once, so one look-up replaces two
     /// (interpolation commutes with the reflection on a symmetric grid)
     sym_values: Option<Vec<Vec<f64>>>,
+    /// (n - 1) / (last - first) of the slip and load grids: the first guess of a bracket
+    slip_scale: f64,
+    load_scale: f64,
 }
 
 fn strictly_increasing(v: &[f64]) -> bool {
@@ -138,13 +141,17 @@ impl TyreTable {
             values,
             odd_part,
             sym_values,
+            slip_scale: guess_scale(&f.slip_deg),
+            load_scale: guess_scale(&f.load.iter().map(|l| l * scale).collect::<Vec<_>>()),
         })
     }
 
     /// Bilinear interpolation as interp2 (linear), with the point clamped into the table.
     /// Returns (value, clamped).
     pub fn interp2(&self, slip_deg: f64, load_n: f64) -> (f64, bool) {
-        interp2_of(&self.values, &self.slip_deg, &self.load_n, slip_deg, load_n)
+        let (j, tj, cj) = bracket(&self.slip_deg, self.slip_scale, slip_deg);
+        let (val, ci) = interp_load(&self.values, self, (j, tj), load_n);
+        (val, ci || cj)
     }
 
     /// Lateral force of one tyre in N at slip angle `slip_deg` and vertical load `fz_n`.
@@ -167,9 +174,9 @@ impl TyreTable {
         } else {
             (SlipMode::AsPrinted, s)
         };
-        let (j, tj, c) = bracket(&self.slip_deg, a);
+        let (j, tj, c) = bracket(&self.slip_deg, self.slip_scale, a);
         let neg = if mode == SlipMode::OddPart {
-            bracket(&self.slip_deg, -s)
+            bracket(&self.slip_deg, self.slip_scale, -s)
         } else {
             (0, 0.0, false)
         };
@@ -192,22 +199,11 @@ impl TyreTable {
 }
 
 /// Bilinear interpolation of `v[load][slip]` with the point clamped into the grid; (value, clamped).
-fn interp2_of(
-    v: &[Vec<f64>],
-    slips: &[f64],
-    loads: &[f64],
-    slip_deg: f64,
-    load_n: f64,
-) -> (f64, bool) {
-    let (j, tj, cj) = bracket(slips, slip_deg);
-    let (val, ci) = interp_load(v, loads, (j, tj), load_n);
-    (val, ci || cj)
-}
-
 /// Second half of a bilinear look-up: the slip bracket `(j, tj)` is given, the load is not.
 #[inline(always)]
-fn interp_load(v: &[Vec<f64>], loads: &[f64], (j, tj): (usize, f64), load_n: f64) -> (f64, bool) {
-    let (i, ti, ci) = bracket(loads, load_n);
+fn interp_load(v: &[Vec<f64>], t: &TyreTable, (j, tj): (usize, f64), load_n: f64) -> (f64, bool) {
+    let loads = &t.load_n;
+    let (i, ti, ci) = bracket(loads, t.load_scale, load_n);
     let row = |r: usize| v[r][j] * (1.0 - tj) + v[r][j + 1] * tj;
     let val = if loads.len() == 1 {
         row(0)
@@ -244,7 +240,7 @@ impl TableSlip {
         let per_deg = t.quantity == TableQuantity::CorneringStiffnessNPerDeg;
         let (f, c) = match (self.mode, &t.sym_values) {
             (SlipMode::Symmetric, Some(sym)) => {
-                let (v, c) = interp_load(sym, &t.load_n, self.at, fz_n);
+                let (v, c) = interp_load(sym, t, self.at, fz_n);
                 (
                     if per_deg {
                         v * s
@@ -257,13 +253,13 @@ impl TableSlip {
                 )
             }
             (SlipMode::OddPart, _) => {
-                let (p, c1) = interp_load(&t.values, &t.load_n, self.at, fz_n);
-                let (n, c2) = interp_load(&t.values, &t.load_n, self.neg_at, fz_n);
+                let (p, c1) = interp_load(&t.values, t, self.at, fz_n);
+                let (n, c2) = interp_load(&t.values, t, self.neg_at, fz_n);
                 let (p, n) = if per_deg { (p * s, n * -s) } else { (p, n) };
                 (0.5 * (p - n), c1 || c2)
             }
             _ => {
-                let (v, c) = interp_load(&t.values, &t.load_n, self.at, fz_n);
+                let (v, c) = interp_load(&t.values, t, self.at, fz_n);
                 (if per_deg { v * s } else { v }, c)
             }
         };
@@ -279,9 +275,18 @@ impl TableSlip {
     }
 }
 
-/// Index i, fraction t in [0,1] and whether x was clamped, for x within sorted `v`.
+/// (n - 1) / (last - first): multiplies x - first into a first guess of the bracket index.
+fn guess_scale(v: &[f64]) -> f64 {
+    match v {
+        [a, .., b] if b > a => (v.len() - 1) as f64 / (b - a),
+        _ => 0.0,
+    }
+}
+
+/// Index i, fraction t in [0,1] and whether x was clamped, for x within sorted `v`
+/// (`scale` from `guess_scale(v)`).
 #[inline(always)]
-fn bracket(v: &[f64], x: f64) -> (usize, f64, bool) {
+fn bracket(v: &[f64], scale: f64, x: f64) -> (usize, f64, bool) {
     let n = v.len();
     if n == 1 {
         return (0, 0.0, x != v[0]);
@@ -295,7 +300,7 @@ fn bracket(v: &[f64], x: f64) -> (usize, f64, bool) {
     // v[0] < x < v[n-1] here: i is the one index with v[i] <= x < v[i+1]. Guessed as if the
     // grid were uniform (tyre tables nearly always are), then corrected by walking, so any
     // sorted grid gives the index a search would
-    let guess = ((x - v[0]) / (v[n - 1] - v[0]) * (n - 1) as f64) as usize;
+    let guess = ((x - v[0]) * scale) as usize;
     let mut i = guess.min(n - 2);
     while i > 0 && v[i] > x {
         i -= 1;

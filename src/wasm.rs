@@ -118,6 +118,20 @@ impl FuzzySystem {
         }
         y
     }
+    /// Outputs for many input vectors in one call: `x` holds rows of one value per input,
+    /// the result rows of one value per output (a trailing partial row is ignored).
+    pub fn eval_batch(&mut self, x: &[f64]) -> Vec<f64> {
+        let n_in = self.engine.fis().inputs.len().max(1);
+        let rows = x.len() / n_in;
+        let mut y = vec![0.0; rows * self.n_out];
+        for (xr, yr) in x
+            .chunks_exact(n_in)
+            .zip(y.chunks_exact_mut(self.n_out.max(1)))
+        {
+            self.engine.eval(xr, yr);
+        }
+        y
+    }
     /// Firing strength of every rule in the last evaluation.
     pub fn firing(&self) -> Vec<f64> {
         self.engine.last_firing().to_vec()

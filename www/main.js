@@ -108,6 +108,7 @@ async function runNow() {
   const t0 = performance.now();
   try {
     const msg = await bridge.run(scenario);
+    const tReply = performance.now();
     const run = new Run(msg, scenario, ++app.runCounter);
     app.runs.push(run);
     while (app.runs.length > MAX_RUNS) app.runs.shift();
@@ -117,6 +118,8 @@ async function runNow() {
     showSummary(run);
     setTime(app.playing ? 0 : run.tEnd);
     app.lastRunMs = performance.now() - t0; // from the request to the run drawn
+    // where the time went (printed by tests/e2e/bench.mjs)
+    app.lastRunBreakdown = { worker_ms: msg.worker_ms, reply_ms: tReply - t0, draw_ms: performance.now() - tReply };
     setStatus('done');
   } catch (e) {
     if (e.superseded) return;

@@ -1,6 +1,6 @@
 // Time plots with uPlot: columns in, synced cursors, one series per run.
 import uPlot from '../vendor/uPlot.esm.js';
-import { renderXY } from './xyplot.js';
+import { XYPlot } from './xyplot.js';
 
 export const RUN_COLORS = ['#1f6feb', '#d9480f', '#2f9e44', '#9c36b5', '#e8590c'];
 
@@ -40,7 +40,45 @@ export class PlotPanel {
 
   setRuns(runs) {
     this.runs = runs;
-    this.render();
+    // same channels on offer and plots in place: new data into the existing plots (a new run
+    // after a drag is drawn without rebuilding the panel)
+    const key = this.available().join(',');
+    if (this.plots.length && key === this.availKey) this.update();
+    else this.render();
+  }
+
+  /** Data and series of plot `ch` for the current runs, on the longest run's time base. */
+  plotData(ch) {
+    // uPlot needs one x array; runs shorter than the longest are padded with nulls
+    const runs = this.runs.filter((r) => r.names.includes(ch));
+    const longest = runs.reduce((a, r) => (!a || r.col('t_s').length > a.col('t_s').length ? r : a), null);
+    const t = longest ? longest.col('t_s') : new Float64Array(0);
+    const data = [t];
+    const series = [];
+    for (const r of runs) {
+      const y = r.col(ch);
+      const n = t.length;
+      let col = y;
+      if (y.length < n) {
+        col = new Array(n);
+        for (let i = 0; i < n; i++) col[i] = i < y.length ? y[i] : null;
+      }
+      data.push(col);
+      series.push({ label: r.label, stroke: r.color, width: r === this.runs[this.runs.length - 1] ? 2 : 1.25 });
+    }
+    return { data, series };
+  }
+
+  update() {
+    this.plots.forEach((u, k) => {
+      const { data, series } = this.plotData(this.choices[k]);
+      u.batch(() => {
+        for (let i = u.series.length - 1; i >= 1; i--) u.delSeries(i);
+        for (const s of series) u.addSeries(s);
+        u.setData(data);
+      });
+    });
+    this.xyPlot.setRuns(this.runs);
   }
 
   available() {
@@ -54,6 +92,7 @@ export class PlotPanel {
     this.plots.forEach((p) => p.destroy());
     this.plots = [];
     const avail = this.available();
+    this.availKey = avail.join(',');
     this.choices.forEach((ch, k) => {
       const cell = document.createElement('div');
       cell.className = 'plot-cell';
@@ -89,25 +128,14 @@ export class PlotPanel {
     const xy = document.createElement('div');
     xy.className = 'plot-cell xy';
     this.container.append(xy);
-    this.drawXY = () => renderXY(xy, this.runs, this.xy, () => this.drawXY());
-    this.drawXY();
+    this.xyPlot = new XYPlot(xy, this.xy);
+    this.xyPlot.setRuns(this.runs);
+    this.xyPlot.setTime(this.time);
   }
 
   makePlot(holder, ch) {
-    // align runs on a common time base: uPlot needs one x array; use the longest run's t
-    const runs = this.runs.filter((r) => r.names.includes(ch));
-    const longest = runs.reduce((a, r) => (!a || r.col('t_s').length > a.col('t_s').length ? r : a), null);
-    const t = longest ? longest.col('t_s') : new Float64Array(0);
-    const data = [t];
-    const series = [{ label: 't (s)' }];
-    for (const r of runs) {
-      const y = r.col(ch);
-      const n = t.length;
-      const padded = new Array(n);
-      for (let i = 0; i < n; i++) padded[i] = i < y.length ? y[i] : null;
-      data.push(padded);
-      series.push({ label: r.label, stroke: r.color, width: r === this.runs[this.runs.length - 1] ? 2 : 1.25 });
-    }
+    const { data, series: ys } = this.plotData(ch);
+    const series = [{ label: 't (s)' }, ...ys];
     const rect = holder.getBoundingClientRect();
     const opts = {
       width: Math.max(200, rect.width || 320),
@@ -134,6 +162,8 @@ export class PlotPanel {
 
   /** Moves every plot's cursor to time t (from the animation). */
   setTime(t) {
+    this.time = t;
+    this.xyPlot?.setTime(t);
     this.programmatic = true;
     try {
       for (const u of this.plots) {
@@ -147,6 +177,7 @@ export class PlotPanel {
   }
 
   resize() {
+    this.xyPlot?.resize();
     this.plots.forEach((u) => {
       const r = u.root.parentElement.getBoundingClientRect();
       u.setSize({ width: Math.max(200, r.width), height: Math.max(120, r.height - 4) });

@@ -18,9 +18,12 @@ function columnsOut(res) {
 
 const handlers = {
   async run(msg) {
+    const t0 = performance.now();
     const res = core.run_scenario(msg.scenario);
     const out = columnsOut(res);
-    return [{ names: out.names, columns: out.columns, summary: out.summary }, out.transfer];
+    // time in the worker: parse + run + columns out of wasm (the benchmark's breakdown)
+    const workerMs = performance.now() - t0;
+    return [{ names: out.names, columns: out.columns, summary: out.summary, worker_ms: workerMs }, out.transfer];
   },
   async validate(msg) {
     return [{ error: core.validate_scenario(msg.scenario) ?? null }, []];
@@ -80,6 +83,19 @@ const handlers = {
     const firing = sys.firing();
     const agg = msg.aggregated ? Array.from({ length: y.length }, (_, j) => sys.aggregated(j)) : [];
     return [{ y, firing, aggregated: agg }, []];
+  },
+  // many input rows in one message (rows of one value per input, flat); `repeat` > 1 repeats
+  // the batch and reports the time per batch measured here in the worker (the benchmark)
+  async fisEvalBatch(msg) {
+    const sys = fuzzy.get(msg.handle);
+    if (!sys) throw new Error('no fuzzy system loaded');
+    const x = Float64Array.from(msg.x);
+    const repeat = Math.max(1, msg.repeat ?? 1);
+    const t0 = performance.now();
+    let y = sys.eval_batch(x);
+    for (let r = 1; r < repeat; r++) y = sys.eval_batch(x);
+    const ms = (performance.now() - t0) / repeat;
+    return [{ y, ms_per_batch: ms }, [y.buffer]];
   },
   async fisCurves(msg) {
     const sys = fuzzy.get(msg.handle);

@@ -52,6 +52,21 @@ test('page loads, the worker reports ready, a run is drawn, no console errors', 
   assert.equal(drawn, 1);
   const plots = await page.locator('.plot-cell canvas').count();
   assert.ok(plots >= 4, `${plots} plot canvases`);
+  // the X-Y plot follows the playback: a dot per run on its overlay, which moves with the time
+  const dots = async () => page.evaluate(() => {
+    const cv = document.querySelector('[data-testid=xy-dots]');
+    const d = cv.getContext('2d').getImageData(0, 0, cv.width, cv.height).data;
+    let n = 0;
+    let sx = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i] > 0) { n++; sx += ((i - 3) / 4) % cv.width; }
+    return { n, cx: n ? sx / n : -1 };
+  });
+  await page.locator('#scrub').fill('3');
+  const a = await dots();
+  await page.locator('#scrub').fill('15');
+  const b = await dots();
+  assert.ok(a.n > 20 && b.n > 20, `dot pixels ${a.n}, ${b.n}`);
+  assert.ok(Math.abs(a.cx - b.cx) > 2, `the dot moved with the time: x ${a.cx} -> ${b.cx}`);
   await shot(page, 'main-1366x768.png');
   assert.deepEqual(errors, []);
 });

@@ -34,28 +34,61 @@ try {
     return out;
   });
   for (const [k, v] of Object.entries(res)) console.log(`wasm (Chromium worker): ${k}: ${v.toFixed(2)} ms`);
-  // drop latency, Formula Student 4DOF
+  // fuzzy engine alone in wasm: the golden inputs of D1 and D2 in one batch per message,
+  // timed inside the worker (median of 7 messages of 10 batches), as examples/bench_fuzzy.rs
+  for (const name of ['path_2dof', 'yaw_control']) {
+    const dir = path.join(ROOT, 'tests/golden/fis');
+    const text = fs.readFileSync(path.join(dir, `${name}.fis`), 'utf8');
+    const nIn = Number(/NumInputs=(\d+)/.exec(text)[1]);
+    const rows = fs.readFileSync(path.join(dir, `${name}.csv`), 'utf8').trim().split('\n').slice(1)
+      .map((l) => l.split(',').slice(0, nIn).map(Number));
+    const us = await page.evaluate(async ({ text, rows, name }) => {
+      const { bridge } = window.handsim;
+      await bridge.request('fisLoad', { text, handle: `bench-${name}` });
+      const x = rows.flat();
+      const per = [];
+      for (let k = 0; k < 7; k++) {
+        const r = await bridge.request('fisEvalBatch', { handle: `bench-${name}`, x, repeat: 10 });
+        per.push((r.ms_per_batch * 1000) / rows.length);
+      }
+      per.sort((a, b) => a - b);
+      return per[3];
+    }, { text, rows, name });
+    console.log(`wasm (Chromium worker): fuzzy ${name}, ${rows.length} cases: ${us.toFixed(3)} us/eval (median)`);
+  }
+  // drop latency, Formula Student 4DOF: 3 pages, 4 drags each (a user drags again and again;
+  // the first drag on a fresh page also pays for V8's first, baseline compile of the wasm)
   const sc = JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/scenarios/fs-table-5-1-45kmh-4dof.json'), 'utf8'));
-  const lat = [];
-  for (let k = 0; k < 5; k++) {
+  const first = [];
+  const later = [];
+  for (let k = 0; k < 3; k++) {
     const { page: p2 } = await openPage(browser, `${srv.url}#s=${b64url(sc)}`);
     await waitStatus(p2, 'done');
-    const pos = await p2.evaluate(() => {
-      const t = window.handsim.track;
-      const [x, y] = t.toScreen(t.points[3]);
-      const r = t.canvas.getBoundingClientRect();
-      return { x: r.left + x, y: r.top + y, n: window.handsim.app.runCounter };
-    });
-    await p2.mouse.move(pos.x, pos.y);
-    await p2.mouse.down();
-    await p2.mouse.move(pos.x + 8, pos.y + 5, { steps: 3 });
-    await p2.mouse.up();
-    await p2.waitForFunction((n) => window.handsim.app.runCounter > n && document.querySelector('[data-testid=status]').textContent === 'done', pos.n);
-    lat.push(await p2.evaluate(() => window.handsim.app.lastRunMs));
+    for (let d = 0; d < 4; d++) {
+      const pos = await p2.evaluate(() => {
+        const t = window.handsim.track;
+        const [x, y] = t.toScreen(t.points[3]);
+        const r = t.canvas.getBoundingClientRect();
+        return { x: r.left + x, y: r.top + y, n: window.handsim.app.runCounter };
+      });
+      await p2.mouse.move(pos.x, pos.y);
+      await p2.mouse.down();
+      await p2.mouse.move(pos.x + (d % 2 ? -8 : 8), pos.y + (d % 2 ? -5 : 5), { steps: 3 });
+      await p2.mouse.up();
+      await p2.waitForFunction((n) => window.handsim.app.runCounter > n && document.querySelector('[data-testid=status]').textContent === 'done', pos.n);
+      const r = await p2.evaluate(() => ({ ms: window.handsim.app.lastRunMs, ...window.handsim.app.lastRunBreakdown }));
+      (d === 0 ? first : later).push(r);
+    }
     await p2.close();
   }
-  lat.sort((a, b) => a - b);
-  console.log(`drop to drawn, FS 4DOF 45 km/h: median ${lat[2].toFixed(1)} ms (min ${lat[0].toFixed(1)}, max ${lat[4].toFixed(1)})`);
+  const med = (rows, k) => {
+    const v = rows.map((p) => p[k]).sort((a, b) => a - b);
+    return v[Math.floor(v.length / 2)];
+  };
+  for (const [label, rows] of [['first drag on a fresh page', first], ['later drags', later]]) {
+    const ms = rows.map((r) => r.ms).sort((a, b) => a - b);
+    console.log(`drop to drawn, FS 4DOF 45 km/h, ${label} (${rows.length}): median ${med(rows, 'ms').toFixed(1)} ms (min ${ms[0].toFixed(1)}, max ${ms[ms.length - 1].toFixed(1)}); in the worker ${med(rows, 'worker_ms').toFixed(1)} ms, request to reply ${med(rows, 'reply_ms').toFixed(1)} ms, drawing ${med(rows, 'draw_ms').toFixed(1)} ms`);
+  }
 } finally {
   await browser.close();
   srv.server.close();

@@ -314,7 +314,7 @@ function exportPng() {
   a.click();
 }
 async function share() {
-  const url = shareUrl(app.scenario);
+  const url = await shareUrl(app.scenario);
   const out = $('share-link');
   out.value = url;
   out.hidden = false;
@@ -535,7 +535,7 @@ async function boot() {
     loadScenario(JSON.parse(text));
   });
 
-  const fromLink = decodeHash(location.hash);
+  const fromLink = await decodeHash(location.hash);
   if (fromLink.scenario) {
     try {
       const o = document.createElement('option');
@@ -572,8 +572,8 @@ $('clear-runs').onclick = () => {
   drawRuns();
 };
 for (const v of ['plots', 'fuzzy', 'sweep']) $(`tab-${v}`).onclick = () => showView(v);
-window.addEventListener('hashchange', () => {
-  const d = decodeHash(location.hash);
+window.addEventListener('hashchange', async () => {
+  const d = await decodeHash(location.hash);
   if (d.scenario) loadScenario(d.scenario, { run: true });
 });
 window.addEventListener('resize', () => plots.resize());

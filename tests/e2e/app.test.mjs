@@ -3,6 +3,7 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
+import zlib from 'node:zlib';
 import path from 'node:path';
 import os from 'node:os';
 import { serve, launch, openPage, waitStatus, b64url, shot, ROOT } from './harness.mjs';
@@ -122,7 +123,9 @@ test('dragging a target re-runs and overlays a second run', async () => {
 });
 
 test('a bad link shows an error and the default preset, never a blank page', async () => {
-  for (const bad of ['#s=%%%notbase64', '#s=' + Buffer.from('{ not json').toString('base64url'), '#s=' + 'A'.repeat(300000), '#s=' + b64url({ model: '2dof', speed_kmh: 40 })]) {
+  // a compressed link that is not DEFLATE, and one that unpacks to 8 MB of spaces
+  const zbomb = '#z=' + zlib.deflateRawSync(Buffer.alloc(8_000_000, ' ')).toString('base64url');
+  for (const bad of ['#s=%%%notbase64', '#s=' + Buffer.from('{ not json').toString('base64url'), '#s=' + 'A'.repeat(300000), '#s=' + b64url({ model: '2dof', speed_kmh: 40 }), '#z=AAAA', zbomb]) {
     const { page } = await openPage(browser, srv.url + bad);
     await page.waitForFunction(() => {
       const s = document.querySelector('[data-testid=status]').textContent;
@@ -201,7 +204,7 @@ test('sweep view: speed sweep with progress, and the 1920x1080 layout', async ()
   assert.deepEqual(errors, []);
 });
 
-test('share button makes a #s= link that reproduces the scenario', async () => {
+test('share button makes a (compressed #z=) link that reproduces the scenario', async () => {
   const { page, errors } = await openPage(browser, srv.url);
   await waitStatus(page, 'ready');
   await page.fill('#p-speed_kmh', '33');
@@ -209,7 +212,10 @@ test('share button makes a #s= link that reproduces the scenario', async () => {
   await waitStatus(page, 'done');
   await page.click('[data-testid=share]');
   const link = await page.inputValue('[data-testid=share-link]');
-  assert.match(link, /#s=[A-Za-z0-9_-]+$/);
+  // the page makes the compressed form (#z=), shorter than the contract's #s= of the same scenario
+  assert.match(link, /#z=[A-Za-z0-9_-]+$/);
+  const scenario = await page.evaluate(() => window.handsim.app.scenario);
+  assert.ok(link.split('#z=')[1].length < b64url(scenario).length * 0.75, 'z link shorter than s link');
   const { page: p2 } = await openPage(browser, link);
   await waitStatus(p2, 'done');
   const a = await page.getAttribute('[data-testid=summary]', 'data-summary');

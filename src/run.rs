@@ -167,11 +167,16 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             ..Default::default()
         };
         if four {
-            let fd = v.drive_force_n(c.throttle) / 2.0;
+            // the driver's controls, or the open-loop speed schedule (never both: validated)
+            let (throttle, brake_pa) = if sc.speed_schedule.is_empty() {
+                (c.throttle, c.brake_mpa.map(|p| p * 1e6))
+            } else {
+                let (th, p) = sc.scheduled_throttle_brake(t);
+                (th, [p; 4])
+            };
+            let fd = v.drive_force_n(throttle) / 2.0;
             u.drive_n = [0.0, 0.0, fd, fd];
-            for i in 0..4 {
-                u.brake_n[i] = v.brake_force_n(c.brake_mpa[i] * 1e6, i < 2);
-            }
+            u.brake_n = std::array::from_fn(|i| v.brake_force_n(brake_pa[i], i < 2));
             // open-loop pulses (HANDSIM ch. 4.4): brake pressure through the brake model, or a drive force
             for p in sc
                 .wheel_pulses
@@ -238,6 +243,12 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         } else {
             None
         };
+        if !sc.speed_schedule.is_empty() {
+            // recorded in the throttle and brake channels
+            let (th, p) = sc.scheduled_throttle_brake(t);
+            controls.throttle = th;
+            controls.brake_mpa = [p / 1e6; 4];
+        }
         let u_now = inputs_for(t, &controls, closed_steer);
 
         // ---- record the sample at t

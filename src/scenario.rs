@@ -55,6 +55,9 @@ struct RawScenario {
     limits: Option<RawLimits>,
     #[serde(default)]
     wheel_pulses: Vec<RawPulse>,
+    /// open-loop speed: [t_s, throttle 0-1, brake line pressure MPa] points (4DOF)
+    #[serde(default)]
+    speed_schedule: Vec<[f64; 3]>,
 }
 
 /// HANDSIM's open-loop brake or traction pulse on one wheel (ch. 4.4), 4DOF only.
@@ -328,6 +331,9 @@ pub struct Scenario {
     pub max_step_s: f64,
     pub limits: Limits,
     pub wheel_pulses: Vec<WheelPulse>,
+    /// open-loop throttle and brake schedule: (t_s, throttle 0-1, line pressure Pa) points,
+    /// interpolated linearly and held beyond the ends; empty = none
+    pub speed_schedule: Vec<(f64, f64, f64)>,
 }
 
 /// A brake (pressure) or drive (force) pulse on one wheel over [start_s, start_s + duration_s).
@@ -1074,7 +1080,38 @@ impl Scenario {
                 amount,
             });
         }
+        let mut speed_schedule = Vec::new();
+        for (i, p) in raw.speed_schedule.iter().enumerate() {
+            let key = |k: &str| format!("speed_schedule[{i}].{k}");
+            if !four {
+                return err(format!(
+                    "speed_schedule needs the 4dof model (the 2dof model has constant speed), got model \"{}\"",
+                    raw.model
+                ));
+            }
+            if manoeuvre == Manoeuvre::Path {
+                return err("speed_schedule is for open-loop manoeuvres; on a path the driver's speed control sets throttle and brakes".to_string());
+            }
+            let t = non_negative(&key("t_s"), p[0])?;
+            if let Some(&(t0, _, _)) = speed_schedule.last() {
+                if !(t > t0) {
+                    return err(format!(
+                        "{} must increase from point to point, got {t} after {t0}",
+                        key("t_s")
+                    ));
+                }
+            }
+            let throttle = within(&key("throttle"), p[1], 0.0, 1.0)?;
+            let mpa = within(
+                &key("brake_mpa"),
+                p[2],
+                0.0,
+                vehicle.max_brake_pressure_pa / 1e6,
+            )?;
+            speed_schedule.push((t, throttle, mpa * 1e6));
+        }
         Ok(Scenario {
+            speed_schedule,
             wheel_pulses,
             name: raw.name,
             model,
@@ -1159,6 +1196,21 @@ impl Scenario {
                 .iter()
                 .flat_map(|p| [p.start_s, p.start_s + p.duration_s]),
         )
+        .chain(self.speed_schedule.iter().map(|p| p.0))
         .collect()
+    }
+
+    /// Throttle (0-1) and brake line pressure (Pa) of the speed schedule at time t.
+    pub fn scheduled_throttle_brake(&self, t: f64) -> (f64, f64) {
+        let s = &self.speed_schedule;
+        match s.iter().position(|p| p.0 > t) {
+            None => s.last().map_or((0.0, 0.0), |p| (p.1, p.2)),
+            Some(0) => (s[0].1, s[0].2),
+            Some(k) => {
+                let (a, b) = (s[k - 1], s[k]);
+                let w = (t - a.0) / (b.0 - a.0);
+                (a.1 + w * (b.1 - a.1), a.2 + w * (b.2 - a.2))
+            }
+        }
     }
 }

@@ -326,3 +326,54 @@ fn brake_pulse_on_one_wheel_yaws_toward_it_and_mirrors() {
     let e = Scenario::from_json(&text, &["wheel_pulses=[{\"wheel\":\"xx\",\"kind\":\"brake\",\"start_s\":0,\"duration_s\":1,\"pressure_mpa\":1}]".into()]).unwrap_err();
     assert!(e.0.contains("wheel_pulses[0].wheel"), "{}", e.0);
 }
+
+#[test]
+fn speed_schedule_brakes_and_drives_by_newtons_law() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
+    ))
+    .unwrap();
+    let with = |sched: &str| {
+        let sc = Scenario::from_json(
+            &text,
+            &[
+                "manoeuvre.steer_deg=0".into(),
+                "duration_s=2".into(),
+                format!("speed_schedule={sched}"),
+            ],
+        )
+        .unwrap();
+        run(&sc, &clock)
+    };
+    // constant 4 MPa on all wheels: the speed falls by (sum of the brake forces) / m * t
+    let b = with("[[0,0,4]]");
+    let force: f64 = ["fl", "fr", "rl", "rr"]
+        .iter()
+        .map(|w| b.columns.get(&format!("brake_force_{w}_n")).unwrap()[0])
+        .sum();
+    assert!(force > 100.0, "brake force {force}");
+    let v = b.columns.get("speed_kmh").unwrap();
+    let dv = (v[0] - v.last().unwrap()) / 3.6;
+    let expect = force / 1700.0 * 2.0;
+    assert!((dv - expect).abs() < 1e-6 * expect, "{dv} vs {expect}");
+    // throttle ramp 0 -> 1 over 2 s: the throttle channel interpolates, the speed rises by
+    // the mean drive force / m * t
+    let d = b.columns.get("throttle").unwrap();
+    assert!(d.iter().all(|t| *t == 0.0));
+    let a = with("[[0,0,0],[2,1,0]]");
+    let th = a.columns.get("throttle").unwrap();
+    assert!(
+        (th[100] - 0.5).abs() < 1e-12,
+        "throttle at 1 s: {}",
+        th[100]
+    );
+    let f_end = *a.columns.get("drive_force_n").unwrap().last().unwrap();
+    let v = a.columns.get("speed_kmh").unwrap();
+    let gain = (v.last().unwrap() - v[0]) / 3.6;
+    let expect = 0.5 * f_end / 1700.0 * 2.0;
+    assert!((gain - expect).abs() < 1e-6 * expect, "{gain} vs {expect}");
+    // validated at the edge, with the key
+    let e = Scenario::from_json(&text, &["speed_schedule=[[0,0,-1]]".into()]).unwrap_err();
+    assert!(e.0.contains("speed_schedule[0].brake_mpa"), "{}", e.0);
+}

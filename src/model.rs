@@ -60,6 +60,9 @@ pub struct Aux {
     /// lateral acceleration V' + rU, m/s^2
     pub lat_acc_mps2: f64,
     pub tyre_clamped: bool,
+    /// self-aligning moment of all four tyres, N m (0 unless the tyre table has moments and the
+    /// vehicle uses them)
+    pub aligning_moment_nm: f64,
 }
 
 /// dx/dt of the chosen model.
@@ -93,8 +96,13 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State 
     let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
     let (wf, wr) = v.static_axle_loads_n();
     // an axle carries two tyres, each at half the axle load
-    let (ff, c1) = v.tyre.wheel_force_n(Axle::Front, af, wf / 2.0);
-    let (fr, c2) = v.tyre.wheel_force_n(Axle::Rear, ar, wr / 2.0);
+    let (sf, sr) = (
+        v.tyre.at_slip(Axle::Front, af),
+        v.tyre.at_slip(Axle::Rear, ar),
+    );
+    let (ff, c1) = sf.force_n(wf / 2.0);
+    let (fr, c2) = sr.force_n(wr / 2.0);
+    let mz_tyres = 2.0 * (sf.moment_nm(wf / 2.0) + sr.moment_nm(wr / 2.0));
     let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
     let (sd, cd) = m::sin_cos(u.steer_rad);
@@ -102,13 +110,14 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State 
     kinematics(x, &mut dx);
     let lat = (fyf * cd + fyr + fxf * sd) / v.mass_kg;
     dx[IV] = lat - x[IR] * x[IU];
-    dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd) / v.izz_kgm2;
+    dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd + mz_tyres) / v.izz_kgm2;
     *aux = Aux {
         fz_n: [wf / 2.0, wf / 2.0, wr / 2.0, wr / 2.0],
         fy_n: [ff, ff, fr, fr],
         slip_rad: [af, af, ar, ar],
         lat_acc_mps2: lat,
         tyre_clamped: c1 || c2,
+        aligning_moment_nm: mz_tyres,
     };
     dx
 }
@@ -181,7 +190,10 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         mzs[i] = pos[i].0 * by - pos[i].1 * bx;
     }
     let fxb = (bxs[FL] + bxs[FR]) + (bxs[RL] + bxs[RR]);
-    let mz = (mzs[FL] + mzs[FR]) + (mzs[RL] + mzs[RR]);
+    // the tyres' self-aligning moments (C5's algnmof), summed per axle like the forces
+    let mz_tyres = (sections[0].moment_nm(fz[FL]) + sections[0].moment_nm(fz[FR]))
+        + (sections[1].moment_nm(fz[RL]) + sections[1].moment_nm(fz[RR]));
+    let mz = (mzs[FL] + mzs[FR]) + (mzs[RL] + mzs[RR]) + mz_tyres;
     let uu = x[IU];
     let resist = v.rolling_resistance_coeff * v.mass_kg * G_MPS2
         + 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2 * uu * uu;
@@ -203,6 +215,7 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         slip_rad: slip,
         lat_acc_mps2: ay,
         tyre_clamped: clamped,
+        aligning_moment_nm: mz_tyres,
     };
     dx
 }

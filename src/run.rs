@@ -50,6 +50,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         "yaw_gain_per_s",
         "sideslip_gain",
         "curvature_gain_per_m",
+        "aligning_moment_nm",
     ];
     if four {
         names.extend([
@@ -295,6 +296,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             gain(x[IR]),
             gain(beta),
             gain(if speed > 0.0 { x[IR] / speed } else { 0.0 }),
+            aux.aligning_moment_nm,
         ]);
         let cs = |i: usize| {
             let axle = if i < 2 { Axle::Front } else { Axle::Rear };

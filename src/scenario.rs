@@ -149,6 +149,9 @@ struct RawTyre {
     symmetry: Option<String>,
     #[serde(default)]
     magic_formula: Option<MagicFormula>,
+    /// use the table's aligning moments in the yaw equation (C5's algnmof); default false
+    #[serde(default)]
+    aligning_moment: Option<bool>,
 }
 
 #[derive(Deserialize, Default)]
@@ -477,6 +480,10 @@ fn tyre_table(v: &Value, key: &str, odd: bool) -> R<TyreTable> {
 
 fn build_tyre(t: &RawTyre) -> R<Tyre> {
     match t.kind.as_str() {
+        _ if t.aligning_moment == Some(true) && t.kind != "table" => err(format!(
+            "vehicle.tyre.aligning_moment needs a table tyre with aligning moments, got kind \"{}\"",
+            t.kind
+        )),
         "linear" => Ok(Tyre::Linear {
             front_n_per_rad: positive(
                 "vehicle.tyre.cornering_stiffness_front_n_per_rad",
@@ -508,11 +515,19 @@ fn build_tyre(t: &RawTyre) -> R<Tyre> {
             let v = t.table.as_ref().ok_or_else(|| {
                 ScenarioError("vehicle.tyre.table is required for a table tyre".into())
             })?;
-            let front = tyre_table(v, "vehicle.tyre.table", odd)?;
-            let rear = match &t.table_rear {
+            let mut front = tyre_table(v, "vehicle.tyre.table", odd)?;
+            let mut rear = match &t.table_rear {
                 Some(v) => tyre_table(v, "vehicle.tyre.table_rear", odd)?,
                 None => front.clone(),
             };
+            if t.aligning_moment == Some(true) {
+                if front.moment.is_none() || rear.moment.is_none() {
+                    return err("vehicle.tyre.aligning_moment needs a table with aligning_moment_nm (the dunlop-d8 preset has one), got a table without".to_string());
+                }
+            } else {
+                front.moment = None;
+                rear.moment = None;
+            }
             Ok(Tyre::Table { front, rear })
         }
         "magic_formula" => {

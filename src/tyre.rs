@@ -39,10 +39,17 @@ pub struct TyreTableFile {
     pub force_sign: f64,
     /// values[i][j]: at load[i] and slip_deg[j]
     pub values: Vec<Vec<f64>>,
+    /// optional self-aligning moment, N m, on the same grid (Dunlop D8, appendix A1); its sign is
+    /// flipped with the force's (`force_sign`), so that it keeps opposing the slip
+    #[serde(default)]
+    pub aligning_moment_nm: Option<Vec<Vec<f64>>>,
 }
 fn one() -> f64 {
     1.0
 }
+
+/// values[load][slip]
+pub type Grid = Vec<Vec<f64>>;
 
 /// A validated table in SI loads and ISO sign.
 #[derive(Clone, Debug, PartialEq)]
@@ -61,6 +68,9 @@ pub struct TyreTable {
     /// (n - 1) / (last - first) of the slip and load grids: the first guess of a bracket
     slip_scale: f64,
     load_scale: f64,
+    /// the aligning-moment table (ISO sign: opposing the slip), and its odd part on a symmetric
+    /// grid; None where the table has none or the vehicle does not use it
+    pub moment: Option<(Grid, Option<Grid>)>,
 }
 
 fn strictly_increasing(v: &[f64]) -> bool {
@@ -122,6 +132,30 @@ impl TyreTable {
             .collect();
         let n = f.slip_deg.len();
         let symmetric_grid = (0..n).all(|j| f.slip_deg[j] == -f.slip_deg[n - 1 - j]);
+        let moment = match &f.aligning_moment_nm {
+            None => None,
+            Some(m) => {
+                if m.len() != f.load.len() || m.iter().any(|r| r.len() != n) {
+                    return Err(format!(
+                        "aligning_moment_nm must have {} rows (loads) of {n} numbers (slip angles)",
+                        f.load.len()
+                    ));
+                }
+                if m.iter().flatten().any(|x| !x.is_finite()) {
+                    return Err("aligning_moment_nm contains a non-finite number".into());
+                }
+                let mv: Vec<Vec<f64>> = m
+                    .iter()
+                    .map(|r| r.iter().map(|v| v * f.force_sign).collect())
+                    .collect();
+                let odd = (odd_part && symmetric_grid).then(|| {
+                    mv.iter()
+                        .map(|r| (0..n).map(|j| 0.5 * (r[j] - r[n - 1 - j])).collect())
+                        .collect()
+                });
+                Some((mv, odd))
+            }
+        };
         let sym_values = (odd_part && symmetric_grid).then(|| {
             let s = if f.quantity == TableQuantity::LateralForceN {
                 -1.0
@@ -143,6 +177,7 @@ impl TyreTable {
             sym_values,
             slip_scale: guess_scale(&f.slip_deg),
             load_scale: guess_scale(&f.load.iter().map(|l| l * scale).collect::<Vec<_>>()),
+            moment,
         })
     }
 
@@ -232,6 +267,37 @@ pub struct TableSlip {
 }
 
 impl TableSlip {
+    /// Self-aligning moment of one tyre at load `fz_n`, N m (0 without a moment table), with
+    /// the slip brackets of the force look-up; same symmetry and light-load rules as the force.
+    #[inline]
+    pub fn moment_nm(&self, t: &TyreTable, fz_n: f64) -> f64 {
+        let Some((mv, odd)) = &t.moment else {
+            return 0.0;
+        };
+        let s = self.slip_deg;
+        let m = match (self.mode, odd) {
+            (SlipMode::Symmetric, Some(odd)) => {
+                let v = interp_load(odd, t, self.at, fz_n).0;
+                if s < 0.0 {
+                    -v
+                } else {
+                    v
+                }
+            }
+            (SlipMode::OddPart, _) => {
+                0.5 * (interp_load(mv, t, self.at, fz_n).0
+                    - interp_load(mv, t, self.neg_at, fz_n).0)
+            }
+            _ => interp_load(mv, t, self.at, fz_n).0,
+        };
+        let fz_min = t.load_n[0];
+        if fz_n < fz_min {
+            m * fz_n.max(0.0) / fz_min
+        } else {
+            m
+        }
+    }
+
     /// Force of one tyre at load `fz_n` (N) and whether the point was clamped into `t`, the
     /// table this section was taken from.
     #[inline]
@@ -379,6 +445,15 @@ pub enum WheelSlip<'a> {
 }
 
 impl WheelSlip<'_> {
+    /// Self-aligning moment of one tyre at load `fz_n`, N m (tables with moments only).
+    #[inline]
+    pub fn moment_nm(&self, fz_n: f64) -> f64 {
+        match self {
+            WheelSlip::Table(t, s) => s.moment_nm(t, fz_n),
+            _ => 0.0,
+        }
+    }
+
     /// Force of one tyre at load `fz_n`, and whether the point was clamped into a table.
     #[inline]
     pub fn force_n(&self, fz_n: f64) -> (f64, bool) {
@@ -450,6 +525,7 @@ mod tests {
             load_unit: "n".into(),
             force_sign: -1.0,
             values: vec![vec![10.0, 1.0, -8.0], vec![30.0, 2.0, -26.0]],
+            aligning_moment_nm: Some(vec![vec![3.0, 0.5, -2.0], vec![5.0, 1.0, -4.0]]),
         };
         TyreTable::from_file(&f, true).unwrap()
     }
@@ -473,6 +549,20 @@ mod tests {
         assert_eq!(p, -n);
         // at 2 deg, load 100: odd part of [-10, ., 8] = (8 - (-10)) / 2 = 9
         assert!((t.lateral_force_n(2.0, 100.0).0 - 9.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn aligning_moment_odd_part_mirrors_with_the_force() {
+        let t = table();
+        let m = |a: f64, fz: f64| t.at_slip(a).moment_nm(&t, fz);
+        // mirrored with force_sign -1: rows [-3, -0.5, 2] and [-5, -1, 4]; odd part at 2 deg:
+        // (2 - (-3)) / 2 = 2.5 and (4 - (-5)) / 2 = 4.5
+        assert!((m(2.0, 100.0) - 2.5).abs() < 1e-12);
+        assert!((m(2.0, 150.0) - 3.5).abs() < 1e-12);
+        assert_eq!(m(-1.3, 170.0), -m(1.3, 170.0));
+        assert_eq!(m(0.0, 170.0), 0.0);
+        // below the lightest load it falls to zero with the load, like the force
+        assert!((m(2.0, 50.0) - 1.25).abs() < 1e-12);
     }
 
     #[test]

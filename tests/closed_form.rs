@@ -377,3 +377,53 @@ fn speed_schedule_brakes_and_drives_by_newtons_law() {
     let e = Scenario::from_json(&text, &["speed_schedule=[[0,0,-1]]".into()]).unwrap_err();
     assert!(e.0.contains("speed_schedule[0].brake_mpa"), "{}", e.0);
 }
+
+#[test]
+fn aligning_moments_restore_and_mirror() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
+    ))
+    .unwrap();
+    for model in ["2dof", "4dof"] {
+        let go = |steer: f64, on: bool| {
+            let sc = Scenario::from_json(
+                &text,
+                &[
+                    format!("model=\"{model}\""),
+                    format!("manoeuvre.steer_deg={steer}"),
+                    format!("vehicle.tyre.aligning_moment={on}"),
+                ],
+            )
+            .unwrap();
+            run(&sc, &clock)
+        };
+        let last = |o: &handsim_core::run::RunOutput, ch: &str| {
+            *o.columns.get(ch).unwrap().last().unwrap()
+        };
+        let (off, on, right) = (go(3.0, false), go(3.0, true), go(-3.0, true));
+        // the Dunlop moments oppose the slip (appendix A1, mirrored to ISO): in a left turn
+        // they are negative and take yaw rate away
+        let mz = last(&on, "aligning_moment_nm");
+        assert!(mz < -10.0, "{model}: aligning moment {mz}");
+        assert_eq!(last(&off, "aligning_moment_nm"), 0.0);
+        let (r_off, r_on) = (last(&off, "yaw_rate_degps"), last(&on, "yaw_rate_degps"));
+        assert!(
+            r_on < r_off && r_on > 0.9 * r_off,
+            "{model}: yaw rate {r_on} with, {r_off} without"
+        );
+        // left and right mirror exactly with the moments on
+        assert_eq!(last(&right, "yaw_rate_degps"), -r_on, "{model}");
+        assert_eq!(last(&right, "aligning_moment_nm"), -mz, "{model}");
+    }
+    // a table without moments is refused with the key
+    let e = Scenario::from_json(
+        &text,
+        &[
+            "vehicle.tyre.table=\"avon\"".into(),
+            "vehicle.tyre.aligning_moment=true".into(),
+        ],
+    )
+    .unwrap_err();
+    assert!(e.0.contains("vehicle.tyre.aligning_moment"), "{}", e.0);
+}

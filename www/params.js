@@ -55,6 +55,7 @@ export const GROUPS = [
       num('vehicle.tyre.cornering_stiffness_front_n_per_rad', 'Cornering stiffness front axle', 'N/rad', 0, 1e7, { minExclusive: true, when: (s) => s.vehicle?.tyre?.kind === 'linear', def: 60000 }),
       num('vehicle.tyre.cornering_stiffness_rear_n_per_rad', 'Cornering stiffness rear axle', 'N/rad', 0, 1e7, { minExclusive: true, when: (s) => s.vehicle?.tyre?.kind === 'linear', def: 60000 }),
       sel('vehicle.tyre.table', 'Tyre table', [['avon', 'Avon 20.0x6.0-13 (racing)'], ['goodyear-fsae', 'Goodyear FSAE 20.0x6.5-13'], ['dunlop-d8', 'Dunlop D8 195/65 R15']], { when: (s) => s.vehicle?.tyre?.kind === 'table' && typeof s.vehicle.tyre.table !== 'object', def: 'avon' }),
+      chk('vehicle.tyre.aligning_moment', 'Aligning moments (yaw equation)', { when: (s) => s.vehicle?.tyre?.kind === 'table' && s.vehicle.tyre.table === 'dunlop-d8', def: false }),
     ],
   },
   {
@@ -206,6 +207,8 @@ function fixup(s, key) {
     const t = s.vehicle.tyre;
     s.vehicle.tyre = t.kind === 'table' ? { kind: 'table', table: 'avon' } : { kind: 'linear', cornering_stiffness_front_n_per_rad: 60000, cornering_stiffness_rear_n_per_rad: 60000 };
   }
+  // only the Dunlop preset has aligning moments
+  if (key === 'vehicle.tyre.table' && s.vehicle.tyre.table !== 'dunlop-d8') delete s.vehicle.tyre.aligning_moment;
   if (key === 'model' && s.model === '2dof' && s.driver) {
     delete s.driver.speed_control;
     delete s.driver.yaw_control;

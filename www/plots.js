@@ -21,7 +21,7 @@ export const CHANNELS = {
   brake_force_fl_n: 'Brake force FL (N)', brake_force_fr_n: 'Brake force FR (N)', brake_force_rl_n: 'Brake force RL (N)', brake_force_rr_n: 'Brake force RR (N)',
   throttle: 'Throttle (0-1)', drive_force_n: 'Drive force (N)', error1_deg: 'Error1 (deg)', error2_deg: 'Error2 (deg)',
   distance_to_target_m: 'Distance to target (m)', target_index: 'Current target', no_rule_fired: 'No rule fired (0/1)', yaw_rate_ref_degps: 'Reference yaw rate (deg/s)',
-  x_m: 'X (m)', y_m: 'Y (m)',
+  x_m: 'X (m)', y_m: 'Y (m)', aligning_moment_nm: 'Aligning moment, all tyres (N m)',
 };
 export const DEFAULT_PLOTS = ['yaw_rate_degps', 'lat_acc_mps2', 'swa_deg', 'sideslip_deg'];
 

@@ -124,11 +124,22 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State 
 
 /// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads.
 pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
-    let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
+    let (phi, p) = (x[IPHI], x[IP]);
+    // roll steer (HANDSIM's Data Entry): the front wheels steer by roll_steer[0] * phi on top of
+    // the steering, the rear wheels by roll_steer[1] * phi
+    let steer_f = u.steer_rad + v.roll_steer[0] * phi;
+    let steer_r = v.roll_steer[1] * phi;
+    let (af, ar) = axle_slips_rad(v, x, steer_f);
+    let ar = ar + steer_r;
+    // camber thrust per wheel from camber with roll (half the axle's coefficient each)
+    let camber_fy = [
+        0.5 * v.camber_stiffness_n_per_rad[0] * v.camber_with_roll[0] * phi,
+        0.5 * v.camber_stiffness_n_per_rad[1] * v.camber_with_roll[1] * phi,
+    ];
     let (wf, wr) = v.static_axle_loads_n();
     let (msf, msr) = v.sprung_axle_masses_kg();
-    let (phi, p) = (x[IPHI], x[IP]);
-    let (sd, cd) = m::sin_cos(u.steer_rad);
+    let (sd, cd) = m::sin_cos(steer_f);
+    let (sr, cr) = m::sin_cos(steer_r);
     let slip = [af, af, ar, ar];
     // moment of each axle that transfers load, except the lateral-acceleration part
     let elastic_f = v.roll_front.stiffness_nm_per_rad * phi + v.roll_front.damping_nms_per_rad * p;
@@ -160,7 +171,11 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         for i in 0..4 {
             let (f, c) = sections[i / 2].force_n(fz[i]);
             clamped |= c;
-            fy[i] = if fz[i] > 0.0 { f } else { 0.0 };
+            fy[i] = if fz[i] > 0.0 {
+                f + camber_fy[i / 2]
+            } else {
+                0.0
+            };
             if v.friction_ellipse {
                 // |Fy| <= sqrt((mu Fz)^2 - Fx^2)
                 let cap = (m::sq(v.road_friction * fz[i]) - m::sq(fx[i]))
@@ -170,7 +185,8 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
             }
         }
         // sums are taken per axle (left + right) first, so a mirrored manoeuvre mirrors exactly
-        let sum_fy_body = ((fy[FL] + fy[FR]) * cd + (fx[FL] + fx[FR]) * sd) + (fy[RL] + fy[RR]);
+        let sum_fy_body = ((fy[FL] + fy[FR]) * cd + (fx[FL] + fx[FR]) * sd)
+            + ((fy[RL] + fy[RR]) * cr + (fx[RL] + fx[RR]) * sr);
         ay = sum_fy_body / v.mass_kg;
     }
     // body-frame forces and yaw moment of each wheel at (x_i, y_i) steered by delta_i
@@ -183,7 +199,7 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     let mut bxs = [0.0; 4];
     let mut mzs = [0.0; 4];
     for i in 0..4 {
-        let (s, c) = if i < 2 { (sd, cd) } else { (0.0, 1.0) };
+        let (s, c) = if i < 2 { (sd, cd) } else { (sr, cr) };
         let bx = fx[i] * c - fy[i] * s;
         let by = fx[i] * s + fy[i] * c;
         bxs[i] = bx;

@@ -152,6 +152,11 @@ struct RawTyre {
     /// use the table's aligning moments in the yaw equation (C5's algnmof); default false
     #[serde(default)]
     aligning_moment: Option<bool>,
+    /// HANDSIM's Camber Force Coef. per axle (both tyres), N/rad; default 0
+    #[serde(default)]
+    camber_stiffness_front_n_per_rad: Option<f64>,
+    #[serde(default)]
+    camber_stiffness_rear_n_per_rad: Option<f64>,
 }
 
 #[derive(Deserialize, Default)]
@@ -172,6 +177,12 @@ struct RawSuspension {
     roll_stiffness_rear_nm_per_rad: Option<f64>,
     roll_damping_front_nms_per_rad: Option<f64>,
     roll_damping_rear_nms_per_rad: Option<f64>,
+    /// HANDSIM's Roll Steer Coef.: road-wheel steer per roll angle (rad/rad), 4DOF
+    roll_steer_front: Option<f64>,
+    roll_steer_rear: Option<f64>,
+    /// HANDSIM's Wheel Camber w/ roll: camber per roll angle (rad/rad), 4DOF
+    camber_with_roll_front: Option<f64>,
+    camber_with_roll_rear: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -745,6 +756,48 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
         )?,
         drag_area_m2: opt("vehicle.drag_area_m2", r.drag_area_m2, 0.0)?,
         friction_ellipse: r.friction_ellipse.unwrap_or(false),
+        roll_steer: [
+            within(
+                "vehicle.suspension.roll_steer_front",
+                sus(|s| s.roll_steer_front).unwrap_or(0.0),
+                -1.0,
+                1.0,
+            )?,
+            within(
+                "vehicle.suspension.roll_steer_rear",
+                sus(|s| s.roll_steer_rear).unwrap_or(0.0),
+                -1.0,
+                1.0,
+            )?,
+        ],
+        camber_with_roll: [
+            within(
+                "vehicle.suspension.camber_with_roll_front",
+                sus(|s| s.camber_with_roll_front).unwrap_or(0.0),
+                -2.0,
+                2.0,
+            )?,
+            within(
+                "vehicle.suspension.camber_with_roll_rear",
+                sus(|s| s.camber_with_roll_rear).unwrap_or(0.0),
+                -2.0,
+                2.0,
+            )?,
+        ],
+        camber_stiffness_n_per_rad: [
+            within(
+                "vehicle.tyre.camber_stiffness_front_n_per_rad",
+                r.tyre.camber_stiffness_front_n_per_rad.unwrap_or(0.0),
+                0.0,
+                1e7,
+            )?,
+            within(
+                "vehicle.tyre.camber_stiffness_rear_n_per_rad",
+                r.tyre.camber_stiffness_rear_n_per_rad.unwrap_or(0.0),
+                0.0,
+                1e7,
+            )?,
+        ],
     };
     if four_dof {
         let d = v.roll_arm_m();

@@ -51,6 +51,16 @@ pub struct Vehicle {
     pub drag_area_m2: f64,
     /// the friction ellipse limits lateral force by longitudinal force (off by default)
     pub friction_ellipse: bool,
+    /// roll steer of the front and rear wheels, rad of road-wheel steer per rad of roll
+    /// (positive = to the left for positive roll, which a left turn gives): a negative front or a
+    /// positive rear value is roll understeer. 4DOF; 0 by default
+    pub roll_steer: [f64; 2],
+    /// camber of the front and rear wheels per rad of roll (camber positive = the top of the
+    /// wheel leaning left); a wheel that leans with the body has -1. 4DOF; 0 by default
+    pub camber_with_roll: [f64; 2],
+    /// camber force coefficient per axle (both tyres), N/rad, force = coefficient * camber,
+    /// to the side the wheel leans; 0 by default
+    pub camber_stiffness_n_per_rad: [f64; 2],
 }
 
 impl Vehicle {

@@ -427,3 +427,63 @@ fn aligning_moments_restore_and_mirror() {
     .unwrap_err();
     assert!(e.0.contains("vehicle.tyre.aligning_moment"), "{}", e.0);
 }
+
+#[test]
+fn roll_steer_and_camber_with_roll_act_as_understeer_or_oversteer_and_mirror() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
+    ))
+    .unwrap();
+    let yaw = |sets: &[&str], steer: f64| {
+        let mut all: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        all.push(format!("manoeuvre.steer_deg={steer}"));
+        let o = run(&Scenario::from_json(&text, &all).unwrap(), &clock);
+        let r = *o.columns.get("yaw_rate_degps").unwrap().last().unwrap();
+        let roll = *o.columns.get("roll_deg").unwrap().last().unwrap();
+        (r, roll)
+    };
+    let (base, roll) = yaw(&[], 3.0);
+    assert!(roll > 0.5, "a left turn rolls the body positive: {roll}");
+    // front wheels steered out of the turn by roll, rear wheels into it: understeer
+    let (front_us, _) = yaw(&["vehicle.suspension.roll_steer_front=-0.1"], 3.0);
+    let (rear_us, _) = yaw(&["vehicle.suspension.roll_steer_rear=0.1"], 3.0);
+    let (front_os, _) = yaw(&["vehicle.suspension.roll_steer_front=0.1"], 3.0);
+    assert!(
+        front_us < base && rear_us < base && front_os > base,
+        "{front_us} {rear_us} {front_os} vs {base}"
+    );
+    // the front wheels lean out with the body (-1 per rad of roll): camber thrust out of the turn
+    let cam = [
+        "vehicle.suspension.camber_with_roll_front=-1",
+        "vehicle.tyre.camber_stiffness_front_n_per_rad=40000",
+    ];
+    let (camber_us, _) = yaw(&cam, 3.0);
+    assert!(camber_us < base, "{camber_us} vs {base}");
+    // all of it together mirrors exactly
+    let mut every = vec![
+        "vehicle.suspension.roll_steer_front=-0.1",
+        "vehicle.suspension.roll_steer_rear=0.05",
+    ];
+    every.extend(cam);
+    assert_eq!(yaw(&every, 3.0).0, -yaw(&every, -3.0).0);
+    // zero coefficients change nothing, bit for bit
+    assert_eq!(
+        yaw(
+            &[
+                "vehicle.suspension.roll_steer_front=0",
+                "vehicle.tyre.camber_stiffness_front_n_per_rad=0"
+            ],
+            3.0
+        )
+        .0,
+        base
+    );
+    let e =
+        Scenario::from_json(&text, &["vehicle.suspension.roll_steer_rear=3".into()]).unwrap_err();
+    assert!(
+        e.0.contains("vehicle.suspension.roll_steer_rear"),
+        "{}",
+        e.0
+    );
+}

@@ -5,35 +5,17 @@
 //! fuzzylite compares with a tolerance of 1e-6 (its `macheps`): a rule whose activation is
 //! <= 1e-6 is not activated at all, where MATLAB uses it. Rows where one of our rules fires
 //! with a strength in (0, 1e-6] are outside the shared semantics and are counted, not compared.
-use handsim_core::fuzzy::{Engine, Fis};
-use std::path::Path;
+mod common;
 
 /// (cases compared, worst error as a fraction of the range, no-rule outputs, rows skipped)
 fn check(name: &str) -> (usize, f64, usize, usize) {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
-    let text = std::fs::read_to_string(root.join(format!("fis/{name}.fis"))).unwrap();
-    let fis = Fis::parse(&text).unwrap_or_else(|p| panic!("{name}: {p:?}"));
-    let ranges: Vec<f64> = fis
-        .outputs
-        .iter()
-        .map(|o| o.range[1] - o.range[0])
-        .collect();
-    let n_in = fis.inputs.len();
-    let mut e = Engine::new(fis, 101).unwrap();
-    let csv = std::fs::read_to_string(root.join(format!("fuzzylite/{name}.csv"))).unwrap();
+    let (mut e, ranges, n_in) = common::golden_engine(name);
     let (mut n, mut worst, mut empty, mut skipped) = (0, 0.0f64, 0, 0);
     let mut y = vec![0.0; ranges.len()];
-    for (i, line) in csv.lines().enumerate().skip(1) {
-        let v: Vec<f64> = line
-            .split(',')
-            .map(|s| {
-                if s == "nan" {
-                    f64::NAN
-                } else {
-                    s.parse().unwrap()
-                }
-            })
-            .collect();
+    for (i, v) in common::golden_rows(&format!("fuzzylite/{name}.csv"))
+        .iter()
+        .enumerate()
+    {
         let st = e.eval(&v[..n_in], &mut y);
         if e.last_firing().iter().any(|&w| w > 0.0 && w <= 1e-6) {
             skipped += 1;
@@ -44,7 +26,7 @@ fn check(name: &str) -> (usize, f64, usize, usize) {
             if theirs.is_nan() {
                 assert!(
                     st.no_rule_fired & (1 << j) != 0,
-                    "{name} line {}: fuzzylite fires no rule for output {j}, ours gives {}",
+                    "{name} row {}: fuzzylite fires no rule for output {j}, ours gives {}",
                     i + 1,
                     y[j]
                 );
@@ -54,7 +36,7 @@ fn check(name: &str) -> (usize, f64, usize, usize) {
             let err = (y[j] - theirs).abs() / r;
             assert!(
                 err <= 1e-9,
-                "{name} line {}: inputs {:?} output {j}: ours {} fuzzylite {theirs}",
+                "{name} row {}: inputs {:?} output {j}: ours {} fuzzylite {theirs}",
                 i + 1,
                 &v[..n_in],
                 y[j]

@@ -1,31 +1,24 @@
 //! The engine against golden vectors from Octave's fuzzy-logic-toolkit (patched to MATLAB's
 //! semantics; see tests/golden/make_fis_goldens.py): max error <= 1e-9 of the output range.
-use handsim_core::fuzzy::{Engine, Fis};
+mod common;
+use handsim_core::fuzzy::Fis;
 use std::path::Path;
 
 fn check(name: &str) -> (usize, f64) {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/fis");
-    let fis_text = std::fs::read_to_string(dir.join(format!("{name}.fis"))).unwrap();
-    let fis = Fis::parse(&fis_text).unwrap_or_else(|p| panic!("{name}: {p:?}"));
-    let ranges: Vec<f64> = fis
-        .outputs
-        .iter()
-        .map(|o| o.range[1] - o.range[0])
-        .collect();
-    let n_in = fis.inputs.len();
-    let mut e = Engine::new(fis, 101).unwrap();
-    let csv = std::fs::read_to_string(dir.join(format!("{name}.csv"))).unwrap();
+    let (mut e, ranges, n_in) = common::golden_engine(name);
     let mut worst: f64 = 0.0;
     let mut n = 0;
     let mut y = vec![0.0; ranges.len()];
-    for (i, line) in csv.lines().enumerate().skip(1) {
-        let v: Vec<f64> = line.split(',').map(|s| s.parse().unwrap()).collect();
+    for (i, v) in common::golden_rows(&format!("fis/{name}.csv"))
+        .iter()
+        .enumerate()
+    {
         e.eval(&v[..n_in], &mut y);
         for (j, r) in ranges.iter().enumerate() {
             let err = (y[j] - v[n_in + j]).abs() / r;
             assert!(
                 err <= 1e-9,
-                "{name} line {}: inputs {:?} output {j}: ours {} octave {}",
+                "{name} row {}: inputs {:?} output {j}: ours {} octave {}",
                 i + 1,
                 &v[..n_in],
                 y[j],

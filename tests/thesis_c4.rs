@@ -2,6 +2,7 @@
 //! fixes listed there) and integrated by Octave's ode45 at tight tolerance
 //! (tests/octave/make_c4_goldens.m writes tests/golden/c4/). Same trajectories within the
 //! solvers' tolerance: <= 1e-7 of each channel's peak.
+mod common;
 use handsim_core::run::run;
 use handsim_core::scenario::Scenario;
 use serde_json::json;
@@ -82,16 +83,7 @@ fn two_dof_matches_thesis_c4_in_octave() {
         }))
         .unwrap();
         let o = run(&sc, &|| 0.0);
-        let text = std::fs::read_to_string(format!(
-            "{}/tests/golden/c4/{name}.csv",
-            env!("CARGO_MANIFEST_DIR")
-        ))
-        .unwrap();
-        let rows: Vec<Vec<f64>> = text
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-            .collect();
+        let rows = common::golden_rows(&format!("c4/{name}.csv"));
         assert_eq!(rows.len(), o.columns.rows(), "{name}: sample count");
         let ours: Vec<Vec<f64>> = vec![
             o.columns.get("lat_vel_mps").unwrap().to_vec(),
@@ -111,16 +103,8 @@ fn two_dof_matches_thesis_c4_in_octave() {
             o.columns.get("y_m").unwrap().to_vec(),
         ];
         for (c, ch) in ["lat_vel", "yaw_rate", "yaw", "x", "y"].iter().enumerate() {
-            let peak = rows.iter().map(|r| r[c + 1].abs()).fold(0.0, f64::max);
-            let worst = rows
-                .iter()
-                .zip(&ours[c])
-                .map(|(r, v)| (r[c + 1] - v).abs())
-                .fold(0.0, f64::max);
-            assert!(
-                worst <= 1e-7 * peak,
-                "{name} {ch}: worst {worst:e} of peak {peak}"
-            );
+            let worst = common::worst_of_peak(&rows, c + 1, &ours[c]);
+            assert!(worst <= 1e-7, "{name} {ch}: worst {worst:e} of the peak");
         }
     }
 }

@@ -3,6 +3,7 @@
 //! its algebraic loop iterated to convergence) and integrated by Octave's ode45 at tight
 //! tolerance (tests/octave/make_c5_goldens.m writes tests/golden/c5/): the FS car on the Avon
 //! cornering-stiffness table and the Table 4.6 car on the Dunlop force table.
+mod common;
 use handsim_core::run::run;
 use handsim_core::scenario::Scenario;
 use serde_json::json;
@@ -59,16 +60,7 @@ fn worst_errors(
     }))
     .unwrap();
     let o = run(&sc, &|| 0.0);
-    let text = std::fs::read_to_string(format!(
-        "{}/tests/golden/c5/{name}.csv",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    let rows: Vec<Vec<f64>> = text
-        .lines()
-        .skip(1)
-        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
-        .collect();
+    let rows = common::golden_rows(&format!("c5/{name}.csv"));
     assert_eq!(rows.len(), o.columns.rows(), "{name}: sample count");
     let col =
         |n: &str, k: f64| -> Vec<f64> { o.columns.get(n).unwrap().iter().map(|v| v * k).collect() };
@@ -85,15 +77,7 @@ fn worst_errors(
     ];
     ours.iter()
         .enumerate()
-        .map(|(c, (ch, v))| {
-            let peak = rows.iter().map(|r| r[c + 1].abs()).fold(0.0, f64::max);
-            let worst = rows
-                .iter()
-                .zip(v)
-                .map(|(r, v)| (r[c + 1] - v).abs())
-                .fold(0.0, f64::max);
-            (*ch, worst / peak)
-        })
+        .map(|(c, (ch, v))| (*ch, common::worst_of_peak(&rows, c + 1, v)))
         .collect()
 }
 

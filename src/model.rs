@@ -143,7 +143,8 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     let slip = [af, af, ar, ar];
     // moment of each axle that transfers load, except the lateral-acceleration part
     let elastic_f = v.roll_front.stiffness_nm_per_rad * phi + v.roll_front.damping_nms_per_rad * p;
-    let elastic_r = v.roll_rear.stiffness_nm_per_rad * phi + v.roll_rear.damping_nms_per_rad * p;
+    let (k_r, c_r) = v.rear_roll_at(phi);
+    let elastic_r = k_r * phi + c_r * p;
     let arm_f = msf * v.roll_centre_front_m + v.unsprung_mass_front_kg * v.unsprung_cg_height_m;
     let arm_r = msr * v.roll_centre_rear_m + v.unsprung_mass_rear_kg * v.unsprung_cg_height_m;
     let fx: [f64; 4] = std::array::from_fn(|i| u.drive_n[i] - u.brake_n[i]);
@@ -222,8 +223,8 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     let d = v.roll_arm_m();
     dx[IPHI] = p;
     dx[IP] = (ms * ay * d + ms * G_MPS2 * d * phi
-        - v.roll_damping_total_nms_per_rad() * p
-        - v.roll_stiffness_total_nm_per_rad() * phi)
+        - (v.roll_front.damping_nms_per_rad + c_r) * p
+        - (v.roll_front.stiffness_nm_per_rad + k_r) * phi)
         / v.ixx_kgm2;
     *aux = Aux {
         fz_n: fz,

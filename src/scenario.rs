@@ -7,7 +7,7 @@
 use crate::fuzzy::{fis::problems_to_string, Fis};
 use crate::presets;
 use crate::tyre::{MagicFormula, Tyre, TyreTable, TyreTableFile};
-use crate::vehicle::{axle_roll, rocker_n_phi_m, DriveModel, Vehicle};
+use crate::vehicle::{axle_roll, rocker_n_phi_m, AxleRoll, DriveModel, RearRollLaw, Vehicle};
 use serde::Deserialize;
 use serde_json::Value;
 
@@ -183,6 +183,9 @@ struct RawSuspension {
     /// HANDSIM's Wheel Camber w/ roll: camber per roll angle (rad/rad), 4DOF
     camber_with_roll_front: Option<f64>,
     camber_with_roll_rear: Option<f64>,
+    /// "constant" (default) or "ch4.3": the rear roll stiffness and damping as functions of the
+    /// roll angle, as in the ch. 4.3 code
+    rear_roll_law: Option<String>,
 }
 
 #[derive(Deserialize)]
@@ -619,7 +622,7 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
     let tyre = build_tyre(&r.tyre)?;
     let s = r.suspension.as_ref();
     let sus = |f: fn(&RawSuspension) -> Option<f64>| s.and_then(f);
-    let (roll_front, roll_rear) = {
+    let (roll_front, roll_rear, rear_roll_law) = {
         let kf = opt(
             "vehicle.suspension.spring_rate_front_n_per_m",
             sus(|s| s.spring_rate_front_n_per_m),
@@ -693,7 +696,33 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
             rear.damping_nms_per_rad =
                 non_negative("vehicle.suspension.roll_damping_rear_nms_per_rad", v)?;
         }
-        (front, rear)
+        let law = match s
+            .and_then(|s| s.rear_roll_law.as_deref())
+            .unwrap_or("constant")
+        {
+            "constant" => RearRollLaw::Constant,
+            "ch4.3" => {
+                if sus(|s| s.roll_stiffness_rear_nm_per_rad).is_some()
+                    || sus(|s| s.roll_damping_rear_nms_per_rad).is_some()
+                {
+                    return err("vehicle.suspension.rear_roll_law \"ch4.3\" derives the rear roll stiffness and damping from the roll angle; drop roll_stiffness_rear_nm_per_rad / roll_damping_rear_nms_per_rad");
+                }
+                // zero at zero roll: the static checks below see the front axle alone
+                rear = AxleRoll {
+                    stiffness_nm_per_rad: 0.0,
+                    damping_nms_per_rad: 0.0,
+                };
+                RearRollLaw::Ch43 {
+                    spring_n_per_m: kr,
+                    damper_ns_per_m: cr,
+                    aux_damper_ns_per_m: aux,
+                }
+            }
+            l => return err(format!(
+                "vehicle.suspension.rear_roll_law must be \"constant\" or \"ch4.3\", got \"{l}\""
+            )),
+        };
+        (front, rear, law)
     };
     let drive = match r.drive.as_deref().unwrap_or("traction_limit") {
         "traction_limit" => DriveModel::TractionLimit,
@@ -731,6 +760,7 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
         tyre,
         roll_front,
         roll_rear,
+        rear_roll_law,
         wheel_radius_m: positive("vehicle.wheel_radius_m", r.wheel_radius_m.unwrap_or(0.29))?,
         brake_gain_nm_per_pa: non_negative(
             "vehicle.brake_gain_nm_per_mpa",

@@ -1,6 +1,6 @@
 //! Resolved vehicle parameters in SI units, and the derived quantities of the suspension
 //! (thesis 6.5, 6.14, 6.15, Tables 6.1/6.3) and of brakes and traction (3.4-3.7, 7.1, 7.2).
-
+use crate::math as m;
 use crate::tyre::{Tyre, G_MPS2};
 
 /// Roll stiffness and damping of one axle, derived from springs, dampers and motion ratios.
@@ -8,6 +8,22 @@ use crate::tyre::{Tyre, G_MPS2};
 pub struct AxleRoll {
     pub stiffness_nm_per_rad: f64,
     pub damping_nms_per_rad: f64,
+}
+
+/// How the rear axle's roll stiffness and damping depend on the roll angle.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RearRollLaw {
+    /// constant: `Vehicle::roll_rear`
+    Constant,
+    /// the ch. 4.3 code (seed 927-931), with its roll-angle-dependent motion ratios of the rear
+    /// mechanism: K = 2 Ks (phi^2 / (1.6158 phi^2 + 0.387))^2,
+    /// C = 2 c (phi / (1.6158 phi^2 + 0.387))^2 + 2 c_aux (phi / (3.8788 phi^2 + 0.2574))^2,
+    /// phi in rad. Both vanish at zero roll: the mechanism only takes load as the body rolls.
+    Ch43 {
+        spring_n_per_m: f64,
+        damper_ns_per_m: f64,
+        aux_damper_ns_per_m: f64,
+    },
 }
 
 /// How the rear-wheel-drive force is made (thesis 3.6-3.7 or 7.1-7.2).
@@ -38,6 +54,7 @@ pub struct Vehicle {
     pub tyre: Tyre,
     pub roll_front: AxleRoll,
     pub roll_rear: AxleRoll,
+    pub rear_roll_law: RearRollLaw,
     pub wheel_radius_m: f64,
     /// brake torque per unit line pressure, N m per Pa (each wheel)
     pub brake_gain_nm_per_pa: f64,
@@ -93,6 +110,30 @@ impl Vehicle {
     }
     pub fn roll_stiffness_total_nm_per_rad(&self) -> f64 {
         self.roll_front.stiffness_nm_per_rad + self.roll_rear.stiffness_nm_per_rad
+    }
+    /// Rear roll stiffness (N m/rad) and damping (N m s/rad) at roll angle `phi_rad`.
+    #[inline]
+    pub fn rear_roll_at(&self, phi_rad: f64) -> (f64, f64) {
+        match self.rear_roll_law {
+            RearRollLaw::Constant => (
+                self.roll_rear.stiffness_nm_per_rad,
+                self.roll_rear.damping_nms_per_rad,
+            ),
+            RearRollLaw::Ch43 {
+                spring_n_per_m,
+                damper_ns_per_m,
+                aux_damper_ns_per_m,
+            } => {
+                let p2 = phi_rad * phi_rad;
+                let d1 = 1.6158 * p2 + 0.387;
+                let d2 = 3.8788 * p2 + 0.2574;
+                (
+                    2.0 * spring_n_per_m * m::sq(p2 / d1),
+                    2.0 * damper_ns_per_m * m::sq(phi_rad / d1)
+                        + 2.0 * aux_damper_ns_per_m * m::sq(phi_rad / d2),
+                )
+            }
+        }
     }
     pub fn roll_damping_total_nms_per_rad(&self) -> f64 {
         self.roll_front.damping_nms_per_rad + self.roll_rear.damping_nms_per_rad

@@ -487,3 +487,50 @@ fn roll_steer_and_camber_with_roll_act_as_understeer_or_oversteer_and_mirror() {
         e.0
     );
 }
+
+#[test]
+fn rear_roll_law_of_the_ch43_code() {
+    use handsim_core::vehicle::RearRollLaw;
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
+    ))
+    .unwrap();
+    let sc = |law: &str, steer: f64| {
+        Scenario::from_json(
+            &text,
+            &[
+                format!("vehicle.suspension.rear_roll_law=\"{law}\""),
+                "vehicle.suspension.aux_damper_rate_ns_per_m=1000".into(),
+                format!("manoeuvre.steer_deg={steer}"),
+            ],
+        )
+        .unwrap()
+    };
+    let s = sc("ch4.3", 3.0);
+    assert!(matches!(s.vehicle.rear_roll_law, RearRollLaw::Ch43 { .. }));
+    // the printed expressions at phi = 0.05 rad, by hand: Ks = 45000, c = 3500, c_aux = 1000
+    let (k, c) = s.vehicle.rear_roll_at(0.05);
+    let d1 = 1.6158 * 0.0025 + 0.387;
+    let d2 = 3.8788 * 0.0025 + 0.2574;
+    let k_hand = 2.0 * 45000.0 * (0.0025 / d1) * (0.0025 / d1);
+    let c_hand =
+        2.0 * 3500.0 * (0.05 / d1) * (0.05 / d1) + 2.0 * 1000.0 * (0.05 / d2) * (0.05 / d2);
+    assert!((k - k_hand).abs() < 1e-9 * k_hand && (c - c_hand).abs() < 1e-9 * c_hand);
+    assert_eq!(s.vehicle.rear_roll_at(0.0), (0.0, 0.0));
+    // with the rear stiffness nearly gone at small roll, the body rolls more; mirrors exactly
+    let roll = |s: &Scenario| {
+        *run(s, &clock)
+            .columns
+            .get("roll_deg")
+            .unwrap()
+            .last()
+            .unwrap()
+    };
+    let (r43, r_const) = (roll(&s), roll(&sc("constant", 3.0)));
+    assert!(r43 > r_const, "{r43} vs {r_const}");
+    assert_eq!(roll(&sc("ch4.3", -3.0)), -r43);
+    let e =
+        Scenario::from_json(&text, &["vehicle.suspension.rear_roll_law=\"x\"".into()]).unwrap_err();
+    assert!(e.0.contains("rear_roll_law"), "{}", e.0);
+}

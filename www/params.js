@@ -69,6 +69,7 @@ export const GROUPS = [
       num('vehicle.suspension.anti_roll_bar_front_nm_per_rad', 'Anti-roll bar front', 'N m/rad', 0, 1e7, { def: 0 }),
       num('vehicle.suspension.aux_damper_rate_ns_per_m', 'Auxiliary rear damper', 'N s/m', 0, 1e6, { def: 0 }),
       sel('vehicle.suspension.rocker', 'Aux. damper rocker', [['original', 'original (n_φ 0.3537 m)'], ['a', 'rocker A (0.564 m)'], ['b', 'rocker B (0.716 m)']], { def: 'original' }),
+      sel('vehicle.suspension.rear_roll_law', 'Rear roll law', [['constant', 'constant'], ['ch4.3', 'ch. 4.3 code (roll-dependent ratios)']], { def: 'constant' }),
       num('vehicle.suspension.roll_steer_front', 'Roll steer front', 'rad/rad', -1, 1, { def: 0 }),
       num('vehicle.suspension.roll_steer_rear', 'Roll steer rear', 'rad/rad', -1, 1, { def: 0 }),
       num('vehicle.suspension.camber_with_roll_front', 'Camber with roll front', 'rad/rad', -2, 2, { def: 0 }),

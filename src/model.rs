@@ -139,7 +139,12 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     let (wf, wr) = v.static_axle_loads_n();
     let (msf, msr) = v.sprung_axle_masses_kg();
     let (sd, cd) = m::sin_cos(steer_f);
-    let (sr, cr) = m::sin_cos(steer_r);
+    // (most cars have no rear roll steer: skip the sine and cosine of 0)
+    let (sr, cr) = if v.roll_steer[1] == 0.0 {
+        (0.0, 1.0)
+    } else {
+        m::sin_cos(steer_r)
+    };
     let slip = [af, af, ar, ar];
     // moment of each axle that transfers load, except the lateral-acceleration part
     let elastic_f = v.roll_front.stiffness_nm_per_rad * phi + v.roll_front.damping_nms_per_rad * p;

@@ -718,9 +718,11 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
                     aux_damper_ns_per_m: aux,
                 }
             }
-            l => return err(format!(
+            l => {
+                return err(format!(
                 "vehicle.suspension.rear_roll_law must be \"constant\" or \"ch4.3\", got \"{l}\""
-            )),
+            ))
+            }
         };
         (front, rear, law)
     };

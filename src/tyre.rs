@@ -48,8 +48,26 @@ fn one() -> f64 {
     1.0
 }
 
-/// values[load][slip]
-pub type Grid = Vec<Vec<f64>>;
+/// A table's values row after row (rows = loads, columns = slip angles) in one flat array: one
+/// indirection per look-up instead of two.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Grid {
+    data: Vec<f64>,
+    cols: usize,
+}
+
+impl Grid {
+    fn from_rows(rows: &[Vec<f64>]) -> Grid {
+        Grid {
+            data: rows.iter().flatten().copied().collect(),
+            cols: rows.first().map_or(0, |r| r.len()),
+        }
+    }
+    #[inline(always)]
+    fn at(&self, r: usize, j: usize) -> f64 {
+        self.data[r * self.cols + j]
+    }
+}
 
 /// A validated table in SI loads and ISO sign.
 #[derive(Clone, Debug, PartialEq)]
@@ -64,7 +82,9 @@ pub struct TyreTable {
     /// with `odd_part` on a slip grid symmetric about 0: the odd part (forces) or even part
     /// (cornering stiffness) of the table, precomputed once, so one look-up replaces two
     /// (interpolation commutes with the reflection on a symmetric grid)
-    sym_values: Option<Vec<Vec<f64>>>,
+    sym_values: Option<Grid>,
+    /// `values` as a flat grid (the look-ups use this)
+    grid: Grid,
     /// (n - 1) / (last - first) of the slip and load grids: the first guess of a bracket
     slip_scale: f64,
     load_scale: f64,
@@ -149,11 +169,13 @@ impl TyreTable {
                     .map(|r| r.iter().map(|v| v * f.force_sign).collect())
                     .collect();
                 let odd = (odd_part && symmetric_grid).then(|| {
-                    mv.iter()
+                    let rows: Vec<Vec<f64>> = mv
+                        .iter()
                         .map(|r| (0..n).map(|j| 0.5 * (r[j] - r[n - 1 - j])).collect())
-                        .collect()
+                        .collect();
+                    Grid::from_rows(&rows)
                 });
-                Some((mv, odd))
+                Some((Grid::from_rows(&mv), odd))
             }
         };
         let sym_values = (odd_part && symmetric_grid).then(|| {
@@ -162,16 +184,18 @@ impl TyreTable {
             } else {
                 1.0
             };
-            values
+            let rows: Vec<Vec<f64>> = values
                 .iter()
                 .map(|r| (0..n).map(|j| 0.5 * (r[j] + s * r[n - 1 - j])).collect())
-                .collect()
+                .collect();
+            Grid::from_rows(&rows)
         });
         Ok(TyreTable {
             name: f.name.clone(),
             quantity: f.quantity,
             slip_deg: f.slip_deg.clone(),
             load_n: f.load.iter().map(|l| l * scale).collect(),
+            grid: Grid::from_rows(&values),
             values,
             odd_part,
             sym_values,
@@ -185,7 +209,7 @@ impl TyreTable {
     /// Returns (value, clamped).
     pub fn interp2(&self, slip_deg: f64, load_n: f64) -> (f64, bool) {
         let (j, tj, cj) = bracket(&self.slip_deg, self.slip_scale, slip_deg);
-        let (val, ci) = interp_load(&self.values, self, (j, tj), load_n);
+        let (val, ci) = interp_load(&self.grid, self, (j, tj), load_n);
         (val, ci || cj)
     }
 
@@ -236,10 +260,10 @@ impl TyreTable {
 /// Bilinear interpolation of `v[load][slip]` with the point clamped into the grid; (value, clamped).
 /// Second half of a bilinear look-up: the slip bracket `(j, tj)` is given, the load is not.
 #[inline(always)]
-fn interp_load(v: &[Vec<f64>], t: &TyreTable, (j, tj): (usize, f64), load_n: f64) -> (f64, bool) {
+fn interp_load(v: &Grid, t: &TyreTable, (j, tj): (usize, f64), load_n: f64) -> (f64, bool) {
     let loads = &t.load_n;
     let (i, ti, ci) = bracket(loads, t.load_scale, load_n);
-    let row = |r: usize| v[r][j] * (1.0 - tj) + v[r][j + 1] * tj;
+    let row = |r: usize| v.at(r, j) * (1.0 - tj) + v.at(r, j + 1) * tj;
     let val = if loads.len() == 1 {
         row(0)
     } else {
@@ -319,13 +343,13 @@ impl TableSlip {
                 )
             }
             (SlipMode::OddPart, _) => {
-                let (p, c1) = interp_load(&t.values, t, self.at, fz_n);
-                let (n, c2) = interp_load(&t.values, t, self.neg_at, fz_n);
+                let (p, c1) = interp_load(&t.grid, t, self.at, fz_n);
+                let (n, c2) = interp_load(&t.grid, t, self.neg_at, fz_n);
                 let (p, n) = if per_deg { (p * s, n * -s) } else { (p, n) };
                 (0.5 * (p - n), c1 || c2)
             }
             _ => {
-                let (v, c) = interp_load(&t.values, t, self.at, fz_n);
+                let (v, c) = interp_load(&t.grid, t, self.at, fz_n);
                 (if per_deg { v * s } else { v }, c)
             }
         };

@@ -32,7 +32,10 @@ pub const FR: usize = 1;
 pub const RL: usize = 2;
 pub const RR: usize = 3;
 
-const LOAD_PASSES: usize = 4;
+/// Three passes: tests/thesis_c5.rs compares with the loop iterated to convergence (Octave) and
+/// finds the same difference (<= 1.1e-7 of each channel's peak) with 2, 3 or 4 passes; 3 leaves
+/// room for cars with higher roll centres than the thesis's.
+const LOAD_PASSES: usize = 3;
 const AIR_DENSITY_KGPM3: f64 = 1.2;
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -102,7 +105,11 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State 
     );
     let (ff, c1) = sf.force_n(wf / 2.0);
     let (fr, c2) = sr.force_n(wr / 2.0);
-    let mz_tyres = 2.0 * (sf.moment_nm(wf / 2.0) + sr.moment_nm(wr / 2.0));
+    let mz_tyres = if v.tyre.has_aligning_moment() {
+        2.0 * (sf.moment_nm(wf / 2.0) + sr.moment_nm(wr / 2.0))
+    } else {
+        0.0
+    };
     let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
     let (sd, cd) = m::sin_cos(u.steer_rad);
@@ -213,8 +220,12 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     }
     let fxb = (bxs[FL] + bxs[FR]) + (bxs[RL] + bxs[RR]);
     // the tyres' self-aligning moments (C5's algnmof), summed per axle like the forces
-    let mz_tyres = (sections[0].moment_nm(fz[FL]) + sections[0].moment_nm(fz[FR]))
-        + (sections[1].moment_nm(fz[RL]) + sections[1].moment_nm(fz[RR]));
+    let mz_tyres = if v.tyre.has_aligning_moment() {
+        (sections[0].moment_nm(fz[FL]) + sections[0].moment_nm(fz[FR]))
+            + (sections[1].moment_nm(fz[RL]) + sections[1].moment_nm(fz[RR]))
+    } else {
+        0.0
+    };
     let mz = (mzs[FL] + mzs[FR]) + (mzs[RL] + mzs[RR]) + mz_tyres;
     let uu = x[IU];
     let resist = v.rolling_resistance_coeff * v.mass_kg * G_MPS2

@@ -497,6 +497,12 @@ impl Tyre {
         self.at_slip(axle, slip_rad).force_n(fz_n)
     }
 
+    /// Whether the tyres have aligning moments (a table with moments that the vehicle uses).
+    #[inline]
+    pub fn has_aligning_moment(&self) -> bool {
+        matches!(self, Tyre::Table { front, rear } if front.moment.is_some() || rear.moment.is_some())
+    }
+
     /// The slip-only part of `wheel_force_n`, for repeated look-ups at changing loads.
     #[inline]
     pub fn at_slip(&self, axle: Axle, slip_rad: f64) -> WheelSlip<'_> {

@@ -20,73 +20,18 @@ fn load(name: &str) -> (Fis, Vec<Vec<f64>>) {
     (fis, rows)
 }
 
-/// fuzzylite's .fll of the same system (resolution 101 points = 100 divisions... fuzzylite's
-/// centroid uses `resolution` midpoints; we give it 101 for the same work per evaluation).
-fn to_fll(f: &Fis) -> String {
-    let mut s = format!("Engine: {}\n", f.name.replace(' ', "_"));
-    let term = |t: &handsim_core::fuzzy::fis::Term, k: usize| {
-        let (kind, p) = t.mf.to_matlab();
-        let fl = match kind {
-            "trimf" => "Triangle",
-            "trapmf" => "Trapezoid",
-            "gaussmf" => "Gaussian",
-            _ => "Triangle",
-        };
-        let p: Vec<String> = if kind == "gaussmf" {
-            vec![p[1].to_string(), p[0].to_string()]
-        } else {
-            p.iter().map(|v| v.to_string()).collect()
-        };
-        format!("  term: t{k} {fl} {}\n", p.join(" "))
-    };
-    for v in &f.inputs {
-        s += &format!(
-            "InputVariable: {}\n  enabled: true\n  range: {} {}\n",
-            v.name, v.range[0], v.range[1]
-        );
-        for (k, t) in v.terms.iter().enumerate() {
-            s += &term(t, k + 1);
-        }
-    }
-    for v in &f.outputs {
-        s += &format!("OutputVariable: {}\n  enabled: true\n  range: {} {}\n  aggregation: Maximum\n  defuzzifier: Centroid 101\n  default: nan\n", v.name, v.range[0], v.range[1]);
-        for (k, t) in v.terms.iter().enumerate() {
-            s += &term(t, k + 1);
-        }
-    }
-    s += "RuleBlock: rules\n  enabled: true\n  conjunction: AlgebraicProduct\n  disjunction: AlgebraicSum\n  implication: AlgebraicProduct\n  activation: General\n";
-    for r in &f.rules {
-        let ant: Vec<String> = r
-            .antecedent
-            .iter()
-            .enumerate()
-            .filter(|(_, &i)| i != 0)
-            .map(|(j, &i)| {
-                format!(
-                    "{} is {}t{}",
-                    f.inputs[j].name,
-                    if i < 0 { "not " } else { "" },
-                    i.abs()
-                )
-            })
-            .collect();
-        let con: Vec<String> = r
-            .consequent
-            .iter()
-            .enumerate()
-            .filter(|(_, &i)| i > 0)
-            .map(|(j, &i)| format!("{} is t{}", f.outputs[j].name, i))
-            .collect();
-        if ant.is_empty() || con.is_empty() {
-            continue;
-        }
-        s += &format!(
-            "  rule: if {} then {}\n",
-            ant.join(if r.or { " or " } else { " and " }),
-            con.join(" and ")
-        );
-    }
-    s
+/// fuzzylite's .fll of the same system: the one tests/golden/make_fuzzylite_goldens.py wrote
+/// for the second golden witness (its 101-midpoint centroid samples MATLAB's 101 points, so both
+/// engines do the same work per evaluation), and its input names.
+fn golden_fll(name: &str) -> (String, Vec<String>) {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/golden/fuzzylite/");
+    let fll = std::fs::read_to_string(format!("{path}{name}.fll")).unwrap();
+    let inputs = fll
+        .lines()
+        .filter_map(|l| l.strip_prefix("InputVariable: "))
+        .map(|n| n.trim().to_string())
+        .collect();
+    (fll, inputs)
 }
 
 fn main() {
@@ -94,7 +39,7 @@ fn main() {
     for name in ["path_2dof", "yaw_control"] {
         let (fis, rows) = load(name);
         let no = fis.outputs.len();
-        let fll = to_fll(&fis);
+        let (fll, fll_inputs) = golden_fll(name);
         let mut e = Engine::new(fis, 101).unwrap();
         let mut y = vec![0.0; no];
         let reps = if name == "path_2dof" { 40 } else { 20 };
@@ -128,8 +73,7 @@ fn main() {
             std::fs::create_dir_all(&dir).unwrap();
             std::fs::write(dir.join("engine.fll"), &fll).unwrap();
             let mut fld = std::fs::File::create(dir.join("inputs.fld")).unwrap();
-            let names: Vec<String> = e.fis().inputs.iter().map(|v| v.name.clone()).collect();
-            writeln!(fld, "{}", names.join(" ")).unwrap();
+            writeln!(fld, "{}", fll_inputs.join(" ")).unwrap();
             for r in &rows {
                 writeln!(
                     fld,

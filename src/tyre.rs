@@ -295,30 +295,9 @@ impl TableSlip {
     /// the slip brackets of the force look-up; same symmetry and light-load rules as the force.
     #[inline]
     pub fn moment_nm(&self, t: &TyreTable, fz_n: f64) -> f64 {
-        let Some((mv, odd)) = &t.moment else {
-            return 0.0;
-        };
-        let s = self.slip_deg;
-        let m = match (self.mode, odd) {
-            (SlipMode::Symmetric, Some(odd)) => {
-                let v = interp_load(odd, t, self.at, fz_n).0;
-                if s < 0.0 {
-                    -v
-                } else {
-                    v
-                }
-            }
-            (SlipMode::OddPart, _) => {
-                0.5 * (interp_load(mv, t, self.at, fz_n).0
-                    - interp_load(mv, t, self.neg_at, fz_n).0)
-            }
-            _ => interp_load(mv, t, self.at, fz_n).0,
-        };
-        let fz_min = t.load_n[0];
-        if fz_n < fz_min {
-            m * fz_n.max(0.0) / fz_min
-        } else {
-            m
+        match &t.moment {
+            Some((mv, odd)) => self.lookup(t, mv, odd.as_ref(), false, fz_n).0,
+            None => 0.0,
         }
     }
 
@@ -326,9 +305,24 @@ impl TableSlip {
     /// table this section was taken from.
     #[inline]
     pub fn force_n(&self, t: &TyreTable, fz_n: f64) -> (f64, bool) {
-        let s = self.slip_deg;
         let per_deg = t.quantity == TableQuantity::CorneringStiffnessNPerDeg;
-        let (f, c) = match (self.mode, &t.sym_values) {
+        let (f, c) = self.lookup(t, &t.grid, t.sym_values.as_ref(), per_deg, fz_n);
+        (f, c || self.clamped)
+    }
+
+    /// One quantity of table `t` (its `grid`, and `sym`, its odd or even part on a symmetric
+    /// slip grid) at this slip and load `fz_n`; `per_deg`: the values are per degree of slip.
+    #[inline(always)]
+    fn lookup(
+        &self,
+        t: &TyreTable,
+        grid: &Grid,
+        sym: Option<&Grid>,
+        per_deg: bool,
+        fz_n: f64,
+    ) -> (f64, bool) {
+        let s = self.slip_deg;
+        let (f, c) = match (self.mode, sym) {
             (SlipMode::Symmetric, Some(sym)) => {
                 let (v, c) = interp_load(sym, t, self.at, fz_n);
                 (
@@ -343,25 +337,25 @@ impl TableSlip {
                 )
             }
             (SlipMode::OddPart, _) => {
-                let (p, c1) = interp_load(&t.grid, t, self.at, fz_n);
-                let (n, c2) = interp_load(&t.grid, t, self.neg_at, fz_n);
+                let (p, c1) = interp_load(grid, t, self.at, fz_n);
+                let (n, c2) = interp_load(grid, t, self.neg_at, fz_n);
                 let (p, n) = if per_deg { (p * s, n * -s) } else { (p, n) };
                 (0.5 * (p - n), c1 || c2)
             }
             _ => {
-                let (v, c) = interp_load(&t.grid, t, self.at, fz_n);
+                let (v, c) = interp_load(grid, t, self.at, fz_n);
                 (if per_deg { v * s } else { v }, c)
             }
         };
-        // below the lightest tabulated load the force falls linearly to zero with the load (a
-        // lifting wheel); clamping at the lightest row would make the force jump to 0 at lift-off
+        // below the lightest tabulated load the value falls linearly to zero with the load (a
+        // lifting wheel); clamping at the lightest row would make it jump to 0 at lift-off
         let fz_min = t.load_n[0];
         let f = if fz_n < fz_min {
             f * fz_n.max(0.0) / fz_min
         } else {
             f
         };
-        (f, c || self.clamped)
+        (f, c)
     }
 }
 

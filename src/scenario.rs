@@ -744,6 +744,10 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
             ))
         }
     };
+    // roll steer and camber with roll: rad per rad of roll, 0 by default, |value| <= limit
+    let coefficient = |key: &str, v: Option<f64>, limit: f64| {
+        within(&format!("vehicle.{key}"), v.unwrap_or(0.0), -limit, limit)
+    };
     let v = Vehicle {
         mass_kg,
         izz_kgm2: izz,
@@ -789,30 +793,26 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
         drag_area_m2: opt("vehicle.drag_area_m2", r.drag_area_m2, 0.0)?,
         friction_ellipse: r.friction_ellipse.unwrap_or(false),
         roll_steer: [
-            within(
-                "vehicle.suspension.roll_steer_front",
-                sus(|s| s.roll_steer_front).unwrap_or(0.0),
-                -1.0,
+            coefficient(
+                "suspension.roll_steer_front",
+                sus(|s| s.roll_steer_front),
                 1.0,
             )?,
-            within(
-                "vehicle.suspension.roll_steer_rear",
-                sus(|s| s.roll_steer_rear).unwrap_or(0.0),
-                -1.0,
+            coefficient(
+                "suspension.roll_steer_rear",
+                sus(|s| s.roll_steer_rear),
                 1.0,
             )?,
         ],
         camber_with_roll: [
-            within(
-                "vehicle.suspension.camber_with_roll_front",
-                sus(|s| s.camber_with_roll_front).unwrap_or(0.0),
-                -2.0,
+            coefficient(
+                "suspension.camber_with_roll_front",
+                sus(|s| s.camber_with_roll_front),
                 2.0,
             )?,
-            within(
-                "vehicle.suspension.camber_with_roll_rear",
-                sus(|s| s.camber_with_roll_rear).unwrap_or(0.0),
-                -2.0,
+            coefficient(
+                "suspension.camber_with_roll_rear",
+                sus(|s| s.camber_with_roll_rear),
                 2.0,
             )?,
         ],

@@ -6,6 +6,11 @@ use handsim_core::scenario::Scenario;
 use nalgebra::{Matrix2, Vector2};
 use serde_json::json;
 
+/// The Table 4.6 car's 3 deg constant-steer preset (the embedded preset, as the CLI reads it).
+fn carsimed() -> &'static str {
+    handsim_core::presets::get("scenarios", "carsimed-constant-steer-40kmh").unwrap()
+}
+
 fn clock() -> f64 {
     0.0
 }
@@ -126,11 +131,7 @@ fn transient_matches_eigenvalues() {
 fn left_and_right_steer_mirror_exactly() {
     for model in ["2dof", "4dof"] {
         let base = |s: f64| {
-            let text = std::fs::read_to_string(concat!(
-                env!("CARGO_MANIFEST_DIR"),
-                "/presets/scenarios/carsimed-constant-steer-40kmh.json"
-            ))
-            .unwrap();
+            let text = carsimed();
             Scenario::from_json(
                 &text,
                 &[format!("model={model}"), format!("manoeuvre.steer_deg={s}")],
@@ -151,11 +152,7 @@ fn left_and_right_steer_mirror_exactly() {
 #[test]
 fn zero_steer_drives_straight() {
     for model in ["2dof", "4dof"] {
-        let text = std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/presets/scenarios/carsimed-constant-steer-40kmh.json"
-        ))
-        .unwrap();
+        let text = carsimed();
         let sc = Scenario::from_json(
             &text,
             &[format!("model={model}"), "manoeuvre.steer_deg=0".into()],
@@ -170,11 +167,7 @@ fn zero_steer_drives_straight() {
 
 #[test]
 fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
-    ))
-    .unwrap();
+    let text = carsimed();
     let common = [
         "vehicle.tyre={\"kind\":\"linear\",\"cornering_stiffness_front_n_per_rad\":80000,\"cornering_stiffness_rear_n_per_rad\":90000}".to_string(),
         "vehicle.suspension={\"roll_stiffness_front_nm_per_rad\":1e12,\"roll_stiffness_rear_nm_per_rad\":1e12,\"roll_damping_front_nms_per_rad\":1e5,\"roll_damping_rear_nms_per_rad\":1e5}".to_string(),
@@ -292,11 +285,7 @@ fn rhs_is_pure() {
 
 #[test]
 fn brake_pulse_on_one_wheel_yaws_toward_it_and_mirrors() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
-    ))
-    .unwrap();
+    let text = carsimed();
     let pulse = |w: &str| {
         Scenario::from_json(
             &text,
@@ -329,11 +318,7 @@ fn brake_pulse_on_one_wheel_yaws_toward_it_and_mirrors() {
 
 #[test]
 fn speed_schedule_brakes_and_drives_by_newtons_law() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
-    ))
-    .unwrap();
+    let text = carsimed();
     let with = |sched: &str| {
         let sc = Scenario::from_json(
             &text,
@@ -380,11 +365,7 @@ fn speed_schedule_brakes_and_drives_by_newtons_law() {
 
 #[test]
 fn aligning_moments_restore_and_mirror() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
-    ))
-    .unwrap();
+    let text = carsimed();
     for model in ["2dof", "4dof"] {
         let go = |steer: f64, on: bool| {
             let sc = Scenario::from_json(
@@ -430,11 +411,7 @@ fn aligning_moments_restore_and_mirror() {
 
 #[test]
 fn roll_steer_and_camber_with_roll_act_as_understeer_or_oversteer_and_mirror() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
-    ))
-    .unwrap();
+    let text = carsimed();
     let yaw = |sets: &[&str], steer: f64| {
         let mut all: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
         all.push(format!("manoeuvre.steer_deg={steer}"));
@@ -491,11 +468,7 @@ fn roll_steer_and_camber_with_roll_act_as_understeer_or_oversteer_and_mirror() {
 #[test]
 fn rear_roll_law_of_the_ch43_code() {
     use handsim_core::vehicle::RearRollLaw;
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/presets/scenarios/carsimed-constant-steer-40kmh.json"
-    ))
-    .unwrap();
+    let text = carsimed();
     let sc = |law: &str, steer: f64| {
         Scenario::from_json(
             &text,

@@ -70,11 +70,7 @@ const CASES: &[(&str, f64, f64, f64, f64, f64, f64, f64, f64, bool, f64, f64)] =
 #[test]
 fn two_dof_matches_thesis_c4_in_octave() {
     for &(name, m, iz, a, b, cf, cr, kmh, steer, sine, period, dur) in CASES {
-        let manoeuvre = if sine {
-            json!({"kind": "sine_steer", "amplitude_deg": steer, "period_s": period})
-        } else {
-            json!({"kind": "constant_steer", "steer_deg": steer})
-        };
+        let manoeuvre = common::steer_manoeuvre(steer, sine, period);
         let sc = Scenario::from_value(json!({
             "model": "2dof", "speed_kmh": kmh, "duration_s": dur, "solver": {"method": "accurate"},
             "vehicle": {"mass_kg": m, "izz_kgm2": iz, "a_m": a, "b_m": b,

@@ -49,11 +49,7 @@ fn worst_errors(
     period: f64,
     dur: f64,
 ) -> Vec<(&'static str, f64)> {
-    let manoeuvre = if sine {
-        json!({"kind": "sine_steer", "amplitude_deg": steer, "period_s": period})
-    } else {
-        json!({"kind": "constant_steer", "steer_deg": steer})
-    };
+    let manoeuvre = common::steer_manoeuvre(steer, sine, period);
     let sc = Scenario::from_value(json!({
         "model": "4dof", "speed_kmh": kmh, "duration_s": dur, "solver": {"method": "accurate"},
         "vehicle": vehicle, "manoeuvre": manoeuvre

@@ -38,6 +38,16 @@ pub fn worst_of_peak(rows: &[Vec<f64>], col: usize, ours: &[f64]) -> f64 {
     worst / peak
 }
 
+/// The open-loop manoeuvre of the C4/C5 cases: a continuous sine of `steer` deg amplitude and
+/// `period` s, or a constant `steer` deg.
+pub fn steer_manoeuvre(steer: f64, sine: bool, period: f64) -> serde_json::Value {
+    if sine {
+        serde_json::json!({"kind": "sine_steer", "amplitude_deg": steer, "period_s": period})
+    } else {
+        serde_json::json!({"kind": "constant_steer", "steer_deg": steer})
+    }
+}
+
 /// tests/golden/fis/NAME.fis as an engine at MATLAB's 101 points, with its output ranges
 /// (hi - lo) and its number of inputs.
 pub fn golden_engine(name: &str) -> (Engine, Vec<f64>, usize) {

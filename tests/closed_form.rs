@@ -177,8 +177,8 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
     s4.push("model=4dof".into());
     let mut s2 = common.to_vec();
     s2.push("model=2dof".into());
-    let o4 = run(&Scenario::from_json(&text, &s4).unwrap(), &clock);
-    let o2 = run(&Scenario::from_json(&text, &s2).unwrap(), &clock);
+    let o4 = run(&Scenario::from_json(text, &s4).unwrap(), &clock);
+    let o2 = run(&Scenario::from_json(text, &s2).unwrap(), &clock);
     let (a, b) = (
         o4.columns.get("yaw_rate_degps").unwrap(),
         o2.columns.get("yaw_rate_degps").unwrap(),
@@ -200,7 +200,7 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
     );
     // at the right-hand side, where U is the same for both, the reduction is exact: with
     // linear tyres and zero roll, 4DOF's V' and r' are 2DOF's
-    let sc4 = Scenario::from_json(&text, &s4).unwrap();
+    let sc4 = Scenario::from_json(text, &s4).unwrap();
     let mut seed = 12345u64;
     let mut rnd = |lo: f64, hi: f64| {
         seed = seed
@@ -244,7 +244,7 @@ fn vertical_loads_sum_to_weight() {
         "/presets/scenarios/fs-table-5-1-40kmh-4dof.json"
     ))
     .unwrap();
-    let sc = Scenario::from_json(&text, &[]).unwrap();
+    let sc = Scenario::from_json(text, &[]).unwrap();
     let o = run(&sc, &clock);
     let w = sc.vehicle.mass_kg * 9.81;
     let cols: Vec<&[f64]> = ["fz_fl_n", "fz_fr_n", "fz_rl_n", "fz_rr_n"]
@@ -269,7 +269,7 @@ fn rhs_is_pure() {
         "/presets/scenarios/fs-table-5-1-40kmh-4dof.json"
     ))
     .unwrap();
-    let sc = Scenario::from_json(&text, &[]).unwrap();
+    let sc = Scenario::from_json(text, &[]).unwrap();
     let x: State = [1.0, 2.0, 0.3, 11.0, 0.2, 0.3, 0.02, 0.01];
     let u = Inputs {
         steer_rad: 0.05,
@@ -312,7 +312,7 @@ fn brake_pulse_on_one_wheel_yaws_toward_it_and_mirrors() {
         .iter()
         .all(|y| *y == 0.0));
     // bad pulses are rejected with the key
-    let e = Scenario::from_json(&text, &["wheel_pulses=[{\"wheel\":\"xx\",\"kind\":\"brake\",\"start_s\":0,\"duration_s\":1,\"pressure_mpa\":1}]".into()]).unwrap_err();
+    let e = Scenario::from_json(text, &["wheel_pulses=[{\"wheel\":\"xx\",\"kind\":\"brake\",\"start_s\":0,\"duration_s\":1,\"pressure_mpa\":1}]".into()]).unwrap_err();
     assert!(e.0.contains("wheel_pulses[0].wheel"), "{}", e.0);
 }
 
@@ -359,7 +359,7 @@ fn speed_schedule_brakes_and_drives_by_newtons_law() {
     let expect = 0.5 * f_end / 1700.0 * 2.0;
     assert!((gain - expect).abs() < 1e-6 * expect, "{gain} vs {expect}");
     // validated at the edge, with the key
-    let e = Scenario::from_json(&text, &["speed_schedule=[[0,0,-1]]".into()]).unwrap_err();
+    let e = Scenario::from_json(text, &["speed_schedule=[[0,0,-1]]".into()]).unwrap_err();
     assert!(e.0.contains("speed_schedule[0].brake_mpa"), "{}", e.0);
 }
 
@@ -415,7 +415,7 @@ fn roll_steer_and_camber_with_roll_act_as_understeer_or_oversteer_and_mirror() {
     let yaw = |sets: &[&str], steer: f64| {
         let mut all: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
         all.push(format!("manoeuvre.steer_deg={steer}"));
-        let o = run(&Scenario::from_json(&text, &all).unwrap(), &clock);
+        let o = run(&Scenario::from_json(text, &all).unwrap(), &clock);
         let r = *o.columns.get("yaw_rate_degps").unwrap().last().unwrap();
         let roll = *o.columns.get("roll_deg").unwrap().last().unwrap();
         (r, roll)
@@ -457,7 +457,7 @@ fn roll_steer_and_camber_with_roll_act_as_understeer_or_oversteer_and_mirror() {
         base
     );
     let e =
-        Scenario::from_json(&text, &["vehicle.suspension.roll_steer_rear=3".into()]).unwrap_err();
+        Scenario::from_json(text, &["vehicle.suspension.roll_steer_rear=3".into()]).unwrap_err();
     assert!(
         e.0.contains("vehicle.suspension.roll_steer_rear"),
         "{}",
@@ -504,6 +504,6 @@ fn rear_roll_law_of_the_ch43_code() {
     assert!(r43 > r_const, "{r43} vs {r_const}");
     assert_eq!(roll(&sc("ch4.3", -3.0)), -r43);
     let e =
-        Scenario::from_json(&text, &["vehicle.suspension.rear_roll_law=\"x\"".into()]).unwrap_err();
+        Scenario::from_json(text, &["vehicle.suspension.rear_roll_law=\"x\"".into()]).unwrap_err();
     assert!(e.0.contains("rear_roll_law"), "{}", e.0);
 }

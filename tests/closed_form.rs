@@ -133,7 +133,7 @@ fn left_and_right_steer_mirror_exactly() {
         let base = |s: f64| {
             let text = carsimed();
             Scenario::from_json(
-                &text,
+                text,
                 &[format!("model={model}"), format!("manoeuvre.steer_deg={s}")],
             )
             .unwrap()
@@ -154,7 +154,7 @@ fn zero_steer_drives_straight() {
     for model in ["2dof", "4dof"] {
         let text = carsimed();
         let sc = Scenario::from_json(
-            &text,
+            text,
             &[format!("model={model}"), "manoeuvre.steer_deg=0".into()],
         )
         .unwrap();
@@ -244,7 +244,7 @@ fn vertical_loads_sum_to_weight() {
         "/presets/scenarios/fs-table-5-1-40kmh-4dof.json"
     ))
     .unwrap();
-    let sc = Scenario::from_json(text, &[]).unwrap();
+    let sc = Scenario::from_json(&text, &[]).unwrap();
     let o = run(&sc, &clock);
     let w = sc.vehicle.mass_kg * 9.81;
     let cols: Vec<&[f64]> = ["fz_fl_n", "fz_fr_n", "fz_rl_n", "fz_rr_n"]
@@ -269,7 +269,7 @@ fn rhs_is_pure() {
         "/presets/scenarios/fs-table-5-1-40kmh-4dof.json"
     ))
     .unwrap();
-    let sc = Scenario::from_json(text, &[]).unwrap();
+    let sc = Scenario::from_json(&text, &[]).unwrap();
     let x: State = [1.0, 2.0, 0.3, 11.0, 0.2, 0.3, 0.02, 0.01];
     let u = Inputs {
         steer_rad: 0.05,
@@ -288,7 +288,7 @@ fn brake_pulse_on_one_wheel_yaws_toward_it_and_mirrors() {
     let text = carsimed();
     let pulse = |w: &str| {
         Scenario::from_json(
-            &text,
+            text,
             &["manoeuvre.steer_deg=0".into(), format!("wheel_pulses=[{{\"wheel\":\"{w}\",\"kind\":\"brake\",\"start_s\":0.5,\"duration_s\":1.0,\"pressure_mpa\":5}}]")],
         )
         .unwrap()
@@ -321,7 +321,7 @@ fn speed_schedule_brakes_and_drives_by_newtons_law() {
     let text = carsimed();
     let with = |sched: &str| {
         let sc = Scenario::from_json(
-            &text,
+            text,
             &[
                 "manoeuvre.steer_deg=0".into(),
                 "duration_s=2".into(),
@@ -369,7 +369,7 @@ fn aligning_moments_restore_and_mirror() {
     for model in ["2dof", "4dof"] {
         let go = |steer: f64, on: bool| {
             let sc = Scenario::from_json(
-                &text,
+                text,
                 &[
                     format!("model=\"{model}\""),
                     format!("manoeuvre.steer_deg={steer}"),
@@ -399,7 +399,7 @@ fn aligning_moments_restore_and_mirror() {
     }
     // a table without moments is refused with the key
     let e = Scenario::from_json(
-        &text,
+        text,
         &[
             "vehicle.tyre.table=\"avon\"".into(),
             "vehicle.tyre.aligning_moment=true".into(),
@@ -471,7 +471,7 @@ fn rear_roll_law_of_the_ch43_code() {
     let text = carsimed();
     let sc = |law: &str, steer: f64| {
         Scenario::from_json(
-            &text,
+            text,
             &[
                 format!("vehicle.suspension.rear_roll_law=\"{law}\""),
                 "vehicle.suspension.aux_damper_rate_ns_per_m=1000".into(),

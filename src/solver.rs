@@ -285,8 +285,19 @@ impl Integrator {
         let mut rejected_last = false;
         loop {
             let remaining = t_stop - t;
-            let last = self.h >= remaining || remaining <= 1e-12 * span;
-            let h = if last { remaining } else { self.h };
+            let last = 1.1 * self.h >= remaining || remaining <= 1e-12 * span;
+            // the last two steps before `t_stop` of equal size: a
+            // controller that changes the inputs every 10 ms with a natural step of 5.1 ms
+            // would otherwise get steps of 5.1, 4.8 and a 0.1 ms sliver (a whole step's six
+            // evaluations for nothing) in every sample; ode45 stretches the last step by up to
+            // 10 % for the same reason, and so do we (the 0.9 safety factor leaves room)
+            let h = if last {
+                remaining
+            } else if remaining <= 2.0 * self.h {
+                0.5 * remaining
+            } else {
+                self.h
+            };
             if !(h >= 1e-12) {
                 // also catches a NaN step (a non-finite right-hand side)
                 return Err(format!(

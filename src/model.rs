@@ -8,11 +8,11 @@
 //! 4DOF: 3.25-3.28, per-wheel forces summed with their position and steer angle (which is exactly
 //! 3.25-3.28 written out), load transfer per wheel 6.1-6.4 plus the roll-centre term of the
 //! ch. 4.3 code. The lateral acceleration in the load transfer depends on the tyre forces, which
-//! depend on the loads: the loop is closed by a fixed number of fixed-point passes
-//! (`LOAD_PASSES`), which keeps the right-hand side smooth for the adaptive solver.
+//! depend on the loads: with table tyres (piecewise linear in the load) the loop is solved
+//! exactly by Newton's method on the pieces; curved forces get `LOAD_PASSES` Newton passes.
 
 use crate::math as m;
-use crate::tyre::{Axle, G_MPS2};
+use crate::tyre::{Axle, ForceLine, G_MPS2};
 use crate::vehicle::Vehicle;
 
 pub const NX: usize = 8;
@@ -32,9 +32,8 @@ pub const FR: usize = 1;
 pub const RL: usize = 2;
 pub const RR: usize = 3;
 
-/// Three passes: tests/thesis_c5.rs compares with the loop iterated to convergence (Octave) and
-/// finds the same difference (<= 1.1e-7 of each channel's peak) with 2, 3 or 4 passes; 3 leaves
-/// room for cars with higher roll centres than the thesis's.
+/// Newton passes at most: a table tyre's solve is exact after one pass per load piece crossed
+/// (one, nearly always); the Magic Formula's quadratic peak force converges quadratically.
 const LOAD_PASSES: usize = 3;
 const AIR_DENSITY_KGPM3: f64 = 1.2;
 
@@ -129,6 +128,49 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State 
     dx
 }
 
+/// Vertical wheel loads (FL, FR, RL, RR) as a function of the lateral acceleration ay:
+/// `base + per_ay * ay`, N (6.1-6.4 with the roll-centre term; below 0 a wheel has lifted).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoadTransfer {
+    /// static load plus the transfer by roll stiffness and damping
+    pub base: [f64; 4],
+    /// transfer per m/s^2 through the roll centres and unsprung masses (positive ay, a left
+    /// turn, loads the right wheels)
+    pub per_ay: [f64; 4],
+}
+
+impl LoadTransfer {
+    #[inline]
+    pub fn at(&self, ay: f64) -> [f64; 4] {
+        std::array::from_fn(|i| self.base[i] + self.per_ay[i] * ay)
+    }
+}
+
+/// The 4DOF model's load transfer at state `x`.
+pub fn load_transfer(v: &Vehicle, x: &State) -> LoadTransfer {
+    let (phi, p) = (x[IPHI], x[IP]);
+    let (wf, wr) = v.static_axle_loads_n();
+    let (msf, msr) = v.sprung_axle_masses_kg();
+    let (k_r, c_r) = v.rear_roll_at(phi);
+    let elastic_f = (v.roll_front.stiffness_nm_per_rad * phi
+        + v.roll_front.damping_nms_per_rad * p)
+        / v.track_front_m;
+    let elastic_r = (k_r * phi + c_r * p) / v.track_rear_m;
+    let arm_f = (msf * v.roll_centre_front_m + v.unsprung_mass_front_kg * v.unsprung_cg_height_m)
+        / v.track_front_m;
+    let arm_r = (msr * v.roll_centre_rear_m + v.unsprung_mass_rear_kg * v.unsprung_cg_height_m)
+        / v.track_rear_m;
+    LoadTransfer {
+        base: [
+            0.5 * wf - elastic_f,
+            0.5 * wf + elastic_f,
+            0.5 * wr - elastic_r,
+            0.5 * wr + elastic_r,
+        ],
+        per_ay: [-arm_f, arm_f, -arm_r, arm_r],
+    }
+}
+
 /// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads.
 pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     let (phi, p) = (x[IPHI], x[IP]);
@@ -143,8 +185,6 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         0.5 * v.camber_stiffness_n_per_rad[0] * v.camber_with_roll[0] * phi,
         0.5 * v.camber_stiffness_n_per_rad[1] * v.camber_with_roll[1] * phi,
     ];
-    let (wf, wr) = v.static_axle_loads_n();
-    let (msf, msr) = v.sprung_axle_masses_kg();
     let (sd, cd) = m::sin_cos(steer_f);
     // (most cars have no rear roll steer: skip the sine and cosine of 0)
     let (sr, cr) = if v.roll_steer[1] == 0.0 {
@@ -153,13 +193,22 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         m::sin_cos(steer_r)
     };
     let slip = [af, af, ar, ar];
-    // moment of each axle that transfers load, except the lateral-acceleration part
-    let elastic_f = v.roll_front.stiffness_nm_per_rad * phi + v.roll_front.damping_nms_per_rad * p;
     let (k_r, c_r) = v.rear_roll_at(phi);
-    let elastic_r = k_r * phi + c_r * p;
-    let arm_f = msf * v.roll_centre_front_m + v.unsprung_mass_front_kg * v.unsprung_cg_height_m;
-    let arm_r = msr * v.roll_centre_rear_m + v.unsprung_mass_rear_kg * v.unsprung_cg_height_m;
     let fx: [f64; 4] = std::array::from_fn(|i| u.drive_n[i] - u.brake_n[i]);
+    // The loads follow the lateral acceleration, which follows the tyre forces at those loads.
+    // A table's force is piecewise linear in the load, so ay = g(ay) is a piecewise-linear
+    // equation: Newton's method on the current pieces solves it exactly once no load leaves its
+    // piece in the step (nearly always the first pass). Curved forces (Magic Formula, friction
+    // ellipse) get LOAD_PASSES Newton passes.
+    let transfer = load_transfer(v, x);
+    // body-y force over the mass; sums are taken per axle (left + right) first, so a mirrored
+    // manoeuvre mirrors exactly
+    let lateral = |f: [f64; 4], fx: [f64; 4]| {
+        (((f[FL] + f[FR]) * cd + (fx[FL] + fx[FR]) * sd)
+            + ((f[RL] + f[RR]) * cr + (fx[RL] + fx[RR]) * sr))
+            / v.mass_kg
+    };
+    let no_fx = [0.0; 4];
     let mut fy = [0.0; 4];
     let mut fz = [0.0; 4];
     let mut clamped = false;
@@ -170,37 +219,56 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         v.tyre.at_slip(Axle::Front, af),
         v.tyre.at_slip(Axle::Rear, ar),
     ];
-    for _ in 0..LOAD_PASSES {
-        let dfz_f = (arm_f * ay + elastic_f) / v.track_front_m;
-        let dfz_r = (arm_r * ay + elastic_r) / v.track_rear_m;
-        // positive ay (left turn) loads the right (outer) wheels
-        fz = [
-            (0.5 * wf - dfz_f).max(0.0),
-            (0.5 * wf + dfz_f).max(0.0),
-            (0.5 * wr - dfz_r).max(0.0),
-            (0.5 * wr + dfz_r).max(0.0),
-        ];
-        clamped = false;
-        for i in 0..4 {
-            let (f, c) = sections[i / 2].force_n(fz[i]);
-            clamped |= c;
-            fy[i] = if fz[i] > 0.0 {
-                f + camber_fy[i / 2]
-            } else {
-                0.0
-            };
-            if v.friction_ellipse {
-                // |Fy| <= sqrt((mu Fz)^2 - Fx^2)
-                let cap = (m::sq(v.road_friction * fz[i]) - m::sq(fx[i]))
-                    .max(0.0)
-                    .sqrt();
-                fy[i] = fy[i].clamp(-cap, cap);
+    for pass in 0..LOAD_PASSES {
+        let raw = transfer.at(ay);
+        let lines: [ForceLine; 4] = std::array::from_fn(|i| {
+            if raw[i] <= 0.0 {
+                return ForceLine::lifted(raw[i]);
             }
+            let mut l = sections[i / 2].force_line(raw[i]);
+            l.force_n += camber_fy[i / 2];
+            if v.friction_ellipse {
+                // |Fy| <= sqrt((mu Fz)^2 - Fx^2): the tangent of the capped force
+                let mu2 = m::sq(v.road_friction);
+                let cap = (mu2 * m::sq(raw[i]) - m::sq(fx[i])).max(0.0).sqrt();
+                if l.force_n.abs() > cap {
+                    let dcap = if cap > 0.0 { mu2 * raw[i] / cap } else { 0.0 };
+                    l.force_n = l.force_n.signum() * cap;
+                    l.slope = l.force_n.signum() * dcap;
+                }
+                (l.lo_n, l.hi_n) = (raw[i], raw[i]);
+            }
+            l
+        });
+        let g = lateral(lines.map(|l| l.force_n), fx);
+        let dg_day = lateral(
+            std::array::from_fn(|i| lines[i].slope * transfer.per_ay[i]),
+            no_fx,
+        );
+        let ay_next = if (1.0 - dg_day).abs() > 1e-6 {
+            ay + (g - ay) / (1.0 - dg_day)
+        } else {
+            g
+        };
+        let raw_next = transfer.at(ay_next);
+        let exact = (0..4).all(|i| lines[i].covers(raw_next[i]));
+        if exact || pass == LOAD_PASSES - 1 {
+            // on the pieces: the forces at the solved loads; otherwise (curved forces) the
+            // forces of the last pass with their loads
+            let at = if exact { raw_next } else { raw };
+            fz = at.map(|f| f.max(0.0));
+            fy = std::array::from_fn(|i| {
+                if exact {
+                    lines[i].at(at[i])
+                } else {
+                    lines[i].force_n
+                }
+            });
+            clamped = lines.iter().any(|l| l.clamped);
+            ay = lateral(fy, fx);
+            break;
         }
-        // sums are taken per axle (left + right) first, so a mirrored manoeuvre mirrors exactly
-        let sum_fy_body = ((fy[FL] + fy[FR]) * cd + (fx[FL] + fx[FR]) * sd)
-            + ((fy[RL] + fy[RR]) * cr + (fx[RL] + fx[RR]) * sr);
-        ay = sum_fy_body / v.mass_kg;
+        ay = ay_next;
     }
     // body-frame forces and yaw moment of each wheel at (x_i, y_i) steered by delta_i
     let pos = [

@@ -260,16 +260,112 @@ impl TyreTable {
 /// Bilinear interpolation of `v[load][slip]` with the point clamped into the grid; (value, clamped).
 /// Second half of a bilinear look-up: the slip bracket `(j, tj)` is given, the load is not.
 #[inline(always)]
-fn interp_load(v: &Grid, t: &TyreTable, (j, tj): (usize, f64), load_n: f64) -> (f64, bool) {
+fn interp_load(v: &Grid, t: &TyreTable, at: (usize, f64), load_n: f64) -> (f64, bool) {
+    let l = interp_load_line::<false>(v, t, at, load_n);
+    (l.force_n, l.clamped)
+}
+
+/// `interp_load` as the straight line it is between two tabulated loads (flat outside them).
+/// (`LINE` false: the value only, as cheap as `interp_load` can be; slope 0, no range.)
+#[inline(always)]
+fn interp_load_line<const LINE: bool>(
+    v: &Grid,
+    t: &TyreTable,
+    (j, tj): (usize, f64),
+    load_n: f64,
+) -> ForceLine {
     let loads = &t.load_n;
+    let n = loads.len();
     let (i, ti, ci) = bracket(loads, t.load_scale, load_n);
     let row = |r: usize| v.at(r, j) * (1.0 - tj) + v.at(r, j + 1) * tj;
-    let val = if loads.len() == 1 {
-        row(0)
-    } else {
-        row(i) * (1.0 - ti) + row(i + 1) * ti
+    if !LINE {
+        let value = if n == 1 {
+            row(0)
+        } else {
+            row(i) * (1.0 - ti) + row(i + 1) * ti
+        };
+        return ForceLine {
+            force_n: value,
+            slope: 0.0,
+            fz_n: load_n,
+            lo_n: load_n,
+            hi_n: load_n,
+            clamped: ci,
+        };
+    }
+    let flat = |value: f64, lo_n: f64, hi_n: f64| ForceLine {
+        force_n: value,
+        slope: 0.0,
+        fz_n: load_n,
+        lo_n,
+        hi_n,
+        clamped: ci,
     };
-    (val, ci)
+    if n == 1 {
+        return flat(row(0), f64::NEG_INFINITY, f64::INFINITY);
+    }
+    if load_n >= loads[n - 1] {
+        return flat(row(n - 1), loads[n - 1], f64::INFINITY);
+    }
+    if load_n <= loads[0] {
+        return flat(row(0), f64::NEG_INFINITY, loads[0]);
+    }
+    let (r0, r1) = (row(i), row(i + 1));
+    ForceLine {
+        force_n: r0 * (1.0 - ti) + r1 * ti,
+        slope: (r1 - r0) / (loads[i + 1] - loads[i]),
+        fz_n: load_n,
+        lo_n: loads[i],
+        hi_n: loads[i + 1],
+        clamped: ci,
+    }
+}
+
+/// A tyre's force near one load `fz_n`: exactly `force_n + slope (fz - fz_n)` for loads `fz` in
+/// `[lo_n, hi_n]` (a table's force is piecewise linear in the load), so that the 4DOF model can
+/// solve its load-transfer loop on the pieces (`lo_n == hi_n`: the tangent, exact at `fz_n` only).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceLine {
+    pub force_n: f64,
+    /// dF/dFz, N per N
+    pub slope: f64,
+    pub fz_n: f64,
+    pub lo_n: f64,
+    pub hi_n: f64,
+    /// the point was clamped into a table
+    pub clamped: bool,
+}
+
+impl ForceLine {
+    /// A lifted wheel (load `fz_n` <= 0): no force while the load stays <= 0.
+    pub fn lifted(fz_n: f64) -> ForceLine {
+        ForceLine {
+            force_n: 0.0,
+            slope: 0.0,
+            fz_n,
+            lo_n: f64::NEG_INFINITY,
+            hi_n: 0.0,
+            clamped: false,
+        }
+    }
+    /// Whether the line is exact at load `fz_n`.
+    #[inline]
+    pub fn covers(&self, fz_n: f64) -> bool {
+        self.lo_n <= fz_n && fz_n <= self.hi_n
+    }
+    /// The force on the line at load `fz_n`.
+    #[inline]
+    pub fn at(&self, fz_n: f64) -> f64 {
+        self.force_n + self.slope * (fz_n - self.fz_n)
+    }
+    #[inline]
+    fn scaled(self, k: f64) -> ForceLine {
+        ForceLine {
+            force_n: self.force_n * k,
+            slope: self.slope * k,
+            ..self
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -296,7 +392,10 @@ impl TableSlip {
     #[inline]
     pub fn moment_nm(&self, t: &TyreTable, fz_n: f64) -> f64 {
         match &t.moment {
-            Some((mv, odd)) => self.lookup(t, mv, odd.as_ref(), false, fz_n).0,
+            Some((mv, odd)) => {
+                self.lookup::<false>(t, mv, odd.as_ref(), false, fz_n)
+                    .force_n
+            }
             None => 0.0,
         }
     }
@@ -305,57 +404,88 @@ impl TableSlip {
     /// table this section was taken from.
     #[inline]
     pub fn force_n(&self, t: &TyreTable, fz_n: f64) -> (f64, bool) {
+        let l = self.force_at::<false>(t, fz_n);
+        (l.force_n, l.clamped)
+    }
+
+    /// The force at load `fz_n` with the straight line it lies on (see `ForceLine`).
+    #[inline]
+    pub fn force_line(&self, t: &TyreTable, fz_n: f64) -> ForceLine {
+        self.force_at::<true>(t, fz_n)
+    }
+
+    #[inline(always)]
+    fn force_at<const LINE: bool>(&self, t: &TyreTable, fz_n: f64) -> ForceLine {
         let per_deg = t.quantity == TableQuantity::CorneringStiffnessNPerDeg;
-        let (f, c) = self.lookup(t, &t.grid, t.sym_values.as_ref(), per_deg, fz_n);
-        (f, c || self.clamped)
+        let mut l = self.lookup::<LINE>(t, &t.grid, t.sym_values.as_ref(), per_deg, fz_n);
+        l.clamped |= self.clamped;
+        l
     }
 
     /// One quantity of table `t` (its `grid`, and `sym`, its odd or even part on a symmetric
     /// slip grid) at this slip and load `fz_n`; `per_deg`: the values are per degree of slip.
     #[inline(always)]
-    fn lookup(
+    fn lookup<const LINE: bool>(
         &self,
         t: &TyreTable,
         grid: &Grid,
         sym: Option<&Grid>,
         per_deg: bool,
         fz_n: f64,
-    ) -> (f64, bool) {
+    ) -> ForceLine {
         let s = self.slip_deg;
-        let (f, c) = match (self.mode, sym) {
+        let l = match (self.mode, sym) {
             (SlipMode::Symmetric, Some(sym)) => {
-                let (v, c) = interp_load(sym, t, self.at, fz_n);
-                (
-                    if per_deg {
-                        v * s
-                    } else if s < 0.0 {
-                        -v
-                    } else {
-                        v
-                    },
-                    c,
-                )
+                let l = interp_load_line::<LINE>(sym, t, self.at, fz_n);
+                if per_deg {
+                    l.scaled(s)
+                } else if s < 0.0 {
+                    l.scaled(-1.0)
+                } else {
+                    l
+                }
             }
             (SlipMode::OddPart, _) => {
-                let (p, c1) = interp_load(grid, t, self.at, fz_n);
-                let (n, c2) = interp_load(grid, t, self.neg_at, fz_n);
-                let (p, n) = if per_deg { (p * s, n * -s) } else { (p, n) };
-                (0.5 * (p - n), c1 || c2)
+                // the two look-ups share the load bracket, so their half difference is one line
+                let p = interp_load_line::<LINE>(grid, t, self.at, fz_n);
+                let n = interp_load_line::<LINE>(grid, t, self.neg_at, fz_n);
+                let (p, n) = if per_deg {
+                    (p.scaled(s), n.scaled(-s))
+                } else {
+                    (p, n)
+                };
+                ForceLine {
+                    force_n: 0.5 * (p.force_n - n.force_n),
+                    slope: 0.5 * (p.slope - n.slope),
+                    clamped: p.clamped || n.clamped,
+                    ..p
+                }
             }
             _ => {
-                let (v, c) = interp_load(grid, t, self.at, fz_n);
-                (if per_deg { v * s } else { v }, c)
+                let l = interp_load_line::<LINE>(grid, t, self.at, fz_n);
+                if per_deg {
+                    l.scaled(s)
+                } else {
+                    l
+                }
             }
         };
         // below the lightest tabulated load the value falls linearly to zero with the load (a
         // lifting wheel); clamping at the lightest row would make it jump to 0 at lift-off
         let fz_min = t.load_n[0];
-        let f = if fz_n < fz_min {
-            f * fz_n.max(0.0) / fz_min
+        if fz_n < fz_min {
+            let k = l.force_n / fz_min;
+            let lifted = fz_n < 0.0;
+            ForceLine {
+                force_n: k * fz_n.max(0.0),
+                slope: if lifted { 0.0 } else { k },
+                lo_n: if lifted { f64::NEG_INFINITY } else { 0.0 },
+                hi_n: if lifted { 0.0 } else { fz_min },
+                ..l
+            }
         } else {
-            f
-        };
-        (f, c)
+            l
+        }
     }
 }
 
@@ -426,6 +556,12 @@ impl MagicFormula {
             * fz_n
             * (1.0 + self.load_sensitivity * (fz_n - self.fz_nominal_n) / self.fz_nominal_n)
     }
+
+    /// dD/dFz
+    pub fn peak_slope(&self, fz_n: f64) -> f64 {
+        self.mu
+            * (1.0 + self.load_sensitivity * (2.0 * fz_n - self.fz_nominal_n) / self.fz_nominal_n)
+    }
 }
 
 /// The tyre model of a vehicle (the same tyre on all four wheels unless a rear table is given).
@@ -479,6 +615,38 @@ impl WheelSlip<'_> {
             WheelSlip::Force(f) => (*f, false),
             WheelSlip::Table(t, s) => s.force_n(t, fz_n),
             WheelSlip::Shape(m, k) => (m.peak_n(fz_n.max(0.0)) * k, false),
+        }
+    }
+
+    /// `force_n` with the line it lies on in the load (`ForceLine`).
+    #[inline]
+    pub fn force_line(&self, fz_n: f64) -> ForceLine {
+        match self {
+            WheelSlip::Force(f) => ForceLine {
+                force_n: *f,
+                slope: 0.0,
+                fz_n,
+                lo_n: f64::NEG_INFINITY,
+                hi_n: f64::INFINITY,
+                clamped: false,
+            },
+            WheelSlip::Table(t, s) => s.force_line(t, fz_n),
+            // D(Fz) is quadratic in the load: its tangent, exact at fz_n only
+            WheelSlip::Shape(m, k) => {
+                let fz = fz_n.max(0.0);
+                ForceLine {
+                    force_n: m.peak_n(fz) * k,
+                    slope: if fz_n > 0.0 {
+                        m.peak_slope(fz) * k
+                    } else {
+                        0.0
+                    },
+                    fz_n,
+                    lo_n: fz_n,
+                    hi_n: fz_n,
+                    clamped: false,
+                }
+            }
         }
     }
 }

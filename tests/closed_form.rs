@@ -15,6 +15,16 @@ fn clock() -> f64 {
     0.0
 }
 
+/// Uniform numbers in [lo, hi) from a fixed seed (a 64-bit LCG).
+fn uniform(mut seed: u64) -> impl FnMut(f64, f64) -> f64 {
+    move |lo, hi| {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 fn bicycle(
     m: f64,
@@ -201,13 +211,7 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
     // at the right-hand side, where U is the same for both, the reduction is exact: with
     // linear tyres and zero roll, 4DOF's V' and r' are 2DOF's
     let sc4 = Scenario::from_json(text, &s4).unwrap();
-    let mut seed = 12345u64;
-    let mut rnd = |lo: f64, hi: f64| {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        lo + (hi - lo) * ((seed >> 11) as f64 / (1u64 << 53) as f64)
-    };
+    let mut rnd = uniform(12345);
     for _ in 0..1000 {
         let x: State = [
             rnd(-50.0, 50.0),
@@ -232,6 +236,88 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
                 "state {x:?}: d[{i}] {} vs {}",
                 d4[i],
                 d2[i]
+            );
+        }
+    }
+}
+
+/// The 4DOF model's loads, tyre forces and lateral acceleration agree with each other (the
+/// load-transfer loop is at its fixed point): at random states, for the three tables of
+/// appendix A and a load-sensitive Magic Formula tyre, with braking and driving forces.
+#[test]
+fn load_transfer_loop_is_at_its_fixed_point() {
+    let tyres = [
+        ("fs-table-5-1", "vehicle.tyre.table=\"avon\""),
+        ("fs-table-5-1", "vehicle.tyre.table=\"goodyear-fsae\""),
+        ("carsimed-1700", "vehicle.tyre.table=\"dunlop-d8\""),
+        (
+            "carsimed-1700",
+            "vehicle.tyre={\"kind\":\"magic_formula\",\"magic_formula\":{\"b\":10,\"c\":1.9,\"mu\":1.0,\"e\":0.97,\"load_sensitivity\":-0.1,\"fz_nominal_n\":4000}}",
+        ),
+    ];
+    let mut rnd = uniform(777);
+    for (vehicle, tyre) in tyres {
+        let sc = Scenario::from_json(
+            &json!({"model": "4dof", "speed_kmh": 40, "duration_s": 1, "vehicle": vehicle,
+                "manoeuvre": {"kind": "constant_steer", "steer_deg": 1}})
+            .to_string(),
+            &[tyre.to_string()],
+        )
+        .unwrap_or_else(|e| panic!("{vehicle} {tyre}: {e}"));
+        let v = &sc.vehicle;
+        let weight = v.mass_kg * 9.81;
+        for _ in 0..2000 {
+            let x: State = [
+                0.0,
+                0.0,
+                rnd(-3.0, 3.0),
+                rnd(3.0, 30.0),
+                rnd(-1.5, 1.5),
+                rnd(-0.8, 0.8),
+                rnd(-0.06, 0.06),
+                rnd(-0.5, 0.5),
+            ];
+            let brake = rnd(0.0, 0.05 * weight);
+            let u = Inputs {
+                steer_rad: rnd(-0.1, 0.1),
+                brake_n: [brake, 0.3 * brake, 0.0, 0.6 * brake],
+                drive_n: [0.0, 0.0, rnd(0.0, 0.03 * weight), rnd(0.0, 0.03 * weight)],
+            };
+            let mut aux = Aux::default();
+            derivatives(ModelKind::FourDof, v, &x, &u, &mut aux);
+            let ay = aux.lat_acc_mps2;
+            let loads = load_transfer(v, &x).at(ay);
+            let (s, c) = u.steer_rad.sin_cos();
+            let mut lateral = 0.0;
+            for (i, load) in loads.iter().enumerate() {
+                let fz = load.max(0.0);
+                assert!(
+                    (aux.fz_n[i] - fz).abs() <= 1e-9 * weight,
+                    "{tyre} wheel {i}: load {} vs {fz} at ay {ay}",
+                    aux.fz_n[i]
+                );
+                let axle = if i < 2 {
+                    handsim_core::tyre::Axle::Front
+                } else {
+                    handsim_core::tyre::Axle::Rear
+                };
+                let f = if fz > 0.0 {
+                    v.tyre.wheel_force_n(axle, aux.slip_rad[i], fz).0
+                } else {
+                    0.0
+                };
+                assert!(
+                    (aux.fy_n[i] - f).abs() <= 1e-9 * weight,
+                    "{tyre} wheel {i}: force {} vs {f} at load {fz}",
+                    aux.fy_n[i]
+                );
+                let fx = u.drive_n[i] - u.brake_n[i];
+                lateral += if i < 2 { f * c + fx * s } else { f };
+            }
+            assert!(
+                (lateral / v.mass_kg - ay).abs() <= 1e-9 * 9.81,
+                "{tyre}: ay {ay} vs forces {}",
+                lateral / v.mass_kg
             );
         }
     }

@@ -13,7 +13,20 @@ fn check(name: &str) -> (usize, f64) {
         .iter()
         .enumerate()
     {
-        e.eval(&v[..n_in], &mut y);
+        let st = e.eval(&v[..n_in], &mut y);
+        // each output alone (only the rules with a consequent there are evaluated) is the
+        // same number, bit for bit
+        for j in 0..ranges.len() {
+            let mut alone = vec![f64::NAN; ranges.len()];
+            let s1 = e.eval_outputs(&v[..n_in], &mut alone, 1 << j);
+            assert_eq!(
+                alone[j].to_bits(),
+                y[j].to_bits(),
+                "{name} row {}: output {j} alone",
+                i + 1
+            );
+            assert_eq!(s1.no_rule_fired, st.no_rule_fired & (1 << j));
+        }
         for (j, r) in ranges.iter().enumerate() {
             let err = (y[j] - v[n_in + j]).abs() / r;
             assert!(

@@ -7,6 +7,10 @@ export class Track {
   constructor(canvas, { onPointsChanged, onPointsDragging }) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
+    // everything but the car, drawn once per change and copied under the car at every
+    // animation frame (a run's path is thousands of segments; the car moves 60 times a second)
+    this.layer = document.createElement('canvas');
+    this.layerCtx = this.layer.getContext('2d');
     this.onPointsChanged = onPointsChanged;
     this.onPointsDragging = onPointsDragging ?? (() => {});
     this.points = null; // [[x,y],...] or null for open-loop scenarios
@@ -37,6 +41,8 @@ export class Track {
     this.canvas.height = Math.max(100, r.height) * dpr;
     this.canvas.style.width = `${Math.max(100, r.width)}px`;
     this.canvas.style.height = `${Math.max(100, r.height)}px`;
+    this.layer.width = this.canvas.width;
+    this.layer.height = this.canvas.height;
     this.dpr = dpr;
     this.draw();
   }
@@ -66,7 +72,7 @@ export class Track {
   }
   setTime(t) {
     this.time = t;
-    this.draw();
+    this.paint();
   }
 
   /** Fits the points and all runs into view. */
@@ -248,8 +254,25 @@ export class Track {
     this.onPointsChanged(this.points.map((p) => [...p]));
   }
 
+  /** Redraws everything (after a change of view, points or runs). */
   draw() {
+    this.drawLayer();
+    this.paint();
+  }
+
+  /** The layer under the car, then the car at the current time. */
+  paint() {
     const c = this.ctx;
+    c.setTransform(1, 0, 0, 1, 0, 0);
+    c.clearRect(0, 0, this.canvas.width, this.canvas.height);
+    c.drawImage(this.layer, 0, 0);
+    c.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    const latest = this.runs[this.runs.length - 1];
+    if (latest) this.drawCar(c, latest);
+  }
+
+  drawLayer() {
+    const c = this.layerCtx;
     c.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     c.clearRect(0, 0, this.w, this.h);
     c.fillStyle = '#fbfcfd';
@@ -272,13 +295,24 @@ export class Track {
     this.runs.forEach((r, k) => {
       const x = r.col('x_m');
       const y = r.col('y_m');
+      if (!x.length) return;
       c.strokeStyle = r.color;
       c.lineWidth = k === this.runs.length - 1 ? 2.5 : 1.5;
       c.globalAlpha = k === this.runs.length - 1 ? 1 : 0.7;
       c.beginPath();
-      for (let i = 0; i < x.length; i++) {
-        const [sx, sy] = this.toScreen([x[i], y[i]]);
-        i ? c.lineTo(sx, sy) : c.moveTo(sx, sy);
+      // points closer than half a pixel to the last one drawn add nothing visible (a sample
+      // is 0.1-0.5 px at the usual zoom): skipped, the last point always drawn
+      const { ox, oy, scale } = this.view;
+      let px = ox + x[0] * scale;
+      let py = oy - y[0] * scale;
+      c.moveTo(px, py);
+      for (let i = 1; i < x.length; i++) {
+        const sx = ox + x[i] * scale;
+        const sy = oy - y[i] * scale;
+        if (i < x.length - 1 && Math.abs(sx - px) < 0.5 && Math.abs(sy - py) < 0.5) continue;
+        c.lineTo(sx, sy);
+        px = sx;
+        py = sy;
       }
       c.stroke();
       c.globalAlpha = 1;
@@ -306,7 +340,6 @@ export class Track {
         }
       });
     }
-    if (latest) this.drawCar(c, latest);
   }
 
   drawGrid(c) {

@@ -67,6 +67,11 @@ pub struct Engine {
     /// per output: the index range of `agg` that may be non-zero
     agg_dirty: Vec<(usize, usize)>,
     grouped: bool,
+    /// the outputs `relevant` was built for, the rules with a consequent on one of them and
+    /// the inputs those rules name (the others need not be evaluated for these outputs)
+    relevant_for: Option<u64>,
+    relevant: Vec<u64>,
+    relevant_inputs: u64,
 }
 
 impl Engine {
@@ -231,6 +236,9 @@ impl Engine {
             agg_dirty,
             agg,
             grouped,
+            relevant_for: None,
+            relevant: vec![0; words],
+            relevant_inputs: 0,
         })
     }
 
@@ -240,7 +248,8 @@ impl Engine {
     pub fn points(&self) -> usize {
         self.points
     }
-    /// Firing strength of every rule (weight applied) in the last evaluation.
+    /// Firing strength of every rule (weight applied) in the last evaluation (after
+    /// `eval_outputs`, 0 for the rules with no consequent on the outputs asked for).
     pub fn last_firing(&self) -> &[f64] {
         &self.firing
     }
@@ -249,13 +258,47 @@ impl Engine {
         (&self.grid[j], &self.agg[j])
     }
 
-    fn fire_rules(&mut self, x: &[f64]) -> u64 {
+    /// The rules that can contribute to the outputs in `wanted`, and the inputs they name.
+    fn select_rules(&mut self, wanted: u64) {
+        if self.relevant_for == Some(wanted) {
+            return;
+        }
+        let (words, n_out) = (self.words, self.fis.outputs.len());
+        all_rules(&mut self.relevant, self.fis.rules.len());
+        if n_out < 64 && wanted & ((1u64 << n_out) - 1) != (1u64 << n_out) - 1 {
+            for w in 0..words {
+                self.relevant[w] = (0..n_out)
+                    .filter(|j| wanted & (1 << j) != 0)
+                    .fold(0, |m, j| m | self.out_rules[j * words + w]);
+            }
+        }
+        self.relevant_inputs = 0;
+        for (r, rule) in self.fis.rules.iter().enumerate() {
+            if self.relevant[r / 64] & (1 << (r % 64)) != 0 {
+                for (i, &a) in rule.antecedent.iter().enumerate() {
+                    if a != 0 {
+                        self.relevant_inputs |= 1 << i;
+                    }
+                }
+            }
+        }
+        self.relevant_for = Some(wanted);
+    }
+
+    /// Firing strengths of the rules that can contribute to the outputs in `wanted` (the
+    /// others 0); returns the inputs out of their range, as bits.
+    fn fire_rules(&mut self, x: &[f64], wanted: u64) -> u64 {
+        self.select_rules(wanted);
         let mut oor = 0u64;
         let n = self.n_in_terms;
         for (i, v) in self.fis.inputs.iter().enumerate() {
             let xi = x[i];
             if xi < v.range[0] || xi > v.range[1] {
                 oor |= 1 << i;
+            }
+            // an input no selected rule names: every selected rule is free on it
+            if self.relevant_inputs & (1 << i) == 0 {
+                continue;
             }
             let off = self.in_off[i];
             for (k, t) in v.terms.iter().enumerate() {
@@ -270,8 +313,11 @@ impl Engine {
         // only the rules that can fire are evaluated; the others are exactly 0 (an AND rule
         // with a zero membership: the product and the minimum are 0)
         let words = self.words;
-        all_rules(&mut self.active, self.fis.rules.len());
+        self.active.copy_from_slice(&self.relevant);
         for (i, v) in self.fis.inputs.iter().enumerate() {
+            if self.relevant_inputs & (1 << i) == 0 {
+                continue;
+            }
             let off = self.in_off[i];
             for w in 0..words {
                 let mut can = self.free_rules[i * words + w];
@@ -321,7 +367,7 @@ impl Engine {
     /// status are 0.
     pub fn eval_outputs(&mut self, x: &[f64], out: &mut [f64], wanted: u64) -> EvalStatus {
         assert!(x.len() >= self.fis.inputs.len() && out.len() >= self.fis.outputs.len());
-        let out_of_range = self.fire_rules(x);
+        let out_of_range = self.fire_rules(x, wanted);
         let mut no_rule = 0u64;
         if self.fis.kind == FisType::Sugeno {
             for (j, o) in self.fis.outputs.iter().enumerate() {
@@ -586,7 +632,7 @@ mod tests {
         let x = [7.0, -15.0, 30.0];
         a.eval(&x, &mut o);
         // manual per-rule max aggregation
-        b.fire_rules(&x);
+        b.fire_rules(&x, !0);
         let mut agg = vec![0.0; 101];
         for (r, rule) in b.fis.rules.iter().enumerate() {
             let c = rule.consequent[0];

@@ -7,10 +7,14 @@ export class Track {
   constructor(canvas, { onPointsChanged, onPointsDragging }) {
     this.canvas = canvas;
     this.ctx = canvas.getContext('2d');
-    // everything but the car, drawn once per change and copied under the car at every
-    // animation frame (a run's path is thousands of segments; the car moves 60 times a second)
-    this.layer = document.createElement('canvas');
-    this.layerCtx = this.layer.getContext('2d');
+    // the car on a transparent canvas over the track: an animation frame redraws the car only
+    // (a run's path is thousands of segments; the car moves 60 times a second)
+    this.carCanvas = document.createElement('canvas');
+    this.carCanvas.className = 'track-car';
+    this.carCanvas.setAttribute('aria-hidden', 'true');
+    canvas.after(this.carCanvas);
+    this.carCtx = this.carCanvas.getContext('2d');
+    this.carBox = null;
     this.onPointsChanged = onPointsChanged;
     this.onPointsDragging = onPointsDragging ?? (() => {});
     this.points = null; // [[x,y],...] or null for open-loop scenarios
@@ -41,8 +45,11 @@ export class Track {
     this.canvas.height = Math.max(100, r.height) * dpr;
     this.canvas.style.width = `${Math.max(100, r.width)}px`;
     this.canvas.style.height = `${Math.max(100, r.height)}px`;
-    this.layer.width = this.canvas.width;
-    this.layer.height = this.canvas.height;
+    this.carCanvas.width = this.canvas.width;
+    this.carCanvas.height = this.canvas.height;
+    this.carCanvas.style.width = this.canvas.style.width;
+    this.carCanvas.style.height = this.canvas.style.height;
+    this.carBox = null;
     this.dpr = dpr;
     this.draw();
   }
@@ -260,19 +267,22 @@ export class Track {
     this.paint();
   }
 
-  /** The layer under the car, then the car at the current time. */
+  /** The car at the current time, on its own canvas (only where it was is cleared). */
   paint() {
-    const c = this.ctx;
+    const c = this.carCtx;
     c.setTransform(1, 0, 0, 1, 0, 0);
-    c.clearRect(0, 0, this.canvas.width, this.canvas.height);
-    c.drawImage(this.layer, 0, 0);
+    if (this.carBox) {
+      const [x0, y0, x1, y1] = this.carBox;
+      c.clearRect(x0 - 2, y0 - 2, x1 - x0 + 4, y1 - y0 + 4);
+    }
+    this.carBox = null;
     c.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     const latest = this.runs[this.runs.length - 1];
-    if (latest) this.drawCar(c, latest);
+    if (latest) this.carBox = this.drawCar(c, latest);
   }
 
   drawLayer() {
-    const c = this.layerCtx;
+    const c = this.ctx;
     c.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
     c.clearRect(0, 0, this.w, this.h);
     c.fillStyle = '#fbfcfd';
@@ -403,6 +413,9 @@ export class Track {
     const wheelR = v.wheel_radius_m ?? 0.29;
     const [sx, sy] = this.toScreen([x, y]);
     const s = this.view.scale;
+    // bounding box in device pixels (for clearing): the car's half-diagonal plus the arrow
+    const reach = (Math.hypot(a + b, Math.max(tf, tr)) / 2 + a + 1.5) * s + 4;
+    const box = [(sx - reach) * this.dpr, (sy - reach) * this.dpr, (sx + reach) * this.dpr, (sy + reach) * this.dpr];
     c.save();
     c.translate(sx, sy);
     c.rotate(-psi);
@@ -434,10 +447,18 @@ export class Track {
     c.lineTo(a + over + 0.6, 0);
     c.stroke();
     c.restore();
+    return box;
   }
 
+  /** The track with the car, as a PNG data URL. */
   toPng() {
-    return this.canvas.toDataURL('image/png');
+    const out = document.createElement('canvas');
+    out.width = this.canvas.width;
+    out.height = this.canvas.height;
+    const c = out.getContext('2d');
+    c.drawImage(this.canvas, 0, 0);
+    c.drawImage(this.carCanvas, 0, 0);
+    return out.toDataURL('image/png');
   }
 }
 

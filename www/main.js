@@ -114,12 +114,16 @@ async function runNow() {
     while (app.runs.length > MAX_RUNS) app.runs.shift();
     relabel();
     showError('');
-    drawRuns();
+    const phases = drawRuns();
+    let tp = performance.now();
     showSummary(run);
+    phases.summary_ms = performance.now() - tp;
+    tp = performance.now();
     setTime(app.playing ? 0 : run.tEnd);
+    phases.cursor_ms = performance.now() - tp;
     app.lastRunMs = performance.now() - t0; // from the request to the run drawn
     // where the time went (printed by tests/e2e/bench.mjs)
-    app.lastRunBreakdown = { worker_ms: msg.worker_ms, reply_ms: tReply - t0, draw_ms: performance.now() - tReply };
+    app.lastRunBreakdown = { worker_ms: msg.worker_ms, reply_ms: tReply - t0, draw_ms: performance.now() - tReply, ...phases };
     setStatus('done');
   } catch (e) {
     if (e.superseded) return;
@@ -164,9 +168,14 @@ function short(v) {
   return s.length > 18 ? s.slice(0, 16) + '…' : s;
 }
 
+/** Draws the runs on the track and the plots, and lists them; returns the time each took. */
 function drawRuns() {
+  let tp = performance.now();
   track.setRuns(app.runs);
+  const phases = { track_ms: performance.now() - tp };
+  tp = performance.now();
   plots.setRuns(app.runs);
+  phases.plots_ms = performance.now() - tp;
   const legend = $('legend');
   legend.replaceChildren();
   for (const r of app.runs) {
@@ -195,6 +204,7 @@ function drawRuns() {
     track.resetView();
     track._viewed = true;
   }
+  return phases;
 }
 
 function showSummary(run) {

@@ -87,7 +87,7 @@ try {
   };
   for (const [label, rows] of [['first drag on a fresh page', first], ['later drags', later]]) {
     const ms = rows.map((r) => r.ms).sort((a, b) => a - b);
-    console.log(`drop to drawn, FS 4DOF 45 km/h, ${label} (${rows.length}): median ${med(rows, 'ms').toFixed(1)} ms (min ${ms[0].toFixed(1)}, max ${ms[ms.length - 1].toFixed(1)}); in the worker ${med(rows, 'worker_ms').toFixed(1)} ms, request to reply ${med(rows, 'reply_ms').toFixed(1)} ms, drawing ${med(rows, 'draw_ms').toFixed(1)} ms`);
+    console.log(`drop to drawn, FS 4DOF 45 km/h, ${label} (${rows.length}): median ${med(rows, 'ms').toFixed(1)} ms (min ${ms[0].toFixed(1)}, max ${ms[ms.length - 1].toFixed(1)}); in the worker ${med(rows, 'worker_ms').toFixed(1)} ms, request to reply ${med(rows, 'reply_ms').toFixed(1)} ms, drawing ${med(rows, 'draw_ms').toFixed(1)} ms (plots ${med(rows, 'plots_ms').toFixed(1)}, track ${med(rows, 'track_ms').toFixed(1)})`);
   }
 } finally {
   await browser.close();

@@ -56,14 +56,18 @@ try {
     }, { text, rows, name });
     console.log(`wasm (Chromium worker): fuzzy ${name}, ${rows.length} cases: ${us.toFixed(3)} us/eval (median)`);
   }
-  // drop latency, Formula Student 4DOF: 3 pages, 4 drags each (a user drags again and again;
-  // the first drag on a fresh page also pays for V8's first, baseline compile of the wasm)
+  // drop latency, Formula Student 4DOF: 3 pages, 4 drags each (a user drags again and again).
+  // The first drag on a fresh page comes 1 s after the page has drawn its first run, as a
+  // person's would; it still runs some page code for the first time (the plots' update for a
+  // second run)
   const sc = JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/scenarios/fs-table-5-1-45kmh-4dof.json'), 'utf8'));
   const first = [];
   const later = [];
   for (let k = 0; k < 3; k++) {
     const { page: p2 } = await openPage(browser, `${srv.url}#s=${b64url(sc)}`);
     await waitStatus(p2, 'done');
+    // a person needs about a second to find a target and press the mouse on it
+    await p2.waitForTimeout(1000);
     for (let d = 0; d < 4; d++) {
       const pos = await p2.evaluate(() => {
         const t = window.handsim.track;

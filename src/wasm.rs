@@ -5,8 +5,16 @@
 
 use wasm_bindgen::prelude::*;
 
+#[wasm_bindgen]
+extern "C" {
+    // the global `performance` of the window or the worker (sub-millisecond; Date.now() is
+    // whole milliseconds, too coarse for the run times in the summary)
+    #[wasm_bindgen(js_namespace = performance, js_name = now)]
+    fn performance_now() -> f64;
+}
+
 fn now_ms() -> f64 {
-    js_sys::Date::now()
+    performance_now()
 }
 
 fn set(obj: &js_sys::Object, key: &str, v: &JsValue) -> Result<(), JsValue> {

@@ -12,14 +12,23 @@ try {
   await waitStatus(page, 'ready');
   const res = await page.evaluate(async () => {
     const { bridge, app } = window.handsim;
+    // request to reply, and the medians of the worker's share and of the run itself (the
+    // core's own clock, summary.solver.run_time_ms: the figure to hold against native)
     const time = async (name, reps, sets = {}) => {
       const s = JSON.parse(app.presets.scenarios[name]);
       Object.assign(s, sets);
       const text = JSON.stringify(s);
       await bridge.run(text);
+      const worker = [];
+      const core = [];
       const t0 = performance.now();
-      for (let i = 0; i < reps; i++) await bridge.run(text);
-      return (performance.now() - t0) / reps;
+      for (let i = 0; i < reps; i++) {
+        const m = await bridge.run(text);
+        worker.push(m.worker_ms);
+        core.push(m.summary.solver.run_time_ms);
+      }
+      const med = (v) => v.sort((a, b) => a - b)[Math.floor(v.length / 2)];
+      return `${((performance.now() - t0) / reps).toFixed(2)} ms request to reply, ${med(worker).toFixed(2)} ms in the worker, run itself ${med(core).toFixed(2)} ms`;
     };
     const out = {};
     out['10 s 4DOF open loop (Dunlop)'] = await time('carsimed-constant-steer-40kmh', 20, { duration_s: 10 });
@@ -30,10 +39,10 @@ try {
     for (let v = 10; v <= 60; v += 5) values.push(v);
     const t0 = performance.now();
     await bridge.request('sweep', { scenario: JSON.stringify({ ...base, duration_s: 150 }), key: 'speed_kmh', values });
-    out['11-speed sweep 2DOF in the worker'] = performance.now() - t0;
+    out['11-speed sweep 2DOF in the worker'] = `${(performance.now() - t0).toFixed(2)} ms`;
     return out;
   });
-  for (const [k, v] of Object.entries(res)) console.log(`wasm (Chromium worker): ${k}: ${v.toFixed(2)} ms`);
+  for (const [k, v] of Object.entries(res)) console.log(`wasm (Chromium worker): ${k}: ${v}`);
   // fuzzy engine alone in wasm: the golden inputs of D1 and D2 in one batch per message,
   // timed inside the worker (median of 7 messages of 10 batches), as examples/bench_fuzzy.rs
   for (const name of ['path_2dof', 'yaw_control']) {

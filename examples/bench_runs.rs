@@ -41,7 +41,7 @@ fn main() {
         s += derivatives(ModelKind::FourDof, &sc.vehicle, &xx, &u, &mut aux)[IR];
     }
     println!(
-        "4DOF RHS (table tyres, 3 load passes): {:.1} ns per evaluation ({s:.1})",
+        "4DOF RHS (table tyres, load loop solved on the table pieces): {:.1} ns per evaluation ({s:.1})",
         t.elapsed().as_secs_f64() * 1e9 / n as f64
     );
     let ms = time_it(10, || {

@@ -2,6 +2,7 @@
 // examples/bench_runs.rs natively, and the latency from a dropped target to the new run drawn.
 //   node tests/e2e/bench.mjs        (after scripts/build-web)
 import fs from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { serve, launch, openPage, waitStatus, b64url, ROOT } from './harness.mjs';
 
@@ -10,13 +11,27 @@ const browser = await launch();
 try {
   const { page } = await openPage(browser, srv.url);
   await waitStatus(page, 'ready');
-  const res = await page.evaluate(async () => {
-    const { bridge, app } = window.handsim;
-    // request to reply, and the medians of the worker's share and of the run itself (the
-    // core's own clock, summary.solver.run_time_ms: the figure to hold against native)
-    const time = async (name, reps, sets = {}) => {
-      const s = JSON.parse(app.presets.scenarios[name]);
-      Object.assign(s, sets);
+  // The same run in the worker and natively (the CLI's summary.solver.run_time_ms), one right
+  // after the other: this VM's speed drifts within minutes, so only interleaved runs give a ratio
+  const med = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
+  const cli = path.join(ROOT, 'target/release/handsim');
+  const native = (name, sets, reps) => {
+    if (!fs.existsSync(cli)) return null;
+    const args = ['run', name, '--summary', ...Object.entries(sets).flatMap(([k, v]) => ['--set', `${k}=${v}`])];
+    const t = [];
+    for (let i = 0; i < reps; i++) t.push(JSON.parse(execFileSync(cli, args, { encoding: 'utf8' })).solver.run_time_ms);
+    return med(t);
+  };
+  for (const [label, name, reps, sets] of [
+    ['10 s 4DOF open loop (Dunlop)', 'carsimed-constant-steer-40kmh', 20, { duration_s: 10 }],
+    ['FS path 45 km/h 2DOF', 'fs-table-5-1-45kmh-2dof', 10, {}],
+    ['FS path 45 km/h 4DOF', 'fs-table-5-1-45kmh-4dof', 10, {}],
+  ]) {
+    // request to reply, and the medians of the worker's share and of the run itself (the core's
+    // own clock: the figure to hold against native)
+    const w = await page.evaluate(async ({ name, reps, sets }) => {
+      const { bridge, app } = window.handsim;
+      const s = { ...JSON.parse(app.presets.scenarios[name]), ...sets };
       const text = JSON.stringify(s);
       await bridge.run(text);
       const worker = [];
@@ -27,22 +42,23 @@ try {
         worker.push(m.worker_ms);
         core.push(m.summary.solver.run_time_ms);
       }
-      const med = (v) => v.sort((a, b) => a - b)[Math.floor(v.length / 2)];
-      return `${((performance.now() - t0) / reps).toFixed(2)} ms request to reply, ${med(worker).toFixed(2)} ms in the worker, run itself ${med(core).toFixed(2)} ms`;
-    };
-    const out = {};
-    out['10 s 4DOF open loop (Dunlop)'] = await time('carsimed-constant-steer-40kmh', 20, { duration_s: 10 });
-    out['FS path 45 km/h 2DOF'] = await time('fs-table-5-1-45kmh-2dof', 10);
-    out['FS path 45 km/h 4DOF'] = await time('fs-table-5-1-45kmh-4dof', 10);
+      return { reply: (performance.now() - t0) / reps, worker, core };
+    }, { name, reps, sets });
+    const n = native(name, sets, reps);
+    const core = med(w.core);
+    const vs = n === null ? ' (no target/release/handsim: build it for the native figure)' : `; native ${n.toFixed(2)} ms, wasm/native ${(core / n).toFixed(2)}`;
+    console.log(`wasm (Chromium worker): ${label}: ${w.reply.toFixed(2)} ms request to reply, ${med(w.worker).toFixed(2)} ms in the worker, run itself ${core.toFixed(2)} ms${vs}`);
+  }
+  const sweepMs = await page.evaluate(async () => {
+    const { bridge, app } = window.handsim;
     const base = JSON.parse(app.presets.scenarios['fs-table-5-1-45kmh-2dof']);
     const values = [];
     for (let v = 10; v <= 60; v += 5) values.push(v);
     const t0 = performance.now();
     await bridge.request('sweep', { scenario: JSON.stringify({ ...base, duration_s: 150 }), key: 'speed_kmh', values });
-    out['11-speed sweep 2DOF in the worker'] = `${(performance.now() - t0).toFixed(2)} ms`;
-    return out;
+    return performance.now() - t0;
   });
-  for (const [k, v] of Object.entries(res)) console.log(`wasm (Chromium worker): ${k}: ${v}`);
+  console.log(`wasm (Chromium worker): 11-speed sweep 2DOF in the worker: ${sweepMs.toFixed(2)} ms`);
   // fuzzy engine alone in wasm: the golden inputs of D1 and D2 in one batch per message,
   // timed inside the worker (median of 7 messages of 10 batches), as examples/bench_fuzzy.rs
   for (const name of ['path_2dof', 'yaw_control']) {
@@ -94,13 +110,10 @@ try {
     }
     await p2.close();
   }
-  const med = (rows, k) => {
-    const v = rows.map((p) => p[k]).sort((a, b) => a - b);
-    return v[Math.floor(v.length / 2)];
-  };
+  const medOf = (rows, k) => med(rows.map((p) => p[k]));
   for (const [label, rows] of [['first drag on a fresh page', first], ['later drags', later]]) {
     const ms = rows.map((r) => r.ms).sort((a, b) => a - b);
-    console.log(`drop to drawn, FS 4DOF 45 km/h, ${label} (${rows.length}): median ${med(rows, 'ms').toFixed(1)} ms (min ${ms[0].toFixed(1)}, max ${ms[ms.length - 1].toFixed(1)}); in the worker ${med(rows, 'worker_ms').toFixed(1)} ms, request to reply ${med(rows, 'reply_ms').toFixed(1)} ms, drawing ${med(rows, 'draw_ms').toFixed(1)} ms (plots ${med(rows, 'plots_ms').toFixed(1)}, track ${med(rows, 'track_ms').toFixed(1)})`);
+    console.log(`drop to drawn, FS 4DOF 45 km/h, ${label} (${rows.length}): median ${medOf(rows, 'ms').toFixed(1)} ms (min ${ms[0].toFixed(1)}, max ${ms[ms.length - 1].toFixed(1)}); in the worker ${medOf(rows, 'worker_ms').toFixed(1)} ms, request to reply ${medOf(rows, 'reply_ms').toFixed(1)} ms, drawing ${medOf(rows, 'draw_ms').toFixed(1)} ms (plots ${medOf(rows, 'plots_ms').toFixed(1)}, track ${medOf(rows, 'track_ms').toFixed(1)})`);
   }
 } finally {
   await browser.close();

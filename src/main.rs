@@ -14,7 +14,7 @@ use std::time::Instant;
 
 const USAGE: &str = "usage:
   handsim run SCENARIO.json [--set KEY=VALUE]... [--out RUN.csv] [--summary]
-  handsim sweep SCENARIO.json --vary KEY=START:STOP:STEP [--set KEY=VALUE]...
+  handsim sweep SCENARIO.json --vary KEY=START:STOP:STEP [--set KEY=VALUE]... [--jobs N]
   handsim fis eval SYSTEM.fis [--points N]        (CSV on stdin: header = input names)
   handsim fis check SYSTEM.fis
   handsim fis surface SYSTEM.fis --x IN1 --y IN2 [--fix IN=VALUE]... [--grid N] [--points N]
@@ -171,7 +171,7 @@ fn cmd_run(args: &[String]) -> Result<(), Fail> {
 }
 
 fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
-    let (pos, flags) = parse_flags(args, &["--set", "--vary"], &[])?;
+    let (pos, flags) = parse_flags(args, &["--set", "--vary", "--jobs"], &[])?;
     let [path] = pos.as_slice() else {
         return Err(Fail(format!(
             "sweep needs exactly one SCENARIO.json\n{USAGE}"
@@ -209,68 +209,120 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
         .filter(|f| f.0 == "--set")
         .map(|f| f.1.clone())
         .collect();
+    // The runs are independent: spread over the machine's cores (--jobs), every thread taking
+    // every k-th value (the slow low speeds of a speed sweep are spread too); rows are printed
+    // in order as soon as each is ready, and the first failing run stops the sweep
+    let jobs = match flags.iter().find(|f| f.0 == "--jobs") {
+        Some((_, v)) => v
+            .parse::<usize>()
+            .ok()
+            .filter(|j| (1..=256).contains(j))
+            .ok_or_else(|| {
+                Fail(format!(
+                    "--jobs must be a whole number in [1, 256], got '{v}'"
+                ))
+            })?,
+        None => std::thread::available_parallelism().map_or(1, |j| j.get()),
+    }
+    .min(n);
     let mut out = std::io::stdout().lock();
     writeln!(
         out,
         "{key},completed,targets_reached,targets_total,time_s,distance_m,lost_control,miss_max_m,miss_mean_m,max_lat_acc_mps2,max_roll_deg,max_sideslip_deg,yaw_rate_ss_degps,lat_acc_ss_mps2,yaw_gain_ss_per_s,understeer_gradient_deg_per_g,end_reason"
     )
     .ok();
-    let clk = clock();
-    for i in 0..n {
-        let value = start + i as f64 * stepv;
-        let mut s = sets.clone();
-        s.push(format!("{key}={value}"));
-        let o = handsim_core::run_json(&text, &s, &clk)?;
-        let m = &o.summary;
-        let opt = |v: Option<f64>| v.map(format_float).unwrap_or_default();
-        let miss_max = m.miss_m.iter().cloned().fold(f64::NAN, f64::max);
-        let miss_mean = if m.miss_m.is_empty() {
-            f64::NAN
+    let (tx, rx) = std::sync::mpsc::channel::<(usize, Result<String, Fail>)>();
+    let stop = std::sync::atomic::AtomicBool::new(false);
+    std::thread::scope(|scope| -> Result<(), Fail> {
+        for w in 0..jobs {
+            let (tx, text, sets, stop) = (tx.clone(), &text, &sets, &stop);
+            scope.spawn(move || {
+                let clk = clock();
+                for i in (w..n).step_by(jobs) {
+                    if stop.load(std::sync::atomic::Ordering::Relaxed) {
+                        break;
+                    }
+                    let value = start + i as f64 * stepv;
+                    let mut s = sets.clone();
+                    s.push(format!("{key}={value}"));
+                    let row = handsim_core::run_json(text, &s, &clk)
+                        .map(|o| sweep_row(value, &o))
+                        .map_err(Fail::from);
+                    if tx.send((i, row)).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        let mut pending = std::collections::BTreeMap::new();
+        let mut next = 0;
+        for (i, row) in rx {
+            pending.insert(i, row);
+            while let Some(row) = pending.remove(&next) {
+                match row {
+                    Ok(line) => {
+                        writeln!(out, "{line}").ok();
+                    }
+                    Err(e) => {
+                        stop.store(true, std::sync::atomic::Ordering::Relaxed);
+                        return Err(e);
+                    }
+                }
+                next += 1;
+            }
+        }
+        Ok(())
+    })
+}
+
+/// One CSV row of `handsim sweep` (the columns of its header) for the run at `value`.
+fn sweep_row(value: f64, o: &handsim_core::run::RunOutput) -> String {
+    let m = &o.summary;
+    let opt = |v: Option<f64>| v.map(format_float).unwrap_or_default();
+    let miss_max = m.miss_m.iter().cloned().fold(f64::NAN, f64::max);
+    let miss_mean = if m.miss_m.is_empty() {
+        f64::NAN
+    } else {
+        m.miss_m.iter().sum::<f64>() / m.miss_m.len() as f64
+    };
+    let steer = o
+        .columns
+        .get("steer_deg")
+        .and_then(|c| c.last().copied())
+        .unwrap_or(0.0)
+        .to_radians();
+    let yaw_gain = m
+        .yaw_rate_ss_degps
+        .filter(|_| steer.abs() > 1e-12)
+        .map(|r| r.to_radians() / steer);
+    let nan_empty = |v: f64| {
+        if v.is_nan() {
+            String::new()
         } else {
-            m.miss_m.iter().sum::<f64>() / m.miss_m.len() as f64
-        };
-        let steer = o
-            .columns
-            .get("steer_deg")
-            .and_then(|c| c.last().copied())
-            .unwrap_or(0.0)
-            .to_radians();
-        let yaw_gain = m
-            .yaw_rate_ss_degps
-            .filter(|_| steer.abs() > 1e-12)
-            .map(|r| r.to_radians() / steer);
-        writeln!(
-            out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            format_float(value),
-            m.completed,
-            m.targets_reached,
-            m.targets_total,
-            format_float(m.time_s),
-            format_float(m.distance_m),
-            m.lost_control,
-            if miss_max.is_nan() {
-                String::new()
-            } else {
-                format_float(miss_max)
-            },
-            if miss_mean.is_nan() {
-                String::new()
-            } else {
-                format_float(miss_mean)
-            },
-            format_float(m.max_lat_acc_mps2),
-            format_float(m.max_roll_deg),
-            format_float(m.max_sideslip_deg),
-            opt(m.yaw_rate_ss_degps),
-            opt(m.lat_acc_ss_mps2),
-            opt(yaw_gain),
-            opt(m.understeer_gradient_deg_per_g),
-            m.end_reason
-        )
-        .ok();
-    }
-    Ok(())
+            format_float(v)
+        }
+    };
+    format!(
+        "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+        format_float(value),
+        m.completed,
+        m.targets_reached,
+        m.targets_total,
+        format_float(m.time_s),
+        format_float(m.distance_m),
+        m.lost_control,
+        nan_empty(miss_max),
+        nan_empty(miss_mean),
+        format_float(m.max_lat_acc_mps2),
+        format_float(m.max_roll_deg),
+        format_float(m.max_sideslip_deg),
+        opt(m.yaw_rate_ss_degps),
+        opt(m.lat_acc_ss_mps2),
+        opt(yaw_gain),
+        opt(m.understeer_gradient_deg_per_g),
+        m.end_reason
+    )
 }
 
 fn load_fis(path: &str) -> Result<Fis, Fail> {

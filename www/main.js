@@ -356,6 +356,32 @@ function fileLoader(input, apply) {
 }
 
 // ------------------------------------------------------------------ sweep view
+// The runs of a sweep are independent: they go to the page's worker and up to 3 more (one per
+// further core, made at the first sweep), the values dealt round-robin so that a speed sweep's
+// slow low speeds are spread over all; the rows come back in the order of the values.
+let sweepHelpers = null;
+async function sweepOnWorkers(scenarioText, key, values, onProgress = () => {}) {
+  if (!sweepHelpers) {
+    const extra = Math.max(0, Math.min(3, (navigator.hardwareConcurrency || 2) - 1));
+    sweepHelpers = Array.from({ length: extra }, () => new SimBridge());
+  }
+  const bridges = [bridge, ...sweepHelpers].slice(0, Math.max(1, values.length));
+  const k = bridges.length;
+  const parts = bridges.map((_, w) => values.filter((_, i) => i % k === w));
+  const done = new Array(k).fill(0);
+  const results = await Promise.all(
+    bridges.map((b, w) =>
+      b.request('sweep', { scenario: scenarioText, key, values: parts[w] }, {
+        onProgress: (p) => {
+          done[w] = p * parts[w].length;
+          onProgress(done.reduce((a, c) => a + c, 0) / values.length);
+        },
+      }),
+    ),
+  );
+  return { rows: values.map((_, i) => results[i % k].rows[Math.floor(i / k)]), workers: k };
+}
+
 async function runSweep() {
   const key = $('sweep-key').value.trim();
   const a = Number($('sweep-start').value);
@@ -370,11 +396,12 @@ async function runSweep() {
   setStatus('running');
   const t0 = performance.now();
   try {
-    const res = await bridge.request('sweep', { scenario: JSON.stringify(app.scenario), key, values }, { onProgress: (p) => (bar.value = p) });
+    const res = await sweepOnWorkers(JSON.stringify(app.scenario), key, values, (p) => (bar.value = p));
     bar.value = 1;
     drawSweep(key, res.rows);
     const scaled = key === 'speed_kmh' && app.scenario.manoeuvre?.kind === 'path' ? ' (time limit scaled with 1/speed)' : '';
-    $('sweep-time').textContent = `${values.length} runs in ${(performance.now() - t0).toFixed(0)} ms${scaled}`;
+    const on = res.workers > 1 ? ` on ${res.workers} workers` : '';
+    $('sweep-time').textContent = `${values.length} runs in ${(performance.now() - t0).toFixed(0)} ms${on}${scaled}`;
     setStatus('done');
   } catch (e) {
     setStatus(e.message, 'error');
@@ -594,5 +621,5 @@ document.addEventListener('keydown', (e) => {
     togglePlay();
   }
 });
-window.handsim = { app, bridge, track, plots, CHANNELS, getPath };
+window.handsim = { app, bridge, track, plots, CHANNELS, getPath, sweepOnWorkers };
 boot();

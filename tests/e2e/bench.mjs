@@ -49,16 +49,30 @@ try {
     const vs = n === null ? ' (no target/release/handsim: build it for the native figure)' : `; native ${n.toFixed(2)} ms, wasm/native ${(core / n).toFixed(2)}`;
     console.log(`wasm (Chromium worker): ${label}: ${w.reply.toFixed(2)} ms request to reply, ${med(w.worker).toFixed(2)} ms in the worker, run itself ${core.toFixed(2)} ms${vs}`);
   }
-  const sweepMs = await page.evaluate(async () => {
-    const { bridge, app } = window.handsim;
+  // the 11-speed sweep in the page's worker, then as the sweep view runs it (on one worker
+  // per core, up to 4; the extra workers made before the timing)
+  const sweep = await page.evaluate(async () => {
+    const { bridge, app, sweepOnWorkers } = window.handsim;
     const base = JSON.parse(app.presets.scenarios['fs-table-5-1-45kmh-2dof']);
+    const text = JSON.stringify({ ...base, duration_s: 150 });
     const values = [];
     for (let v = 10; v <= 60; v += 5) values.push(v);
-    const t0 = performance.now();
-    await bridge.request('sweep', { scenario: JSON.stringify({ ...base, duration_s: 150 }), key: 'speed_kmh', values });
-    return performance.now() - t0;
+    // one warm-up of each (the extra workers start and compile their wasm), then 3 of each
+    await sweepOnWorkers(text, 'speed_kmh', values);
+    const one = [];
+    const pool = [];
+    let workers = 1;
+    for (let k = 0; k < 3; k++) {
+      let t0 = performance.now();
+      await bridge.request('sweep', { scenario: text, key: 'speed_kmh', values });
+      one.push(performance.now() - t0);
+      t0 = performance.now();
+      workers = (await sweepOnWorkers(text, 'speed_kmh', values)).workers;
+      pool.push(performance.now() - t0);
+    }
+    return { one, pool, workers };
   });
-  console.log(`wasm (Chromium worker): 11-speed sweep 2DOF in the worker: ${sweepMs.toFixed(2)} ms`);
+  console.log(`wasm (Chromium worker): 11-speed sweep 2DOF in the worker: median ${med(sweep.one).toFixed(2)} ms; on ${sweep.workers} workers (the sweep view): median ${med(sweep.pool).toFixed(2)} ms`);
   // fuzzy engine alone in wasm: the golden inputs of D1 and D2 in one batch per message,
   // timed inside the worker (median of 7 messages of 10 batches), as examples/bench_fuzzy.rs
   for (const name of ['path_2dof', 'yaw_control']) {

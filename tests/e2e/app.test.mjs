@@ -201,6 +201,18 @@ test('sweep view: speed sweep with progress, and the 1920x1080 layout', async ()
   assert.equal(v, 1);
   assert.ok((await page.locator('#sweep-plots canvas').count()) >= 4);
   await shot(page, 'sweep.png');
+  // the view's sweep, spread over several workers, gives the rows of one worker, in order
+  const same = await page.evaluate(async () => {
+    const { bridge, app, sweepOnWorkers } = window.handsim;
+    const text = JSON.stringify(app.scenario);
+    const values = [20, 25, 30, 35, 40];
+    const one = await bridge.request('sweep', { scenario: text, key: 'speed_kmh', values });
+    const many = await sweepOnWorkers(text, 'speed_kmh', values);
+    const strip = (rows) => rows.map((r) => ({ value: r.value, s: { ...r.summary, solver: undefined } }));
+    return { equal: JSON.stringify(strip(one.rows)) === JSON.stringify(strip(many.rows)), order: many.rows.map((r) => r.value) };
+  });
+  assert.ok(same.equal, 'several workers give the same rows as one');
+  assert.deepEqual(same.order, [20, 25, 30, 35, 40]);
   assert.deepEqual(errors, []);
 });
 

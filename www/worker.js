@@ -4,10 +4,11 @@ import init, * as core from '../handsim.js';
 import { setPath } from './params.js';
 
 let ready = null;
+let wasmMemory = null; // the core's linear memory (for the memory figure of the benchmark)
 const fuzzy = new Map(); // handle -> FuzzySystem
 
 async function boot() {
-  await init();
+  wasmMemory = (await init()).memory;
   return core;
 }
 
@@ -66,6 +67,10 @@ const handlers = {
       for (const n of core.preset_names(k)) out[k][n] = core.preset(k, n);
     }
     return [{ presets: out }, []];
+  },
+  // bytes of the core's linear memory (it grows and never shrinks: the high-water mark)
+  async memory() {
+    return [{ wasm_bytes: wasmMemory.buffer.byteLength }, []];
   },
   async fisDescribe(msg) {
     return [{ description: JSON.parse(core.fis_describe(msg.text)) }, []];

@@ -102,6 +102,7 @@ try {
   const sc = JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/scenarios/fs-table-5-1-45kmh-4dof.json'), 'utf8'));
   const first = [];
   const later = [];
+  const memory = [];
   for (let k = 0; k < 3; k++) {
     const { page: p2 } = await openPage(browser, `${srv.url}#s=${b64url(sc)}`);
     await waitStatus(p2, 'done');
@@ -122,6 +123,15 @@ try {
       const r = await p2.evaluate(() => ({ ms: window.handsim.app.lastRunMs, ...window.handsim.app.lastRunBreakdown }));
       (d === 0 ? first : later).push(r);
     }
+    if (k === 0) {
+      // memory after a page has shown a run and four drags (five runs overlaid)
+      const mem = await p2.evaluate(async () => ({
+        runs: window.handsim.app.runs.length,
+        js: performance.memory?.usedJSHeapSize,
+        wasm: (await window.handsim.bridge.request('memory', {})).wasm_bytes,
+      }));
+      memory.push(`page with ${mem.runs} runs overlaid: JS heap ${(mem.js / 2 ** 20).toFixed(1)} MiB, the worker's wasm memory ${(mem.wasm / 2 ** 20).toFixed(1)} MiB`);
+    }
     await p2.close();
   }
   const medOf = (rows, k) => med(rows.map((p) => p[k]));
@@ -129,6 +139,7 @@ try {
     const ms = rows.map((r) => r.ms).sort((a, b) => a - b);
     console.log(`drop to drawn, FS 4DOF 45 km/h, ${label} (${rows.length}): median ${medOf(rows, 'ms').toFixed(1)} ms (min ${ms[0].toFixed(1)}, max ${ms[ms.length - 1].toFixed(1)}); in the worker ${medOf(rows, 'worker_ms').toFixed(1)} ms, request to reply ${medOf(rows, 'reply_ms').toFixed(1)} ms, drawing ${medOf(rows, 'draw_ms').toFixed(1)} ms (plots ${medOf(rows, 'plots_ms').toFixed(1)}, track ${medOf(rows, 'track_ms').toFixed(1)})`);
   }
+  for (const m of memory) console.log(`memory, ${m}`);
 } finally {
   await browser.close();
   srv.server.close();

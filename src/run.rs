@@ -386,15 +386,19 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         // (controller samples, input corners); in between, dopri5 may run ahead of the
         // output samples, which are read from its dense output
         let t1 = (step + 1) as f64 * sc.output_dt_s;
+        // the driver's inputs are held until its next sample: the same for every evaluation
+        // (open-loop steering, speed schedules and pulses depend on the time)
+        let held = (closed_steer.is_some()
+            && sc.speed_schedule.is_empty()
+            && sc.wheel_pulses.is_empty())
+        .then_some(u_now);
         let mut f = |tt: f64, xx: &State| {
             let mut a = Aux::default();
-            derivatives(
-                sc.model,
-                v,
-                xx,
-                &inputs_for(tt, &controls, closed_steer),
-                &mut a,
-            )
+            let u = match held {
+                Some(u) => u,
+                None => inputs_for(tt, &controls, closed_steer),
+            };
+            derivatives(sc.model, v, xx, &u, &mut a)
         };
         let mut failed = None;
         let next_break = |after: f64| {

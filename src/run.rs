@@ -388,10 +388,9 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         let t1 = (step + 1) as f64 * sc.output_dt_s;
         // the driver's inputs are held until its next sample: the same for every evaluation
         // (open-loop steering, speed schedules and pulses depend on the time)
-        let held = (closed_steer.is_some()
-            && sc.speed_schedule.is_empty()
-            && sc.wheel_pulses.is_empty())
-        .then_some(u_now);
+        let held =
+            (closed_steer.is_some() && sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
+                .then_some(u_now);
         let mut f = |tt: f64, xx: &State| {
             let mut a = Aux::default();
             let u = match held {

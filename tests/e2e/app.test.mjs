@@ -223,6 +223,8 @@ test('share button makes a (compressed #z=) link that reproduces the scenario', 
   await page.dispatchEvent('#p-speed_kmh', 'change');
   await waitStatus(page, 'done');
   await page.click('[data-testid=share]');
+  // the link is compressed asynchronously (CompressionStream): wait until it is there
+  await page.waitForFunction(() => document.querySelector('[data-testid=share-link]').value.includes('#'));
   const link = await page.inputValue('[data-testid=share-link]');
   // the page makes the compressed form (#z=), shorter than the contract's #s= of the same scenario
   assert.match(link, /#z=[A-Za-z0-9_-]+$/);

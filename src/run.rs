@@ -12,6 +12,7 @@ use crate::results::{Columns, SolverSummary, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
 use crate::solver::{Integrator, Method};
 use crate::tyre::{Axle, G_MPS2};
+use crate::vehicle::Vehicle;
 
 pub struct RunOutput {
     pub columns: Columns,
@@ -21,8 +22,22 @@ pub struct RunOutput {
 /// Runs a scenario; `clock_ms` returns a monotonic time in ms (for the run-time figure only).
 pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     let t_start = clock_ms();
-    let v = &sc.vehicle;
     let four = sc.model == ModelKind::FourDof;
+    // the 2DOF model's wheel loads never change: its tyre tables reduced to them once
+    let fixed_loads = |v: &Vehicle| {
+        let (wf, wr) = v.static_axle_loads_n();
+        Vehicle {
+            tyre: v.tyre.at_fixed_loads(wf / 2.0, wr / 2.0),
+            ..v.clone()
+        }
+    };
+    let v2;
+    let v = if four {
+        &sc.vehicle
+    } else {
+        v2 = fixed_loads(&sc.vehicle);
+        &v2
+    };
     let path = sc.manoeuvre == Manoeuvre::Path;
     let mut pilot = sc
         .driver
@@ -125,11 +140,11 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
 
     // reference 2DOF neutral-steer car (50/50 weight) for the yaw controller (ch. 7.2)
     let ref_vehicle = {
-        let mut r = v.clone();
-        let l = v.wheelbase_m();
+        let mut r = sc.vehicle.clone();
+        let l = r.wheelbase_m();
         r.a_m = l / 2.0;
         r.b_m = l / 2.0;
-        r
+        fixed_loads(&r)
     };
     let mut x_ref: State = [0.0; NX];
     x_ref[IU] = sc.speed_mps;

@@ -91,6 +91,9 @@ pub struct TyreTable {
     /// the aligning-moment table (ISO sign: opposing the slip), and its odd part on a symmetric
     /// grid; None where the table has none or the vehicle does not use it
     pub moment: Option<(Grid, Option<Grid>)>,
+    /// set on a table reduced to one load (`at_load`) whose load lies outside the original
+    /// table: every look-up reports clamping, as the original's would
+    load_clamped: bool,
 }
 
 fn strictly_increasing(v: &[f64]) -> bool {
@@ -197,12 +200,58 @@ impl TyreTable {
             load_n: f.load.iter().map(|l| l * scale).collect(),
             grid: Grid::from_rows(&values),
             values,
+            load_clamped: false,
             odd_part,
             sym_values,
             slip_scale: guess_scale(&f.slip_deg),
             load_scale: guess_scale(&f.load.iter().map(|l| l * scale).collect::<Vec<_>>()),
             moment,
         })
+    }
+
+    /// The table reduced to the one load `fz_n` (N): every grid interpolated along the load once,
+    /// the light-load rule folded in. For a model whose loads never change (2DOF), a look-up is
+    /// then linear in the slip only; the values agree with the full table's to rounding
+    /// (interpolating along the load first instead of the slip first).
+    pub fn at_load(&self, fz_n: f64) -> TyreTable {
+        let cols = self.slip_deg.len();
+        let fz_min = self.load_n[0];
+        let light = if fz_n < fz_min {
+            fz_n.max(0.0) / fz_min
+        } else {
+            1.0
+        };
+        let mut clamped = false;
+        let row_of = |g: &Grid, clamped: &mut bool| -> Vec<f64> {
+            (0..cols)
+                .map(|j| {
+                    // the slip grid point j itself: (j, 0) or, at the last point, (j - 1, 1)
+                    let at = if j + 1 < cols { (j, 0.0) } else { (j - 1, 1.0) };
+                    let (val, c) = interp_load(g, self, at, fz_n);
+                    *clamped |= c;
+                    val * light
+                })
+                .collect()
+        };
+        let grid_row = row_of(&self.grid, &mut clamped);
+        let one = |g: &Grid| Grid::from_rows(&[row_of(g, &mut false)]);
+        TyreTable {
+            name: self.name.clone(),
+            quantity: self.quantity,
+            slip_deg: self.slip_deg.clone(),
+            load_n: vec![fz_n],
+            values: vec![grid_row.clone()],
+            odd_part: self.odd_part,
+            sym_values: self.sym_values.as_ref().map(one),
+            grid: Grid::from_rows(&[grid_row]),
+            slip_scale: self.slip_scale,
+            load_scale: 0.0,
+            moment: self
+                .moment
+                .as_ref()
+                .map(|(mv, odd)| (one(mv), odd.as_ref().map(one))),
+            load_clamped: self.load_clamped || clamped,
+        }
     }
 
     /// Bilinear interpolation as interp2 (linear), with the point clamped into the table.
@@ -244,7 +293,7 @@ impl TyreTable {
             at: (j, tj),
             neg_at: (neg.0, neg.1),
             mode,
-            clamped: clamped || c || neg.2,
+            clamped: clamped || c || neg.2 || self.load_clamped,
         }
     }
 
@@ -665,6 +714,18 @@ impl Tyre {
         matches!(self, Tyre::Table { front, rear } if front.moment.is_some() || rear.moment.is_some())
     }
 
+    /// This tyre with its tables reduced to fixed wheel loads (front, rear; N), for a model
+    /// whose loads never change (see `TyreTable::at_load`); other kinds are returned as they are.
+    pub fn at_fixed_loads(&self, front_n: f64, rear_n: f64) -> Tyre {
+        match self {
+            Tyre::Table { front, rear } => Tyre::Table {
+                front: front.at_load(front_n),
+                rear: rear.at_load(rear_n),
+            },
+            other => other.clone(),
+        }
+    }
+
     /// The slip-only part of `wheel_force_n`, for repeated look-ups at changing loads.
     #[inline]
     pub fn at_slip(&self, axle: Axle, slip_rad: f64) -> WheelSlip<'_> {
@@ -720,6 +781,53 @@ mod tests {
             aligning_moment_nm: Some(vec![vec![3.0, 0.5, -2.0], vec![5.0, 1.0, -4.0]]),
         };
         TyreTable::from_file(&f, true).unwrap()
+    }
+
+    /// A table reduced to one load gives the full table's force and moment at that load (to
+    /// rounding), with its clamping, for loads inside, below and above the table, in all three
+    /// slip modes (symmetric odd part, odd part on an asymmetric grid, as printed).
+    #[test]
+    fn reduced_to_one_load_matches_the_full_table() {
+        let sym = table();
+        let mut f = TyreTableFile {
+            name: "a".into(),
+            notes: String::new(),
+            quantity: TableQuantity::CorneringStiffnessNPerDeg,
+            slip_deg: vec![-3.0, 0.5, 2.0, 6.0],
+            load: vec![100.0, 200.0, 400.0],
+            load_unit: "n".into(),
+            force_sign: 1.0,
+            values: vec![
+                vec![9.0, 10.0, 9.5, 8.0],
+                vec![15.0, 17.0, 16.0, 13.0],
+                vec![22.0, 25.0, 24.0, 19.0],
+            ],
+            aligning_moment_nm: None,
+        };
+        let odd = TyreTable::from_file(&f, true).unwrap();
+        f.quantity = TableQuantity::LateralForceN;
+        let printed = TyreTable::from_file(&f, false).unwrap();
+        for t in [&sym, &odd, &printed] {
+            for fz in [60.0, 100.0, 137.0, 200.0, 333.0, 450.0] {
+                let r = t.at_load(fz);
+                for k in 0..=80 {
+                    let slip = -8.0 + 0.2 * k as f64;
+                    let (a, ca) = t.lateral_force_n(slip, fz);
+                    let (b, cb) = r.lateral_force_n(slip, fz);
+                    assert!(
+                        (a - b).abs() <= 1e-12 * (1.0 + a.abs()),
+                        "{} fz {fz} slip {slip}: {a} vs {b}",
+                        t.name
+                    );
+                    assert_eq!(ca, cb, "{} fz {fz} slip {slip}: clamped", t.name);
+                    let (ma, mb) = (
+                        t.at_slip(slip).moment_nm(t, fz),
+                        r.at_slip(slip).moment_nm(&r, fz),
+                    );
+                    assert!((ma - mb).abs() <= 1e-12 * (1.0 + ma.abs()));
+                }
+            }
+        }
     }
 
     #[test]

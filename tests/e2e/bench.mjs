@@ -11,16 +11,17 @@ const browser = await launch();
 try {
   const { page } = await openPage(browser, srv.url);
   await waitStatus(page, 'ready');
-  // The same run in the worker and natively (the CLI's summary.solver.run_time_ms), one right
-  // after the other: this VM's speed drifts within minutes, so only interleaved runs give a ratio
+  // The same run in the worker and natively, one right after the other: this VM's speed drifts
+  // within minutes, so only interleaved runs give a ratio
   const med = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
-  const cli = path.join(ROOT, 'target/release/handsim');
+  // natively: examples/profile_run repeats the run in one process (warm, as the worker's runs
+  // are) and prints the median of the run itself
+  const prof = path.join(ROOT, 'target/release/examples/profile_run');
   const native = (name, sets, reps) => {
-    if (!fs.existsSync(cli)) return null;
-    const args = ['run', name, '--summary', ...Object.entries(sets).flatMap(([k, v]) => ['--set', `${k}=${v}`])];
-    const t = [];
-    for (let i = 0; i < reps; i++) t.push(JSON.parse(execFileSync(cli, args, { encoding: 'utf8' })).solver.run_time_ms);
-    return med(t);
+    if (!fs.existsSync(prof)) return null;
+    const args = [name, String(reps), ...Object.entries(sets).map(([k, v]) => `${k}=${v}`)];
+    const m = /run itself ([0-9.]+) ms/.exec(execFileSync(prof, args, { encoding: 'utf8' }));
+    return m ? Number(m[1]) : null;
   };
   for (const [label, name, reps, sets] of [
     ['10 s 4DOF open loop (Dunlop)', 'carsimed-constant-steer-40kmh', 20, { duration_s: 10 }],
@@ -33,7 +34,8 @@ try {
       const { bridge, app } = window.handsim;
       const s = { ...JSON.parse(app.presets.scenarios[name]), ...sets };
       const text = JSON.stringify(s);
-      await bridge.run(text);
+      // warm-up: V8 first runs wasm from its baseline compiler and tiers hot functions up
+      for (let i = 0; i < 5; i++) await bridge.run(text);
       const worker = [];
       const core = [];
       const t0 = performance.now();
@@ -46,7 +48,7 @@ try {
     }, { name, reps, sets });
     const n = native(name, sets, reps);
     const core = med(w.core);
-    const vs = n === null ? ' (no target/release/handsim: build it for the native figure)' : `; native ${n.toFixed(2)} ms, wasm/native ${(core / n).toFixed(2)}`;
+    const vs = n === null ? ' (no target/release/examples/profile_run: cargo build --release --examples)' : `; native ${n.toFixed(2)} ms, wasm/native ${(core / n).toFixed(2)}`;
     console.log(`wasm (Chromium worker): ${label}: ${w.reply.toFixed(2)} ms request to reply, ${med(w.worker).toFixed(2)} ms in the worker, run itself ${core.toFixed(2)} ms${vs}`);
   }
   // the 11-speed sweep in the page's worker, then as the sweep view runs it (on one worker

@@ -186,6 +186,13 @@ export function renderParams(root, scenario, onChange) {
         onChange(scenario, [...errors.values()], f.key);
       };
       input.addEventListener('change', commit);
+      // a value that came from a file or a link is checked as it is shown (the core checks it
+      // again when it runs, and the page shows its message too)
+      if (f.type === 'number' && input.value !== '') {
+        const msg = validateField(f, input.value);
+        err.textContent = msg ? `${f.label} ${msg}` : '';
+        input.setAttribute('aria-invalid', msg ? 'true' : 'false');
+      }
       if (f.type === 'number') input.addEventListener('input', () => {
         const msg = validateField(f, input.value);
         err.textContent = msg ? `${f.label} ${msg}` : '';

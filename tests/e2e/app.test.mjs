@@ -162,6 +162,18 @@ test('every preset runs in the page without console errors', async () => {
   const failed = res.filter((r) => !r.ok);
   assert.deepEqual(failed, []);
   assert.ok(res.length >= 40, `${res.length} presets`);
+  // and each one's values sit inside the forms' ranges (no field shows an error when it loads)
+  const flagged = await page.evaluate(() => {
+    const sel = document.getElementById('preset');
+    const out = [];
+    for (const o of [...sel.options].filter((x) => x.value)) {
+      sel.value = o.value;
+      sel.dispatchEvent(new Event('change'));
+      for (const i of document.querySelectorAll('#params [aria-invalid=true]')) out.push(`${o.value}: ${i.id} = ${i.value}`);
+    }
+    return out;
+  });
+  assert.deepEqual(flagged, []);
   assert.deepEqual(errors, []);
 });
 
@@ -185,6 +197,39 @@ test('fuzzy panel: load yaw_control.fis, move a slider, a rule row strength chan
   await page.waitForFunction(() => /problem/.test(document.querySelector('.fz-msg').textContent), null, { timeout: 5000 });
   const msg = await page.textContent('.fz-msg');
   assert.match(msg, /line \d+/);
+  assert.deepEqual(errors, []);
+});
+
+test('own files: a tyre table and a vehicle through the file pickers run as the CLI runs them; a bad vehicle file says why', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  await page.click('text=Load your own files');
+  // a tyre table: the default Formula Student scenario on the Goodyear table
+  const tyreFile = path.join(ROOT, 'presets/tyres/goodyear-fsae.json');
+  await page.setInputFiles('#load-tyre', tyreFile);
+  await page.waitForFunction(() => window.handsim.app.runs.length === 1 && document.querySelector('[data-testid=status]').textContent === 'done');
+  let scenario = await page.evaluate(() => window.handsim.app.scenario);
+  assert.equal(scenario.vehicle.tyre.table.name, JSON.parse(fs.readFileSync(tyreFile, 'utf8')).name);
+  let s = JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
+  compareSummaries(s, native(scenario).summary, 1e-9);
+  // a vehicle: the Table 4.6 car
+  const n = await page.evaluate(() => window.handsim.app.runCounter);
+  await page.setInputFiles('#load-vehicle', path.join(ROOT, 'presets/vehicles/carsimed-1700.json'));
+  await page.waitForFunction((k) => window.handsim.app.runCounter > k && document.querySelector('[data-testid=status]').textContent === 'done', n);
+  scenario = await page.evaluate(() => window.handsim.app.scenario);
+  assert.equal(scenario.vehicle.mass_kg, 1700);
+  s = JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
+  compareSummaries(s, native(scenario).summary, 1e-9);
+  // a vehicle file with a bad value: the page says which key and why, and keeps working
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'handsim-'));
+  const bad = path.join(dir, 'bad-vehicle.json');
+  fs.writeFileSync(bad, JSON.stringify({ ...JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/vehicles/carsimed-1700.json'), 'utf8')), mass_kg: -3 }));
+  await page.setInputFiles('#load-vehicle', bad);
+  await page.waitForFunction(() => /mass_kg/.test(document.querySelector('[data-testid=status]').textContent));
+  const status = await page.textContent('[data-testid=status]');
+  assert.match(status, /mass_kg.*-3/);
+  // and the field with the bad value says so itself
+  assert.equal(await page.getAttribute('#p-vehicle-mass_kg', 'aria-invalid'), 'true');
   assert.deepEqual(errors, []);
 });
 

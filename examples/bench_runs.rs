@@ -2,9 +2,7 @@
 //! Student Table 5.1 path at 45 km/h (2DOF and 4DOF), and the 11-speed sweep 10-60 km/h; then
 //! the memory of those runs (heap peak, allocations, the result columns).
 //! Prints figures; asserts nothing.   cargo run --release --example bench_runs
-use handsim_core::model::*;
 use handsim_core::report::run_preset;
-use handsim_core::scenario::Scenario;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 use std::time::Instant;
@@ -87,22 +85,10 @@ fn time_it<F: FnMut()>(reps: usize, mut f: F) -> f64 {
 }
 
 fn main() {
-    let text = handsim_core::presets::get("scenarios", "fs-table-5-1-45kmh-4dof").unwrap();
-    let sc = Scenario::from_json(text, &[]).unwrap();
-    let x: State = [10.0, 2.0, 0.3, 12.5, 0.2, 0.3, 0.01, 0.02];
-    let u = Inputs {
-        steer_rad: 0.04,
-        ..Default::default()
-    };
-    let mut aux = Aux::default();
+    // (the scenario is read once inside; 2 million evaluations make that negligible)
     let n = 2_000_000;
     let t = Instant::now();
-    let mut s = 0.0;
-    for i in 0..n {
-        let mut xx = x;
-        xx[IV] += i as f64 * 1e-9;
-        s += derivatives(ModelKind::FourDof, &sc.vehicle, &xx, &u, &mut aux)[IR];
-    }
+    let s = handsim_core::bench::rhs_4dof(n);
     println!(
         "4DOF RHS (table tyres, load loop solved on the table pieces): {:.1} ns per evaluation ({s:.1})",
         t.elapsed().as_secs_f64() * 1e9 / n as f64

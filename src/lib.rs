@@ -13,6 +13,7 @@
 // `!(x > 0.0)` is deliberate throughout: a NaN must fail a validation check, which
 // `x <= 0.0` would let through.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+pub mod bench;
 pub mod driver;
 pub mod fuzzy;
 pub mod math;

@@ -41,6 +41,21 @@ pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
     Ok(obj.into())
 }
 
+/// Benchmark: ns per evaluation of the 4DOF right-hand side (`bench::rhs_4dof`, `n` times),
+/// timed here in wasm as examples/bench_runs.rs times it natively.
+#[wasm_bindgen]
+pub fn bench_rhs_4dof(n: u32) -> f64 {
+    let t0 = now_ms();
+    let s = crate::bench::rhs_4dof(n as usize);
+    let ns = (now_ms() - t0) * 1e6 / n.max(1) as f64;
+    // the checksum keeps the loop; it is finite for these states
+    if s.is_finite() {
+        ns
+    } else {
+        f64::NAN
+    }
+}
+
 /// Validates a scenario without running it: `null` when valid, else the error message.
 #[wasm_bindgen]
 pub fn validate_scenario(scenario_json: &str) -> Option<String> {

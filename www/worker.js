@@ -68,6 +68,10 @@ const handlers = {
     }
     return [{ presets: out }, []];
   },
+  // benchmark: ns per 4DOF right-hand-side evaluation, timed in the core
+  async benchRhs(msg) {
+    return [{ ns: core.bench_rhs_4dof(msg.n ?? 200000) }, []];
+  },
   // bytes of the core's linear memory (it grows and never shrinks: the high-water mark)
   async memory() {
     return [{ wasm_bytes: wasmMemory.buffer.byteLength }, []];

@@ -23,6 +23,16 @@ try {
     const m = /run itself ([0-9.]+) ms/.exec(execFileSync(prof, args, { encoding: 'utf8' }));
     return m ? Number(m[1]) : null;
   };
+  {
+    const ns = await page.evaluate(async () => {
+      const { bridge } = window.handsim;
+      await bridge.request('benchRhs', { n: 200000 }); // warm-up (V8 tiers the wasm up)
+      const v = [];
+      for (let i = 0; i < 5; i++) v.push((await bridge.request('benchRhs', { n: 500000 })).ns);
+      return v.sort((a, b) => a - b)[2];
+    });
+    console.log(`wasm (Chromium worker): 4DOF RHS (table tyres): ${ns.toFixed(1)} ns per evaluation (median of 5 batches)`);
+  }
   for (const [label, name, reps, sets] of [
     ['10 s 4DOF open loop (Dunlop)', 'carsimed-constant-steer-40kmh', 20, { duration_s: 10 }],
     ['FS path 45 km/h 2DOF', 'fs-table-5-1-45kmh-2dof', 10, {}],

@@ -212,19 +212,8 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
     // The runs are independent: spread over the machine's cores (--jobs), every thread taking
     // every k-th value (the slow low speeds of a speed sweep are spread too); rows are printed
     // in order as soon as each is ready, and the first failing run stops the sweep
-    let jobs = match flags.iter().find(|f| f.0 == "--jobs") {
-        Some((_, v)) => v
-            .parse::<usize>()
-            .ok()
-            .filter(|j| (1..=256).contains(j))
-            .ok_or_else(|| {
-                Fail(format!(
-                    "--jobs must be a whole number in [1, 256], got '{v}'"
-                ))
-            })?,
-        None => std::thread::available_parallelism().map_or(1, |j| j.get()),
-    }
-    .min(n);
+    let cores = std::thread::available_parallelism().map_or(1, |j| j.get());
+    let jobs = whole_flag(&flags, "--jobs", 1, 256, cores)?.min(n);
     let mut out = std::io::stdout().lock();
     writeln!(
         out,
@@ -337,17 +326,28 @@ fn load_fis(path: &str) -> Result<Fis, Fail> {
 }
 
 fn points_flag(flags: &[(String, String)]) -> Result<usize, Fail> {
-    match flags.iter().find(|f| f.0 == "--points") {
+    whole_flag(flags, "--points", 2, 1_000_000, 101)
+}
+
+/// The whole number given with `name`, in [lo, hi], or `default` without it.
+fn whole_flag(
+    flags: &[(String, String)],
+    name: &str,
+    lo: usize,
+    hi: usize,
+    default: usize,
+) -> Result<usize, Fail> {
+    match flags.iter().find(|f| f.0 == name) {
         Some((_, v)) => v
             .parse::<usize>()
             .ok()
-            .filter(|n| (2..=1_000_000).contains(n))
+            .filter(|n| (lo..=hi).contains(n))
             .ok_or_else(|| {
                 Fail(format!(
-                    "--points must be a whole number in [2, 1000000], got '{v}'"
+                    "{name} must be a whole number in [{lo}, {hi}], got '{v}'"
                 ))
             }),
-        None => Ok(101),
+        None => Ok(default),
     }
 }
 

@@ -148,10 +148,15 @@ impl LoadTransfer {
 
 /// The 4DOF model's load transfer at state `x`.
 pub fn load_transfer(v: &Vehicle, x: &State) -> LoadTransfer {
+    transfer_with_rear_roll(v, x, v.rear_roll_at(x[IPHI]))
+}
+
+/// `load_transfer` with the rear axle's roll stiffness and damping at this roll angle given (the
+/// right-hand side has them already).
+fn transfer_with_rear_roll(v: &Vehicle, x: &State, (k_r, c_r): (f64, f64)) -> LoadTransfer {
     let (phi, p) = (x[IPHI], x[IP]);
     let (wf, wr) = v.static_axle_loads_n();
     let (msf, msr) = v.sprung_axle_masses_kg();
-    let (k_r, c_r) = v.rear_roll_at(phi);
     let elastic_f = (v.roll_front.stiffness_nm_per_rad * phi
         + v.roll_front.damping_nms_per_rad * p)
         / v.track_front_m;
@@ -200,7 +205,7 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
     // equation: Newton's method on the current pieces solves it exactly once no load leaves its
     // piece in the step (nearly always the first pass). Curved forces (Magic Formula, friction
     // ellipse) get LOAD_PASSES Newton passes.
-    let transfer = load_transfer(v, x);
+    let transfer = transfer_with_rear_roll(v, x, (k_r, c_r));
     // body-y force over the mass; sums are taken per axle (left + right) first, so a mirrored
     // manoeuvre mirrors exactly
     let lateral = |f: [f64; 4], fx: [f64; 4]| {

@@ -139,13 +139,13 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     integ.start(0.0, x);
 
     // reference 2DOF neutral-steer car (50/50 weight) for the yaw controller (ch. 7.2)
-    let ref_vehicle = {
+    let ref_vehicle = yaw_ctl.then(|| {
         let mut r = sc.vehicle.clone();
         let l = r.wheelbase_m();
         r.a_m = l / 2.0;
         r.b_m = l / 2.0;
         fixed_loads(&r)
-    };
+    });
     let mut x_ref: State = [0.0; NX];
     x_ref[IU] = sc.speed_mps;
     let mut ref_integ = Integrator::new(
@@ -455,14 +455,14 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             end_reason = "solver_failed".into();
             break;
         }
-        if yaw_ctl {
+        if let Some(ref_vehicle) = &ref_vehicle {
             let u_ref = Inputs {
                 steer_rad: closed_steer.unwrap_or(0.0),
                 ..Default::default()
             };
             let mut g = |_: f64, xx: &State| {
                 let mut a = Aux::default();
-                bicycle_2dof(&ref_vehicle, xx, &u_ref, &mut a)
+                bicycle_2dof(ref_vehicle, xx, &u_ref, &mut a)
             };
             ref_integ.advance(&mut g, t, t1, &mut x_ref, |_| {});
         }

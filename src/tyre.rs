@@ -171,27 +171,18 @@ impl TyreTable {
                     .iter()
                     .map(|r| r.iter().map(|v| v * f.force_sign).collect())
                     .collect();
-                let odd = (odd_part && symmetric_grid).then(|| {
-                    let rows: Vec<Vec<f64>> = mv
-                        .iter()
-                        .map(|r| (0..n).map(|j| 0.5 * (r[j] - r[n - 1 - j])).collect())
-                        .collect();
-                    Grid::from_rows(&rows)
-                });
+                let odd = (odd_part && symmetric_grid).then(|| symmetric_part(&mv, -1.0));
                 Some((Grid::from_rows(&mv), odd))
             }
         };
         let sym_values = (odd_part && symmetric_grid).then(|| {
+            // forces are odd in the slip, cornering stiffnesses (force / slip) even
             let s = if f.quantity == TableQuantity::LateralForceN {
                 -1.0
             } else {
                 1.0
             };
-            let rows: Vec<Vec<f64>> = values
-                .iter()
-                .map(|r| (0..n).map(|j| 0.5 * (r[j] + s * r[n - 1 - j])).collect())
-                .collect();
-            Grid::from_rows(&rows)
+            symmetric_part(&values, s)
         });
         Ok(TyreTable {
             name: f.name.clone(),
@@ -536,6 +527,19 @@ impl TableSlip {
             l
         }
     }
+}
+
+/// The odd (`s` = -1) or even (`s` = 1) part in the slip of `rows` (one row per load) on a slip
+/// grid symmetric about 0: (T(a) + s T(-a)) / 2.
+fn symmetric_part(rows: &[Vec<f64>], s: f64) -> Grid {
+    let parts: Vec<Vec<f64>> = rows
+        .iter()
+        .map(|r| {
+            let n = r.len();
+            (0..n).map(|j| 0.5 * (r[j] + s * r[n - 1 - j])).collect()
+        })
+        .collect();
+    Grid::from_rows(&parts)
 }
 
 /// (n - 1) / (last - first): multiplies x - first into a first guess of the bracket index.

@@ -166,10 +166,15 @@ export function renderParams(root, scenario, onChange) {
       const err = document.createElement('div');
       err.className = 'field-error';
       err.setAttribute('role', 'alert');
-      const commit = () => {
+      // validates the field's text and shows the message (or clears it); returns the message
+      const check = () => {
         const msg = validateField(f, input.value);
         err.textContent = msg ? `${f.label} ${msg}` : '';
         input.setAttribute('aria-invalid', msg ? 'true' : 'false');
+        return msg;
+      };
+      const commit = () => {
+        const msg = check();
         if (msg) {
           errors.set(f.key, `${f.label} ${msg}`);
           onChange(null, [...errors.values()]);
@@ -188,16 +193,8 @@ export function renderParams(root, scenario, onChange) {
       input.addEventListener('change', commit);
       // a value that came from a file or a link is checked as it is shown (the core checks it
       // again when it runs, and the page shows its message too)
-      if (f.type === 'number' && input.value !== '') {
-        const msg = validateField(f, input.value);
-        err.textContent = msg ? `${f.label} ${msg}` : '';
-        input.setAttribute('aria-invalid', msg ? 'true' : 'false');
-      }
-      if (f.type === 'number') input.addEventListener('input', () => {
-        const msg = validateField(f, input.value);
-        err.textContent = msg ? `${f.label} ${msg}` : '';
-        input.setAttribute('aria-invalid', msg ? 'true' : 'false');
-      });
+      if (f.type === 'number' && input.value !== '') check();
+      if (f.type === 'number') input.addEventListener('input', check);
       row.append(label, input, unit, err);
       fs.append(row);
     }

@@ -20,7 +20,7 @@ pub fn rhs_4dof(n: usize) -> f64 {
     for i in 0..n {
         let mut xx = x;
         xx[IV] += i as f64 * 1e-9;
-        s += derivatives(ModelKind::FourDof, &sc.vehicle, &xx, &u, &mut aux)[IR];
+        s += derivatives(ModelKind::FourDof, &sc.vehicle, &xx, &u, Some(&mut aux))[IR];
     }
     s
 }

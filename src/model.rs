@@ -67,9 +67,16 @@ pub struct Aux {
     pub aligning_moment_nm: f64,
 }
 
-/// dx/dt of the chosen model.
+/// dx/dt of the chosen model; `aux`, if given, receives the quantities computed on the way (the
+/// output channels need them, the solver's stages do not).
 #[inline]
-pub fn derivatives(kind: ModelKind, v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
+pub fn derivatives(
+    kind: ModelKind,
+    v: &Vehicle,
+    x: &State,
+    u: &Inputs,
+    aux: Option<&mut Aux>,
+) -> State {
     match kind {
         ModelKind::TwoDof => bicycle_2dof(v, x, u, aux),
         ModelKind::FourDof => roll_4dof(v, x, u, aux),
@@ -94,7 +101,7 @@ pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
 }
 
 /// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U).
-pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
+pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
     let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
     let (wf, wr) = v.static_axle_loads_n();
     // an axle carries two tyres, each at half the axle load
@@ -117,14 +124,16 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State 
     let lat = (fyf * cd + fyr + fxf * sd) / v.mass_kg;
     dx[IV] = lat - x[IR] * x[IU];
     dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd + mz_tyres) / v.izz_kgm2;
-    *aux = Aux {
-        fz_n: [wf / 2.0, wf / 2.0, wr / 2.0, wr / 2.0],
-        fy_n: [ff, ff, fr, fr],
-        slip_rad: [af, af, ar, ar],
-        lat_acc_mps2: lat,
-        tyre_clamped: c1 || c2,
-        aligning_moment_nm: mz_tyres,
-    };
+    if let Some(aux) = aux {
+        *aux = Aux {
+            fz_n: [wf / 2.0, wf / 2.0, wr / 2.0, wr / 2.0],
+            fy_n: [ff, ff, fr, fr],
+            slip_rad: [af, af, ar, ar],
+            lat_acc_mps2: lat,
+            tyre_clamped: c1 || c2,
+            aligning_moment_nm: mz_tyres,
+        };
+    }
     dx
 }
 
@@ -177,7 +186,7 @@ fn transfer_with_rear_roll(v: &Vehicle, x: &State, (k_r, c_r): (f64, f64)) -> Lo
 }
 
 /// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads.
-pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
+pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
     let (phi, p) = (x[IPHI], x[IP]);
     // roll steer (HANDSIM's Data Entry): the front wheels steer by roll_steer[0] * phi on top of
     // the steering, the rear wheels by roll_steer[1] * phi
@@ -315,13 +324,15 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: &mut Aux) -> State {
         - (v.roll_front.damping_nms_per_rad + c_r) * p
         - (v.roll_front.stiffness_nm_per_rad + k_r) * phi)
         / v.ixx_kgm2;
-    *aux = Aux {
-        fz_n: fz,
-        fy_n: fy,
-        slip_rad: slip,
-        lat_acc_mps2: ay,
-        tyre_clamped: clamped,
-        aligning_moment_nm: mz_tyres,
-    };
+    if let Some(aux) = aux {
+        *aux = Aux {
+            fz_n: fz,
+            fy_n: fy,
+            slip_rad: slip,
+            lat_acc_mps2: ay,
+            tyre_clamped: clamped,
+            aligning_moment_nm: mz_tyres,
+        };
+    }
     dx
 }

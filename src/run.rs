@@ -269,7 +269,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
 
         // ---- record the sample at t
         let mut aux = Aux::default();
-        let dx = derivatives(sc.model, v, &x, &u_now, &mut aux);
+        let dx = derivatives(sc.model, v, &x, &u_now, Some(&mut aux));
         // the first stage of the next step, if the integration stands at t
         integ.offer_derivative(t, dx);
         if aux.tyre_clamped {
@@ -407,12 +407,11 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             (closed_steer.is_some() && sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
                 .then_some(u_now);
         let mut f = |tt: f64, xx: &State| {
-            let mut a = Aux::default();
             let u = match held {
                 Some(u) => u,
                 None => inputs_for(tt, &controls, closed_steer),
             };
-            derivatives(sc.model, v, xx, &u, &mut a)
+            derivatives(sc.model, v, xx, &u, None)
         };
         let mut failed = None;
         let next_break = |after: f64| {
@@ -460,10 +459,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
                 steer_rad: closed_steer.unwrap_or(0.0),
                 ..Default::default()
             };
-            let mut g = |_: f64, xx: &State| {
-                let mut a = Aux::default();
-                bicycle_2dof(ref_vehicle, xx, &u_ref, &mut a)
-            };
+            let mut g = |_: f64, xx: &State| bicycle_2dof(ref_vehicle, xx, &u_ref, None);
             ref_integ.advance(&mut g, t, t1, &mut x_ref, |_| {});
         }
         step += 1;

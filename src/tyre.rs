@@ -290,10 +290,113 @@ impl TyreTable {
 
     /// Slope dFy/dalpha (N/rad) of one tyre at small slip and load `fz_n` (central difference).
     pub fn cornering_stiffness_n_per_rad(&self, fz_n: f64) -> f64 {
-        let h = 0.5;
-        let (p, _) = self.lateral_force_n(h, fz_n);
-        let (n, _) = self.lateral_force_n(-h, fz_n);
-        (p - n) / (2.0 * h) * (180.0 / std::f64::consts::PI)
+        slope_at_zero_slip(|a| self.lateral_force_n(a, fz_n).0)
+    }
+}
+
+/// dF/dalpha (N/rad) at zero slip of a tabulated force `f(slip_deg)`: the central difference
+/// over +-0.5 deg (a table's grid is about 1 deg).
+fn slope_at_zero_slip(f: impl Fn(f64) -> f64) -> f64 {
+    let h = 0.5;
+    (f(h) - f(-h)) / (2.0 * h) * (180.0 / std::f64::consts::PI)
+}
+
+/// A tyre table reduced to one wheel load (`TyreTable::at_load`): force and aligning moment as
+/// functions of the slip alone, for a model whose wheel loads never change (2DOF). A look-up
+/// gives the reduced table's values bit for bit (the same brackets, interpolation and symmetry
+/// rules, `SlipCurve::at` mirrors `TableSlip::lookup` for one load) without the general
+/// look-up's load part and its dispatch; tests: `reduced_to_one_load_matches_the_full_table`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SlipCurve {
+    table: TyreTable,
+}
+
+/// A `SlipCurve` look-up: one tyre's force and aligning moment (0 without a moment table).
+#[derive(Clone, Copy, Debug)]
+pub struct CurvePoint {
+    pub force_n: f64,
+    pub moment_nm: f64,
+    /// the slip (or the table's load) was clamped into the table
+    pub clamped: bool,
+    /// the wheel load the curve holds, N
+    pub fz_n: f64,
+}
+
+impl SlipCurve {
+    /// The curve of `table` at wheel load `fz_n`, N.
+    pub fn new(table: &TyreTable, fz_n: f64) -> SlipCurve {
+        SlipCurve {
+            table: table.at_load(fz_n),
+        }
+    }
+
+    /// The wheel load the curve holds, N.
+    pub fn load_n(&self) -> f64 {
+        self.table.load_n[0]
+    }
+
+    pub fn has_moment(&self) -> bool {
+        self.table.moment.is_some()
+    }
+
+    /// Force and moment at slip `slip_deg`.
+    #[inline]
+    pub fn at(&self, slip_deg: f64) -> CurvePoint {
+        let t = &self.table;
+        let grid = &t.slip_deg;
+        let s = slip_deg.clamp(grid[0], grid[grid.len() - 1]);
+        let mut clamped = s != slip_deg || t.load_clamped;
+        let lerp = |g: &Grid, (j, tj): (usize, f64)| g.data[j] * (1.0 - tj) + g.data[j + 1] * tj;
+        let bracket_at = |x: f64, clamped: &mut bool| {
+            let (j, tj, c) = bracket(grid, t.slip_scale, x);
+            *clamped |= c;
+            (j, tj)
+        };
+        let per_deg = t.quantity == TableQuantity::CorneringStiffnessNPerDeg;
+        let (force_n, moment_nm) = if let Some(sym) = &t.sym_values {
+            // looked up at |slip| and signed, so left and right mirror exactly
+            let at = bracket_at(s.abs(), &mut clamped);
+            let signed = |v: f64, per_deg: bool| {
+                if per_deg {
+                    v * s
+                } else if s < 0.0 {
+                    -v
+                } else {
+                    v
+                }
+            };
+            let moment = match &t.moment {
+                Some((_, Some(odd))) => signed(lerp(odd, at), false),
+                Some((mv, None)) => lerp(mv, at),
+                None => 0.0,
+            };
+            (signed(lerp(sym, at), per_deg), moment)
+        } else if t.odd_part {
+            // the two look-ups' half difference
+            let at = bracket_at(s, &mut clamped);
+            let neg_at = bracket_at(-s, &mut clamped);
+            let half_diff = |g: &Grid, per_deg: bool| {
+                let (p, n) = (lerp(g, at), lerp(g, neg_at));
+                let (p, n) = if per_deg { (p * s, n * -s) } else { (p, n) };
+                0.5 * (p - n)
+            };
+            let moment = t
+                .moment
+                .as_ref()
+                .map_or(0.0, |(mv, _)| half_diff(mv, false));
+            (half_diff(&t.grid, per_deg), moment)
+        } else {
+            let at = bracket_at(s, &mut clamped);
+            let v = lerp(&t.grid, at);
+            let moment = t.moment.as_ref().map_or(0.0, |(mv, _)| lerp(mv, at));
+            (if per_deg { v * s } else { v }, moment)
+        };
+        CurvePoint {
+            force_n,
+            moment_nm,
+            clamped,
+            fz_n: t.load_n[0],
+        }
     }
 }
 
@@ -633,6 +736,11 @@ pub enum Tyre {
         rear: TyreTable,
     },
     Magic(MagicFormula),
+    /// tables reduced to fixed wheel loads (`Tyre::at_fixed_loads`), one curve per axle
+    FixedLoad {
+        front: SlipCurve,
+        rear: SlipCurve,
+    },
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -649,6 +757,8 @@ pub enum WheelSlip<'a> {
     Table(&'a TyreTable, TableSlip),
     /// Magic Formula shape factor (times the peak force D(Fz))
     Shape(&'a MagicFormula, f64),
+    /// a tyre at its fixed load: force and moment there (asked at another load, the same)
+    Fixed(CurvePoint),
 }
 
 impl WheelSlip<'_> {
@@ -657,6 +767,10 @@ impl WheelSlip<'_> {
     pub fn moment_nm(&self, fz_n: f64) -> f64 {
         match self {
             WheelSlip::Table(t, s) => s.moment_nm(t, fz_n),
+            WheelSlip::Fixed(p) => {
+                debug_assert_eq!(fz_n, p.fz_n, "a fixed-load tyre asked at another load");
+                p.moment_nm
+            }
             _ => 0.0,
         }
     }
@@ -668,6 +782,10 @@ impl WheelSlip<'_> {
             WheelSlip::Force(f) => (*f, false),
             WheelSlip::Table(t, s) => s.force_n(t, fz_n),
             WheelSlip::Shape(m, k) => (m.peak_n(fz_n.max(0.0)) * k, false),
+            WheelSlip::Fixed(p) => {
+                debug_assert_eq!(fz_n, p.fz_n, "a fixed-load tyre asked at another load");
+                (p.force_n, p.clamped)
+            }
         }
     }
 
@@ -684,6 +802,15 @@ impl WheelSlip<'_> {
                 clamped: false,
             },
             WheelSlip::Table(t, s) => s.force_line(t, fz_n),
+            // exact at the fixed load only (the models that solve for loads never hold one)
+            WheelSlip::Fixed(p) => ForceLine {
+                force_n: p.force_n,
+                slope: 0.0,
+                fz_n,
+                lo_n: p.fz_n,
+                hi_n: p.fz_n,
+                clamped: p.clamped,
+            },
             // D(Fz) is quadratic in the load: its tangent, exact at fz_n only
             WheelSlip::Shape(m, k) => {
                 let fz = fz_n.max(0.0);
@@ -715,16 +842,20 @@ impl Tyre {
     /// Whether the tyres have aligning moments (a table with moments that the vehicle uses).
     #[inline]
     pub fn has_aligning_moment(&self) -> bool {
-        matches!(self, Tyre::Table { front, rear } if front.moment.is_some() || rear.moment.is_some())
+        match self {
+            Tyre::Table { front, rear } => front.moment.is_some() || rear.moment.is_some(),
+            Tyre::FixedLoad { front, rear } => front.has_moment() || rear.has_moment(),
+            _ => false,
+        }
     }
 
     /// This tyre with its tables reduced to fixed wheel loads (front, rear; N), for a model
     /// whose loads never change (see `TyreTable::at_load`); other kinds are returned as they are.
     pub fn at_fixed_loads(&self, front_n: f64, rear_n: f64) -> Tyre {
         match self {
-            Tyre::Table { front, rear } => Tyre::Table {
-                front: front.at_load(front_n),
-                rear: rear.at_load(rear_n),
+            Tyre::Table { front, rear } => Tyre::FixedLoad {
+                front: SlipCurve::new(front, front_n),
+                rear: SlipCurve::new(rear, rear_n),
             },
             other => other.clone(),
         }
@@ -750,6 +881,9 @@ impl Tyre {
                 WheelSlip::Table(t, t.at_slip(slip_rad.to_degrees()))
             }
             Tyre::Magic(m) => WheelSlip::Shape(m, m.shape(slip_rad)),
+            Tyre::FixedLoad { front, rear } => WheelSlip::Fixed(
+                (if axle == Axle::Front { front } else { rear }).at(slip_rad.to_degrees()),
+            ),
         }
     }
 
@@ -758,6 +892,11 @@ impl Tyre {
         match self {
             Tyre::Table { front, rear } => {
                 (if axle == Axle::Front { front } else { rear }).cornering_stiffness_n_per_rad(fz_n)
+            }
+            Tyre::FixedLoad { front, rear } => {
+                let c = if axle == Axle::Front { front } else { rear };
+                debug_assert_eq!(fz_n, c.load_n(), "a fixed-load tyre asked at another load");
+                slope_at_zero_slip(|a| c.at(a).force_n)
             }
             _ => {
                 let h = 1e-4;
@@ -788,7 +927,7 @@ mod tests {
     }
 
     /// A table reduced to one load gives the full table's force and moment at that load (to
-    /// rounding), with its clamping, for loads inside, below and above the table, in all three
+    /// rounding), with its clamping, and its `SlipCurve` gives them bit for bit, for loads inside, below and above the table, in all three
     /// slip modes (symmetric odd part, odd part on an asymmetric grid, as printed).
     #[test]
     fn reduced_to_one_load_matches_the_full_table() {
@@ -829,6 +968,15 @@ mod tests {
                         r.at_slip(slip).moment_nm(&r, fz),
                     );
                     assert!((ma - mb).abs() <= 1e-12 * (1.0 + ma.abs()));
+                    // the curve the 2DOF model uses gives the reduced table's values exactly
+                    let p = SlipCurve::new(t, fz).at(slip);
+                    assert_eq!(
+                        (p.force_n, p.clamped),
+                        (b, cb),
+                        "{} fz {fz} slip {slip}",
+                        t.name
+                    );
+                    assert_eq!(p.moment_nm, mb, "{} fz {fz} slip {slip}: moment", t.name);
                 }
             }
         }

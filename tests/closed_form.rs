@@ -228,8 +228,8 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
             ..Default::default()
         };
         let (mut a4, mut a2) = (Aux::default(), Aux::default());
-        let d4 = derivatives(ModelKind::FourDof, &sc4.vehicle, &x, &u, &mut a4);
-        let d2 = derivatives(ModelKind::TwoDof, &sc4.vehicle, &x, &u, &mut a2);
+        let d4 = derivatives(ModelKind::FourDof, &sc4.vehicle, &x, &u, Some(&mut a4));
+        let d2 = derivatives(ModelKind::TwoDof, &sc4.vehicle, &x, &u, Some(&mut a2));
         for i in [IX, IY, IPSI, IV, IR] {
             assert!(
                 (d4[i] - d2[i]).abs() <= 1e-12 * (1.0 + d2[i].abs()),
@@ -284,7 +284,7 @@ fn load_transfer_loop_is_at_its_fixed_point() {
                 drive_n: [0.0, 0.0, rnd(0.0, 0.03 * weight), rnd(0.0, 0.03 * weight)],
             };
             let mut aux = Aux::default();
-            derivatives(ModelKind::FourDof, v, &x, &u, &mut aux);
+            derivatives(ModelKind::FourDof, v, &x, &u, Some(&mut aux));
             let ay = aux.lat_acc_mps2;
             let loads = load_transfer(v, &x).at(ay);
             let (s, c) = u.steer_rad.sin_cos();
@@ -364,8 +364,8 @@ fn rhs_is_pure() {
     let mut a1 = Aux::default();
     let mut a2 = Aux::default();
     assert_eq!(
-        derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, &mut a1),
-        derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, &mut a2)
+        derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, Some(&mut a1)),
+        derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, Some(&mut a2))
     );
 }
 

@@ -97,47 +97,119 @@ pub fn reproduction_markdown() -> Result<String, String> {
         let _ = writeln!(w, "| {v} km/h | {} | {} |", hits(&a), hits(&b));
     }
 
-    // ---- the contested readings, measured
+    // ---- the contested readings (GUIDE), each a parameter, measured
     let _ = writeln!(
         w,
         "\n### Which reading reproduces ch. 5 (measured, 2DOF, Formula Student path)\n"
     );
+    let _ = writeln!(w, "Each contested reading of the GUIDE is a scenario key; every row changes one of them from the default (first row). The last column compares the distance driven with Table 5.2 at 45 and 50 km/h ({} and {} m).\n", TABLE_5_2[0].1, TABLE_5_2[2].1);
     let _ = writeln!(
         w,
-        "| reading | 10 km/h | 30 km/h | 45 km/h | 50 km/h |\n|---|---|---|---|---|"
+        "| reading | keys | 10 km/h | 30 km/h | 45 km/h | 50 km/h | distance vs Table 5.2 at 45 / 50 km/h |\n|---|---|---|---|---|---|---|"
     );
-    for (label, sets) in [
-        ("Error2 sign -1, Avon (default)", vec![]),
+    let readings: &[(&str, &[&str])] = &[
         (
-            "Error2 sign +1 (eq. 5.7 as printed), Avon",
-            vec!["driver.error2_sign=1".to_string()],
+            "default (Error2 sign -1, Avon, absolute output, 10 ms sample, reached within 0.5 m, mid-range when no rule fires, Error2 wrapped)",
+            &[],
         ),
         (
-            "Error2 sign -1, Goodyear FSAE",
-            vec!["vehicle.tyre.table=goodyear-fsae".to_string()],
+            "Error2 sign +1 (eq. 5.7 as printed)",
+            &["driver.error2_sign=1"],
         ),
+        ("Goodyear FSAE tyre", &["vehicle.tyre.table=goodyear-fsae"]),
         (
             "Error2 sign +1, Goodyear FSAE",
-            vec![
-                "driver.error2_sign=1".to_string(),
-                "vehicle.tyre.table=goodyear-fsae".to_string(),
-            ],
+            &["driver.error2_sign=1", "vehicle.tyre.table=goodyear-fsae"],
         ),
+        ("incremental output (1/s)", &["driver.output=incremental"]),
         (
-            "incremental output (1/s)",
-            vec!["driver.output=incremental".to_string()],
+            "controller sample 0.005 s (nearer \"every time step\", seed 1447)",
+            &["driver.sample_time_s=0.005", "output_dt_s=0.005"],
         ),
-    ] {
-        let mut row = format!("| {label} |");
+        ("controller sample 0.02 s", &["driver.sample_time_s=0.02"]),
+        ("controller sample 0.05 s", &["driver.sample_time_s=0.05"]),
+        ("controller sample 0.1 s", &["driver.sample_time_s=0.1"]),
+        ("reached within 0.25 m", &["driver.reach_radius_m=0.25"]),
+        ("reached within 2 m", &["driver.reach_radius_m=2"]),
+        (
+            "no rule fired: hold the last angle",
+            &["driver.no_rule=hold"],
+        ),
+        ("Error2 not wrapped", &["driver.wrap_error2=false"]),
+    ];
+    // per reading: mean |distance diff| at 45/50 km/h (%), every target hit at 10-45 km/h,
+    // worst miss at 10-45 km/h (m)
+    struct Score<'a> {
+        label: &'a str,
+        mean_diff: f64,
+        all_hit: bool,
+        worst_miss_m: f64,
+    }
+    let mut scores: Vec<Score> = Vec::new();
+    for &(label, sets) in readings {
+        let keys = if sets.is_empty() {
+            "(none)".to_string()
+        } else {
+            sets.iter()
+                .map(|k| format!("`{k}`"))
+                .collect::<Vec<_>>()
+                .join(" ")
+        };
+        let mut row = format!("| {label} | {keys} |");
+        let (mut all_hit, mut worst, mut diffs) = (true, 0.0f64, Vec::new());
         for v in [10.0, 30.0, 45.0, 50.0] {
-            let mut s = sets.clone();
+            let mut s: Vec<String> = sets.iter().map(|k| k.to_string()).collect();
             s.push(format!("speed_kmh={v}"));
             s.push("duration_s=150".into());
             let o = run_preset("fs-table-5-1-45kmh-2dof", &s)?;
             let _ = write!(row, " {}, {:.1} m |", hits(&o), o.summary.distance_m);
+            let sm = &o.summary;
+            if v <= 45.0 {
+                all_hit &= sm.targets_reached == sm.targets_total;
+                worst = sm.miss_m.iter().cloned().fold(worst, f64::max);
+            }
+            if let Some(t) = TABLE_5_2.iter().find(|t| t.0 == v) {
+                diffs.push(pct(sm.distance_m, t.1));
+            }
         }
-        let _ = writeln!(w, "{row}");
+        let _ = writeln!(w, "{row} {:+.1} % / {:+.1} % |", diffs[0], diffs[1]);
+        scores.push(Score {
+            label,
+            mean_diff: diffs.iter().map(|d| d.abs()).sum::<f64>() / diffs.len() as f64,
+            all_hit,
+            worst_miss_m: worst,
+        });
     }
+    let default = &scores[0];
+    let lost: Vec<&str> = scores
+        .iter()
+        .filter(|s| s.worst_miss_m > 5.0)
+        .map(|s| s.label)
+        .collect();
+    let close: Vec<&Score> = scores
+        .iter()
+        .filter(|s| s.all_hit && s.label != default.label)
+        .collect();
+    let spread = close
+        .iter()
+        .map(|s| (s.mean_diff - default.mean_diff).abs())
+        .fold(0.0, f64::max);
+    let best = scores
+        .iter()
+        .filter(|s| s.all_hit)
+        .min_by(|a, b| a.mean_diff.total_cmp(&b.mean_diff))
+        .expect("the default hits every target up to 45 km/h");
+    let _ = writeln!(
+        w,
+        "\nWhat decides the thesis's behaviour: with {} the pilot loses the path at or below 45 km/h (a target missed by more than 5 m), against seed 1628. The readings that keep every target up to 45 km/h ({}) drive within {:.1} % (mean |diff| at 45 and 50 km/h) of the default's {:.1} %: the thesis does not decide between them. Closest to Table 5.2 of them: **{}** ({:.1} %).",
+        lost.join(", "),
+        close.iter().map(|s| s.label).collect::<Vec<_>>().join(", "),
+        spread,
+        default.mean_diff,
+        best.label,
+        best.mean_diff
+    );
+    let _ = writeln!(w, "\nThe defaults stay: the middle of the output range when no rule fires is what MATLAB's evalfis (and so the thesis's Fuzzy Logic Controller block) outputs, \"hold\" is not; a reach radius of 2 m shortens the path by counting a target reached 2 m before the car gets there (it is then missed by up to 2 m, over our 1 m hit threshold); the 10 ms controller sample equals the output step, and the thesis's \"at every time step\" (seed 1447) is approached by 5 ms, which drives the same line (table above).");
 
     let _ = writeln!(
         w,
@@ -152,7 +224,7 @@ pub fn reproduction_markdown() -> Result<String, String> {
     )?;
     let _ = writeln!(w, "- **4DOF at 45 and 47.5 km/h (just above 5 %)**: the 4DOF runs use D2 (the thesis's 4DOF system), whose Error1/Error2 sets are narrower than D1's (zero +-1.5 deg, Low peaking at 0.5 deg): it steers harder at each target and drives a longer line. The same 4DOF car driven by D1 covers {:.2} m at 45 km/h ({:+.1} %), like our 2DOF runs; the thesis's 4DOF distance equals its 2DOF one at 45 km/h, which fits D1 rather than D2 there.", d1_45.summary.distance_m, pct(d1_45.summary.distance_m, 283.31));
     let _ = writeln!(w, "- **60 km/h (2DOF -77 %, 4DOF -28 %)**: at 60 km/h our car runs wide at target 2 by tens of metres; the targets after it are then behind the car (x' < 0) and count as passed, so the run ends early, 'completed' with misses that the summary reports. The thesis's car at 60 km/h still drove the whole path (305 m). Either its car had more grip at that speed or its advance rule was not the plain x' < 0 of 5.3.1; the tyre of the thesis is not stated (GUIDE), and the Avon table ends at 10 deg of slip.");
-    let _ = writeln!(w, "- **All our Table 5.2 distances are 3-4 % longer than the thesis's at 45-55 km/h**: our pilot passes each target and then turns, overshooting by 0.2-1 m; a longer controller sample or a smaller reach radius changes this by less than 1 %.");
+    let _ = writeln!(w, "- **All our Table 5.2 distances are 3-4 % longer than the thesis's at 45-55 km/h**: our pilot passes each target and then turns, overshooting by 0.2-1 m; no other reading of the GUIDE shortens it by more than a fraction of this (table above).");
     let _ = writeln!(w, "- **B1 at 60 km/h, 4DOF (-11.6 %)**: B1's 3DOF model lost cornering power through roll and drove 369.5 m; our 4DOF car (with the roll stiffness we had to choose, 5 deg/g, stated in the vehicle file) misses targets 2-4 by 7-9 m and the passed rule shortens the path. B1 used another controller.");
 
     // ---- B1 Table 2

@@ -96,6 +96,13 @@ pub struct Integrator {
     pub method: Method,
     pub stats: Stats,
     h: f64,
+    /// the step to try first after an input change: what the first step after the last one
+    /// proposed (0: none yet). The transient an input change starts needs smaller steps than
+    /// the motion before it: trying the step the motion had reached was rejected at every
+    /// controller sample in slow curves (a quarter of all steps at 10 km/h)
+    h_restart: f64,
+    /// the next step is the first after an input change
+    after_change: bool,
     k1: Option<State>,
     pub h_max: f64,
     // the state `advance_to` integrates (set by `start`): time, state, last accepted step
@@ -118,6 +125,8 @@ impl Integrator {
             method,
             stats: Stats::default(),
             h: 0.0,
+            h_restart: 0.0,
+            after_change: false,
             k1: None,
             h_max,
             t: 0.0,
@@ -129,6 +138,7 @@ impl Integrator {
     /// Forget the FSAL derivative (call when the inputs change discontinuously).
     pub fn inputs_changed(&mut self) {
         self.k1 = None;
+        self.after_change = true;
     }
 
     /// Sets the state that `advance_to` integrates.
@@ -282,6 +292,10 @@ impl Integrator {
             };
             self.h = self.h.min(self.h_max);
         }
+        let first_after_change = std::mem::take(&mut self.after_change);
+        if first_after_change && self.h_restart > 0.0 {
+            self.h = self.h.min(self.h_restart);
+        }
         let mut rejected_last = false;
         loop {
             let remaining = t_stop - t;
@@ -366,11 +380,13 @@ impl Integrator {
                 };
                 self.k1 = Some(k7);
                 self.stats.steps += 1;
-                let mut fac = 0.9 * m::pow(err.max(1e-10), -0.2);
-                fac = fac.clamp(0.2, 10.0);
-                if rejected_last {
-                    fac = fac.min(1.0);
-                }
+                let fac_free = (0.9 * m::pow(err.max(1e-10), -0.2)).clamp(0.2, 10.0);
+                // no growth right after a rejection (within this step's retries)
+                let fac = if rejected_last {
+                    fac_free.min(1.0)
+                } else {
+                    fac_free
+                };
                 // keep the natural step (not the clipped last one) for the next interval
                 let hn = if last && h < self.h {
                     self.h.max(h * fac)
@@ -378,6 +394,9 @@ impl Integrator {
                     h * fac
                 };
                 self.h = hn.min(self.h_max);
+                if first_after_change {
+                    self.h_restart = h * fac_free;
+                }
                 return Ok((if last { t_stop } else { t + h }, y1, dense));
             } else {
                 self.stats.rejected += 1;
@@ -419,6 +438,51 @@ mod tests {
             assert!((v - exact).abs() < 1e-8, "{i}: {v} vs {exact}");
         }
         assert!(worst_dense < 1e-7, "dense output error {worst_dense}");
+    }
+
+    /// A fast first-order lag driven by an input held for 10 ms at a time (a controller's zero-
+    /// order hold, each sample a new value): every sample restarts the transient. The first step
+    /// after each change starts from what the last first step proposed, so the steps are not
+    /// rejected sample after sample (with the step the motion had grown to, every one of these
+    /// samples began with a rejection: 400 in 400; now 13), and the state stays on the exact
+    /// solution.
+    #[test]
+    fn input_changes_do_not_cost_a_rejection_each() {
+        let lambda = 300.0;
+        let input = |k: usize| (0.03 * k as f64).sin();
+        let mut integ = Integrator::new(
+            Method::Dopri5 {
+                rel_tol: 1e-6,
+                abs_tol: 1e-9,
+            },
+            1.0,
+        );
+        let (mut t, mut exact) = (0.0, 0.0f64);
+        integ.start(0.0, [0.0; NX]);
+        let samples = 400u64;
+        let mut worst: f64 = 0.0;
+        for k in 0..samples as usize {
+            let u = input(k);
+            let mut f = |_: f64, y: &State| {
+                let mut d = [0.0; NX];
+                d[0] = -lambda * (y[0] - u);
+                d
+            };
+            integ.inputs_changed();
+            let t1 = t + 0.01;
+            let y = integ.advance_to(&mut f, t1, t1).unwrap();
+            exact = u + (exact - u) * (-lambda * 0.01f64).exp();
+            worst = worst.max((y[0] - exact).abs());
+            t = t1;
+        }
+        let s = integ.stats;
+        assert!(
+            s.rejected * 20 < samples,
+            "{} rejected steps in {samples} samples ({} steps)",
+            s.rejected,
+            s.steps
+        );
+        assert!(worst < 1e-5, "worst error {worst}");
     }
 
     #[test]

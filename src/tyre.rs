@@ -308,7 +308,20 @@ fn slope_at_zero_slip(f: impl Fn(f64) -> f64) -> f64 {
 /// look-up's load part and its dispatch; tests: `reduced_to_one_load_matches_the_full_table`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SlipCurve {
-    table: TyreTable,
+    /// the table's slip grid, degrees, and its bracket guess scale
+    slip_deg: Vec<f64>,
+    slip_scale: f64,
+    mode: SlipMode,
+    /// the values are cornering stiffness per degree (times the slip gives the force)
+    per_deg: bool,
+    /// the values on the slip grid at the load: in `Symmetric` mode the odd (force) or even
+    /// (cornering stiffness) part, otherwise the table as printed
+    force: Vec<f64>,
+    /// the aligning moment likewise (its odd part in `Symmetric` mode); None without one
+    moment: Option<Vec<f64>>,
+    /// the load lies outside the original table: every look-up reports clamping
+    load_clamped: bool,
+    load_n: f64,
 }
 
 /// A `SlipCurve` look-up: one tyre's force and aligning moment (0 without a moment table).
@@ -325,79 +338,109 @@ pub struct CurvePoint {
 impl SlipCurve {
     /// The curve of `table` at wheel load `fz_n`, N.
     pub fn new(table: &TyreTable, fz_n: f64) -> SlipCurve {
+        let t = table.at_load(fz_n);
+        let mode = if t.sym_values.is_some() {
+            SlipMode::Symmetric
+        } else if t.odd_part {
+            SlipMode::OddPart
+        } else {
+            SlipMode::AsPrinted
+        };
+        let row = |g: &Grid| g.data[..t.slip_deg.len()].to_vec();
         SlipCurve {
-            table: table.at_load(fz_n),
+            force: row(t.sym_values.as_ref().unwrap_or(&t.grid)),
+            // on a symmetric grid the odd part of the moment exists with the force's
+            moment: t
+                .moment
+                .as_ref()
+                .map(|(mv, odd)| row(odd.as_ref().unwrap_or(mv))),
+            per_deg: t.quantity == TableQuantity::CorneringStiffnessNPerDeg,
+            slip_scale: t.slip_scale,
+            mode,
+            load_clamped: t.load_clamped,
+            load_n: t.load_n[0],
+            slip_deg: t.slip_deg,
         }
     }
 
     /// The wheel load the curve holds, N.
     pub fn load_n(&self) -> f64 {
-        self.table.load_n[0]
+        self.load_n
     }
 
     pub fn has_moment(&self) -> bool {
-        self.table.moment.is_some()
+        self.moment.is_some()
     }
 
-    /// Force and moment at slip `slip_deg`.
+    /// Force and moment at slip `slip_deg`: `TableSlip`'s look-up on a table of one load,
+    /// written out (its brackets, interpolation and symmetry rules, so bit for bit the same).
     #[inline]
     pub fn at(&self, slip_deg: f64) -> CurvePoint {
-        let t = &self.table;
-        let grid = &t.slip_deg;
-        let s = slip_deg.clamp(grid[0], grid[grid.len() - 1]);
-        let mut clamped = s != slip_deg || t.load_clamped;
-        let lerp = |g: &Grid, (j, tj): (usize, f64)| g.data[j] * (1.0 - tj) + g.data[j + 1] * tj;
-        let bracket_at = |x: f64, clamped: &mut bool| {
-            let (j, tj, c) = bracket(grid, t.slip_scale, x);
-            *clamped |= c;
-            (j, tj)
-        };
-        let per_deg = t.quantity == TableQuantity::CorneringStiffnessNPerDeg;
-        let (force_n, moment_nm) = if let Some(sym) = &t.sym_values {
-            // looked up at |slip| and signed, so left and right mirror exactly
-            let at = bracket_at(s.abs(), &mut clamped);
-            let signed = |v: f64, per_deg: bool| {
-                if per_deg {
-                    v * s
-                } else if s < 0.0 {
-                    -v
-                } else {
-                    v
-                }
-            };
-            let moment = match &t.moment {
-                Some((_, Some(odd))) => signed(lerp(odd, at), false),
-                Some((mv, None)) => lerp(mv, at),
-                None => 0.0,
-            };
-            (signed(lerp(sym, at), per_deg), moment)
-        } else if t.odd_part {
-            // the two look-ups' half difference
-            let at = bracket_at(s, &mut clamped);
-            let neg_at = bracket_at(-s, &mut clamped);
-            let half_diff = |g: &Grid, per_deg: bool| {
-                let (p, n) = (lerp(g, at), lerp(g, neg_at));
-                let (p, n) = if per_deg { (p * s, n * -s) } else { (p, n) };
-                0.5 * (p - n)
-            };
-            let moment = t
-                .moment
-                .as_ref()
-                .map_or(0.0, |(mv, _)| half_diff(mv, false));
-            (half_diff(&t.grid, per_deg), moment)
-        } else {
-            let at = bracket_at(s, &mut clamped);
-            let v = lerp(&t.grid, at);
-            let moment = t.moment.as_ref().map_or(0.0, |(mv, _)| lerp(mv, at));
-            (if per_deg { v * s } else { v }, moment)
+        let g = &self.slip_deg;
+        let (lo, hi) = (g[0], g[g.len() - 1]);
+        let s = slip_deg.clamp(lo, hi);
+        let mut clamped = s != slip_deg || self.load_clamped;
+        let lerp = |v: &[f64], (j, t): (usize, f64)| v[j] * (1.0 - t) + v[j + 1] * t;
+        let scaled = |v: f64, by: f64| if self.per_deg { v * by } else { v };
+        let (force_n, moment_nm) = match self.mode {
+            SlipMode::Symmetric => {
+                // looked up at |slip| and signed, so left and right mirror exactly
+                let at = segment(g, self.slip_scale, s.abs());
+                let signed = |v: f64| if s < 0.0 { -v } else { v };
+                let f = lerp(&self.force, at);
+                (
+                    if self.per_deg { f * s } else { signed(f) },
+                    self.moment.as_ref().map_or(0.0, |m| signed(lerp(m, at))),
+                )
+            }
+            SlipMode::OddPart => {
+                // the half difference of the look-ups at s and -s
+                let neg = (-s).clamp(lo, hi);
+                clamped |= neg != -s;
+                let (at, neg_at) = (
+                    segment(g, self.slip_scale, s),
+                    segment(g, self.slip_scale, neg),
+                );
+                let f = 0.5
+                    * (scaled(lerp(&self.force, at), s) - scaled(lerp(&self.force, neg_at), -s));
+                let m = self
+                    .moment
+                    .as_ref()
+                    .map_or(0.0, |m| 0.5 * (lerp(m, at) - lerp(m, neg_at)));
+                (f, m)
+            }
+            SlipMode::AsPrinted => {
+                let at = segment(g, self.slip_scale, s);
+                (
+                    scaled(lerp(&self.force, at), s),
+                    self.moment.as_ref().map_or(0.0, |m| lerp(m, at)),
+                )
+            }
         };
         CurvePoint {
             force_n,
             moment_nm,
             clamped,
-            fz_n: t.load_n[0],
+            fz_n: self.load_n,
         }
     }
+}
+
+/// `bracket` for an `x` known to lie within the sorted grid `v` (`scale` from `guess_scale`):
+/// the index i with v[i] <= x < v[i+1] (n - 2 at the last point) and the fraction, the same
+/// values `bracket` gives, without its end cases.
+#[inline(always)]
+fn segment(v: &[f64], scale: f64, x: f64) -> (usize, f64) {
+    let n = v.len();
+    // (x - v[0]) * scale lies in [0, n - 1]: the u32 conversion is exact and cheaper
+    let mut i = (((x - v[0]) * scale) as u32 as usize).min(n - 2);
+    while i > 0 && v[i] > x {
+        i -= 1;
+    }
+    while i < n - 2 && v[i + 1] <= x {
+        i += 1;
+    }
+    (i, (x - v[i]) / (v[i + 1] - v[i]))
 }
 
 /// Bilinear interpolation of `v[load][slip]` with the point clamped into the grid; (value, clamped).

@@ -45,6 +45,32 @@ pub struct Inputs {
     pub drive_n: [f64; 4],
     /// brake force per wheel (positive, opposing motion), N
     pub brake_n: [f64; 4],
+    /// (sin, cos) of `steer_rad` when the inputs are held over many evaluations (`held`), so
+    /// that a controller sample pays for them once; None: the model computes them
+    pub steer_sin_cos: Option<(f64, f64)>,
+}
+
+impl Inputs {
+    /// These inputs with the sine and cosine of the steer angle computed once, for inputs that
+    /// stay the same over many right-hand-side evaluations.
+    pub fn held(self) -> Inputs {
+        Inputs {
+            steer_sin_cos: Some(m::sin_cos(self.steer_rad)),
+            ..self
+        }
+    }
+
+    /// (sin, cos) of the steer angle plus `extra_rad` (roll steer).
+    #[inline]
+    fn steer_sin_cos_plus(&self, extra_rad: f64) -> (f64, f64) {
+        match self.steer_sin_cos {
+            Some(sc) if extra_rad == 0.0 => {
+                debug_assert_eq!(sc, m::sin_cos(self.steer_rad), "stale steer_sin_cos");
+                sc
+            }
+            _ => m::sin_cos(self.steer_rad + extra_rad),
+        }
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -118,7 +144,7 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
     };
     let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
-    let (sd, cd) = m::sin_cos(u.steer_rad);
+    let (sd, cd) = u.steer_sin_cos_plus(0.0);
     let mut dx = [0.0; NX];
     kinematics(x, &mut dx);
     let lat = (fyf * cd + fyr + fxf * sd) / v.mass_kg;
@@ -199,7 +225,8 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> S
         0.5 * v.camber_stiffness_n_per_rad[0] * v.camber_with_roll[0] * phi,
         0.5 * v.camber_stiffness_n_per_rad[1] * v.camber_with_roll[1] * phi,
     ];
-    let (sd, cd) = m::sin_cos(steer_f);
+    // (steer_f is the steer angle itself without front roll steer: steer + 0 * phi)
+    let (sd, cd) = u.steer_sin_cos_plus(v.roll_steer[0] * phi);
     // (most cars have no rear roll steer: skip the sine and cosine of 0)
     let (sr, cr) = if v.roll_steer[1] == 0.0 {
         (0.0, 1.0)

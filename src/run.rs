@@ -405,7 +405,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         // (open-loop steering, speed schedules and pulses depend on the time)
         let held =
             (closed_steer.is_some() && sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
-                .then_some(u_now);
+                .then(|| u_now.held());
         let mut f = |tt: f64, xx: &State| {
             let u = match held {
                 Some(u) => u,

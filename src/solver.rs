@@ -186,10 +186,11 @@ impl Integrator {
         let span = (t_stop - self.t).abs().max(1.0);
         while t_out - self.t > 1e-12 * span {
             let (t, y) = (self.t, self.y);
-            let (t1, y1, d) = self.dopri5_step(f, t, &y, t_stop, span)?;
+            // the dense output only of a step that ends past t_out (the only one read)
+            let (t1, y1, d) = self.dopri5_step(f, t, &y, t_stop, span, t_out)?;
             self.t = t1;
             self.y = y1;
-            self.dense = Some(d);
+            self.dense = d;
         }
         Ok(match &self.dense {
             Some(d) if t_out < self.t && t_out >= d.t0 => d.at(t_out),
@@ -242,9 +243,11 @@ impl Integrator {
                 let span = (t1 - t0).max(1.0);
                 let mut t = t0;
                 while t1 - t > 1e-12 * span {
-                    match self.dopri5_step(f, t, y, t1, span) {
+                    match self.dopri5_step(f, t, y, t1, span, f64::NEG_INFINITY) {
                         Ok((tn, yn, d)) => {
-                            on_step(&d);
+                            if let Some(d) = &d {
+                                on_step(d);
+                            }
                             t = tn;
                             *y = yn;
                         }
@@ -258,6 +261,8 @@ impl Integrator {
 
     /// One accepted dopri5 step from (t, y), ending at `t_stop` at the latest (exactly there
     /// if the step reaches it). Keeps the step size and the FSAL derivative for the next step.
+    /// Its dense output is built only if the step ends after `dense_after` (a controller's
+    /// steps end on the samples: nothing is read inside them).
     fn dopri5_step<F: FnMut(f64, &State) -> State>(
         &mut self,
         f: &mut F,
@@ -265,7 +270,8 @@ impl Integrator {
         y: &State,
         t_stop: f64,
         span: f64,
-    ) -> Result<(f64, State, Dense), String> {
+        dense_after: f64,
+    ) -> Result<(f64, State, Option<Dense>), String> {
         let Method::Dopri5 {
             rel_tol: rtol,
             abs_tol: atol,
@@ -358,26 +364,29 @@ impl Integrator {
                 continue;
             }
             if err <= 1.0 {
-                let ydiff: State = std::array::from_fn(|i| y1[i] - y[i]);
-                let bspl: State = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
-                let dense = Dense {
-                    t0: t,
-                    h,
-                    r: [
-                        *y,
-                        ydiff,
-                        bspl,
-                        std::array::from_fn(|i| ydiff[i] - h * k7[i] - bspl[i]),
-                        std::array::from_fn(|i| {
-                            h * (D1 * k1[i]
-                                + D3 * k3[i]
-                                + D4 * k4[i]
-                                + D5 * k5[i]
-                                + D6 * k6[i]
-                                + D7 * k7[i])
-                        }),
-                    ],
-                };
+                let t_end = if last { t_stop } else { t + h };
+                let dense = (t_end > dense_after).then(|| {
+                    let ydiff: State = std::array::from_fn(|i| y1[i] - y[i]);
+                    let bspl: State = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
+                    Dense {
+                        t0: t,
+                        h,
+                        r: [
+                            *y,
+                            ydiff,
+                            bspl,
+                            std::array::from_fn(|i| ydiff[i] - h * k7[i] - bspl[i]),
+                            std::array::from_fn(|i| {
+                                h * (D1 * k1[i]
+                                    + D3 * k3[i]
+                                    + D4 * k4[i]
+                                    + D5 * k5[i]
+                                    + D6 * k6[i]
+                                    + D7 * k7[i])
+                            }),
+                        ],
+                    }
+                });
                 self.k1 = Some(k7);
                 self.stats.steps += 1;
                 let fac_free = (0.9 * m::pow(err.max(1e-10), -0.2)).clamp(0.2, 10.0);
@@ -397,7 +406,7 @@ impl Integrator {
                 if first_after_change {
                     self.h_restart = h * fac_free;
                 }
-                return Ok((if last { t_stop } else { t + h }, y1, dense));
+                return Ok((t_end, y1, dense));
             } else {
                 self.stats.rejected += 1;
                 self.h = h * (0.9 * m::pow(err, -0.2)).max(0.2);

@@ -12,7 +12,7 @@
 //! exactly by Newton's method on the pieces; curved forces get `LOAD_PASSES` Newton passes.
 
 use crate::math as m;
-use crate::tyre::{Axle, ForceLine, G_MPS2};
+use crate::tyre::{Axle, ForceLine, Tyre, G_MPS2};
 use crate::vehicle::Vehicle;
 
 pub const NX: usize = 8;
@@ -131,16 +131,25 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
     let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
     let (wf, wr) = v.static_axle_loads_n();
     // an axle carries two tyres, each at half the axle load
-    let (sf, sr) = (
-        v.tyre.at_slip(Axle::Front, af),
-        v.tyre.at_slip(Axle::Rear, ar),
-    );
-    let (ff, c1) = sf.force_n(wf / 2.0);
-    let (fr, c2) = sr.force_n(wr / 2.0);
-    let mz_tyres = if v.tyre.has_aligning_moment() {
-        2.0 * (sf.moment_nm(wf / 2.0) + sr.moment_nm(wr / 2.0))
+    let (ff, fr, clamped, mz_tyres) = if let Tyre::FixedLoad { front, rear } = &v.tyre {
+        // the tables reduced to these loads once (a run's 2DOF car): the same values as the
+        // general path below, without its dispatch
+        let (p, q) = (front.at(af.to_degrees()), rear.at(ar.to_degrees()));
+        let mz = 2.0 * (p.moment_nm + q.moment_nm);
+        (p.force_n, q.force_n, p.clamped || q.clamped, mz)
     } else {
-        0.0
+        let (sf, sr) = (
+            v.tyre.at_slip(Axle::Front, af),
+            v.tyre.at_slip(Axle::Rear, ar),
+        );
+        let (ff, c1) = sf.force_n(wf / 2.0);
+        let (fr, c2) = sr.force_n(wr / 2.0);
+        let mz = if v.tyre.has_aligning_moment() {
+            2.0 * (sf.moment_nm(wf / 2.0) + sr.moment_nm(wr / 2.0))
+        } else {
+            0.0
+        };
+        (ff, fr, c1 || c2, mz)
     };
     let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
@@ -156,7 +165,7 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
             fy_n: [ff, ff, fr, fr],
             slip_rad: [af, af, ar, ar],
             lat_acc_mps2: lat,
-            tyre_clamped: c1 || c2,
+            tyre_clamped: clamped,
             aligning_moment_nm: mz_tyres,
         };
     }

@@ -372,9 +372,16 @@ impl SlipCurve {
         self.moment.is_some()
     }
 
+    /// `at`, not inlined: for the general look-up path (`Tyre::at_slip`), where inlining it
+    /// would grow the 4DOF right-hand side that never takes it (the 2DOF model calls `at`).
+    #[inline(never)]
+    pub fn at_outlined(&self, slip_deg: f64) -> CurvePoint {
+        self.at(slip_deg)
+    }
+
     /// Force and moment at slip `slip_deg`: `TableSlip`'s look-up on a table of one load,
     /// written out (its brackets, interpolation and symmetry rules, so bit for bit the same).
-    #[inline]
+    #[inline(always)]
     pub fn at(&self, slip_deg: f64) -> CurvePoint {
         let g = &self.slip_deg;
         let (lo, hi) = (g[0], g[g.len() - 1]);
@@ -925,7 +932,7 @@ impl Tyre {
             }
             Tyre::Magic(m) => WheelSlip::Shape(m, m.shape(slip_rad)),
             Tyre::FixedLoad { front, rear } => WheelSlip::Fixed(
-                (if axle == Axle::Front { front } else { rear }).at(slip_rad.to_degrees()),
+                (if axle == Axle::Front { front } else { rear }).at_outlined(slip_rad.to_degrees()),
             ),
         }
     }

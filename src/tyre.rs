@@ -435,11 +435,14 @@ impl SlipCurve {
 
 /// `bracket` for an `x` known to lie within the sorted grid `v` (`scale` from `guess_scale`):
 /// the index i with v[i] <= x < v[i+1] (n - 2 at the last point) and the fraction, the same
-/// values `bracket` gives, without its end cases.
+/// values `bracket` gives, without its end cases. The index is guessed as if the grid were
+/// uniform (tyre tables nearly always are), then corrected by walking, so any sorted grid
+/// gives the index a search would.
 #[inline(always)]
 fn segment(v: &[f64], scale: f64, x: f64) -> (usize, f64) {
     let n = v.len();
-    // (x - v[0]) * scale lies in [0, n - 1]: the u32 conversion is exact and cheaper
+    // (x - v[0]) * scale lies in [0, n - 1]: converted through u32, which needs none of the
+    // saturation steps of a 64-bit conversion (the same integer)
     let mut i = (((x - v[0]) * scale) as u32 as usize).min(n - 2);
     while i > 0 && v[i] > x {
         i -= 1;
@@ -717,18 +720,9 @@ fn bracket(v: &[f64], scale: f64, x: f64) -> (usize, f64, bool) {
     if x >= v[n - 1] {
         return (n - 2, 1.0, x > v[n - 1]);
     }
-    // v[0] < x < v[n-1] here: i is the one index with v[i] <= x < v[i+1]. Guessed as if the
-    // grid were uniform (tyre tables nearly always are), then corrected by walking, so any
-    // sorted grid gives the index a search would
-    let guess = ((x - v[0]) * scale) as usize;
-    let mut i = guess.min(n - 2);
-    while i > 0 && v[i] > x {
-        i -= 1;
-    }
-    while i < n - 2 && v[i + 1] <= x {
-        i += 1;
-    }
-    (i, (x - v[i]) / (v[i + 1] - v[i]), false)
+    // v[0] < x < v[n-1] here
+    let (i, t) = segment(v, scale, x);
+    (i, t, false)
 }
 
 /// Pacejka Magic Formula (lateral): Fy = D sin(C atan(B a - E (B a - atan(B a)))), a in rad,

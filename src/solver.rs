@@ -187,10 +187,9 @@ impl Integrator {
         while t_out - self.t > 1e-12 * span {
             let (t, y) = (self.t, self.y);
             // the dense output only of a step that ends past t_out (the only one read)
-            let (t1, y1, d) = self.dopri5_step(f, t, &y, t_stop, span, t_out)?;
+            let (t1, y1) = self.dopri5_step(f, t, &y, t_stop, span, t_out)?;
             self.t = t1;
             self.y = y1;
-            self.dense = d;
         }
         Ok(match &self.dense {
             Some(d) if t_out < self.t && t_out >= d.t0 => d.at(t_out),
@@ -244,8 +243,8 @@ impl Integrator {
                 let mut t = t0;
                 while t1 - t > 1e-12 * span {
                     match self.dopri5_step(f, t, y, t1, span, f64::NEG_INFINITY) {
-                        Ok((tn, yn, d)) => {
-                            if let Some(d) = &d {
+                        Ok((tn, yn)) => {
+                            if let Some(d) = &self.dense {
                                 on_step(d);
                             }
                             t = tn;
@@ -261,8 +260,9 @@ impl Integrator {
 
     /// One accepted dopri5 step from (t, y), ending at `t_stop` at the latest (exactly there
     /// if the step reaches it). Keeps the step size and the FSAL derivative for the next step.
-    /// Its dense output is built only if the step ends after `dense_after` (a controller's
-    /// steps end on the samples: nothing is read inside them).
+    /// Its dense output (`self.dense`) is built only if the step ends after `dense_after` (a
+    /// controller's steps end on the samples: nothing is read inside them); it is written in
+    /// place, as moving a result that holds it copied its 320 bytes at every step.
     fn dopri5_step<F: FnMut(f64, &State) -> State>(
         &mut self,
         f: &mut F,
@@ -271,7 +271,7 @@ impl Integrator {
         t_stop: f64,
         span: f64,
         dense_after: f64,
-    ) -> Result<(f64, State, Option<Dense>), String> {
+    ) -> Result<(f64, State), String> {
         let Method::Dopri5 {
             rel_tol: rtol,
             abs_tol: atol,
@@ -365,7 +365,7 @@ impl Integrator {
             }
             if err <= 1.0 {
                 let t_end = if last { t_stop } else { t + h };
-                let dense = (t_end > dense_after).then(|| {
+                self.dense = (t_end > dense_after).then(|| {
                     let ydiff: State = std::array::from_fn(|i| y1[i] - y[i]);
                     let bspl: State = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
                     Dense {
@@ -389,7 +389,13 @@ impl Integrator {
                 });
                 self.k1 = Some(k7);
                 self.stats.steps += 1;
-                let fac_free = (0.9 * m::pow(err.max(1e-10), -0.2)).clamp(0.2, 10.0);
+                // below 5.9e-6, 0.9 err^-0.2 > 10.0008: the clamp decides, and the power (a
+                // fifth of a step's own cost) is not needed (steps on straights are there)
+                let fac_free = if err < 5.9e-6 {
+                    10.0
+                } else {
+                    (0.9 * m::pow(err.max(1e-10), -0.2)).clamp(0.2, 10.0)
+                };
                 // no growth right after a rejection (within this step's retries)
                 let fac = if rejected_last {
                     fac_free.min(1.0)
@@ -406,7 +412,7 @@ impl Integrator {
                 if first_after_change {
                     self.h_restart = h * fac_free;
                 }
-                return Ok((t_end, y1, dense));
+                return Ok((t_end, y1));
             } else {
                 self.stats.rejected += 1;
                 self.h = h * (0.9 * m::pow(err, -0.2)).max(0.2);

@@ -407,11 +407,15 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             (closed_steer.is_some() && sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
                 .then(|| u_now.held());
         let mut f = |tt: f64, xx: &State| {
-            let u = match held {
+            let at_t;
+            let u = match &held {
                 Some(u) => u,
-                None => inputs_for(tt, &controls, closed_steer),
+                None => {
+                    at_t = inputs_for(tt, &controls, closed_steer);
+                    &at_t
+                }
             };
-            derivatives(sc.model, v, xx, &u, None)
+            derivatives(sc.model, v, xx, u, None)
         };
         let mut failed = None;
         let next_break = |after: f64| {

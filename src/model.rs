@@ -134,6 +134,7 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
     let (ff, fr, clamped, mz_tyres) = if let Tyre::FixedLoad { front, rear } = &v.tyre {
         // the tables reduced to these loads once (a run's 2DOF car): the same values as the
         // general path below, without its dispatch
+        debug_assert_eq!((front.load_n(), rear.load_n()), (wf / 2.0, wr / 2.0));
         let (p, q) = (front.at(af.to_degrees()), rear.at(ar.to_degrees()));
         let mz = 2.0 * (p.moment_nm + q.moment_nm);
         (p.force_n, q.force_n, p.clamped || q.clamped, mz)

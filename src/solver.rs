@@ -98,8 +98,8 @@ pub struct Integrator {
     h: f64,
     /// the step to try first after an input change: what the first step after the last one
     /// proposed (0: none yet). The transient an input change starts needs smaller steps than
-    /// the motion before it: trying the step the motion had reached was rejected at every
-    /// controller sample in slow curves (a quarter of all steps at 10 km/h)
+    /// the motion before it: trying the step the motion had reached was rejected at nearly
+    /// every controller sample in slow curves (6,321 of 33,856 step attempts at 10 km/h)
     h_restart: f64,
     /// the next step is the first after an input change
     after_change: bool,

@@ -4,7 +4,7 @@
 //! evaluated inside the right-hand side (with step boundaries at their corners); the driver runs
 //! every `driver.sample_time_s` and its outputs are held in between (zero-order hold).
 
-use crate::driver::targets::{pilot_inputs, point_segment_distance, point_segment_distance_sq};
+use crate::driver::targets::{pilot_inputs, point_segment_distance_sq};
 use crate::driver::{Controls, Feedback, FuzzyPilot};
 use crate::math as m;
 use crate::model::*;
@@ -602,11 +602,14 @@ fn loss_of_control(sc: &Scenario, x: &State, beta: f64) -> Option<String> {
     }
     if sc.manoeuvre == Manoeuvre::Path {
         let q = [x[IX], x[IY]];
+        // the root of the least square: the same number as the least root (the root is
+        // monotonic and correctly rounded), one root per sample instead of one per segment
         let dev = sc
             .path_m
             .windows(2)
-            .map(|w| point_segment_distance(q, w[0], w[1]))
-            .fold(f64::INFINITY, f64::min);
+            .map(|w| point_segment_distance_sq(q, w[0], w[1]))
+            .fold(f64::INFINITY, f64::min)
+            .sqrt();
         if dev > l.max_path_deviation_m {
             return Some(format!(
                 "{dev:.1} m from the path, beyond limits.max_path_deviation_m = {}",

@@ -66,12 +66,8 @@ pub fn pilot_inputs(
     }
 }
 
-/// Shortest distance from point `q` to the segment `a`-`b`.
-pub fn point_segment_distance(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    point_segment_distance_sq(q, a, b).sqrt()
-}
-
-/// Its square (cheaper where only comparisons are needed: the per-sample miss distances).
+/// Square of the shortest distance from point `q` to the segment `a`-`b` (the callers compare
+/// squares and take one root at the end).
 pub fn point_segment_distance_sq(q: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let l2 = dx * dx + dy * dy;

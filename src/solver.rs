@@ -410,7 +410,13 @@ impl Integrator {
                 };
                 self.h = hn.min(self.h_max);
                 if first_after_change {
-                    self.h_restart = h * fac_free;
+                    // 5 % over the proposal (which carries the 0.9 safety factor): a proposal
+                    // just short of the sample then reaches it by the 10 % stretch instead of
+                    // two half steps. Measured over the 22 runs of the two 11-speed FS sweeps:
+                    // 1.00 -> 521,334 / 690,174 evaluations (2DOF / 4DOF), 1.05 -> 519,996 /
+                    // 685,056, 1.1 -> 521,280 / 697,290, 1.2 -> 566,484 / 753,762 (rejections
+                    // come back)
+                    self.h_restart = h * fac_free * 1.05;
                 }
                 return Ok((t_end, y1));
             } else {
@@ -459,8 +465,8 @@ mod tests {
     /// order hold, each sample a new value): every sample restarts the transient. The first step
     /// after each change starts from what the last first step proposed, so the steps are not
     /// rejected sample after sample (with the step the motion had grown to, every one of these
-    /// samples began with a rejection: 400 in 400; now 13), and the state stays on the exact
-    /// solution.
+    /// samples began with a rejection: 400 in 400; now 26, under a tenth), and the state stays
+    /// on the exact solution.
     #[test]
     fn input_changes_do_not_cost_a_rejection_each() {
         let lambda = 300.0;
@@ -492,7 +498,7 @@ mod tests {
         }
         let s = integ.stats;
         assert!(
-            s.rejected * 20 < samples,
+            s.rejected * 10 < samples,
             "{} rejected steps in {samples} samples ({} steps)",
             s.rejected,
             s.steps

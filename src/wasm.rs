@@ -24,12 +24,27 @@ fn set(obj: &js_sys::Object, key: &str, v: &JsValue) -> Result<(), JsValue> {
 /// Runs a scenario. Throws a JS Error with a message a person can act on for bad input.
 #[wasm_bindgen]
 pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
+    run_to_js(scenario_json, None)
+}
+
+/// `run_scenario` with only the columns named in `columns` copied out: a sweep needs the
+/// summaries only, and copying every column of every run out of wasm (about 9 MB for the
+/// 11-speed Formula Student sweep) was work and garbage for nothing.
+#[wasm_bindgen]
+pub fn run_scenario_columns(scenario_json: &str, columns: Vec<String>) -> Result<JsValue, JsValue> {
+    run_to_js(scenario_json, Some(&columns))
+}
+
+fn run_to_js(scenario_json: &str, only: Option<&[String]>) -> Result<JsValue, JsValue> {
     let out = crate::run_json(scenario_json, &[], &now_ms)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;
     let obj = js_sys::Object::new();
     let names = js_sys::Array::new();
     let cols = js_sys::Array::new();
     for (n, c) in out.columns.names.iter().zip(&out.columns.data) {
+        if only.is_some_and(|o| !o.iter().any(|w| w == n)) {
+            continue;
+        }
         names.push(&JsValue::from_str(n));
         cols.push(&js_sys::Float64Array::from(c.as_slice()));
     }

@@ -33,7 +33,6 @@ const handlers = {
     // one summary per value; progress after each run
     const base = JSON.parse(msg.scenario);
     const rows = [];
-    const traces = [];
     for (let i = 0; i < msg.values.length; i++) {
       const s = structuredClone(base);
       setPath(s, msg.key, msg.values[i]);
@@ -44,20 +43,15 @@ const handlers = {
       let summary = null;
       let err = null;
       try {
-        const res = core.run_scenario(JSON.stringify(s));
-        summary = res.summary;
-        if (msg.keepTraces) {
-          const ix = res.names.indexOf('x_m');
-          const iy = res.names.indexOf('y_m');
-          traces.push({ x: res.columns[ix], y: res.columns[iy] });
-        }
+        // the summary only: the run's columns stay in wasm
+        summary = core.run_scenario_columns(JSON.stringify(s), []).summary;
       } catch (e) {
         err = String(e.message ?? e);
       }
       rows.push({ value: msg.values[i], summary, error: err });
       self.postMessage({ id: msg.id, progress: (i + 1) / msg.values.length });
     }
-    return [{ rows, traces }, traces.flatMap((t) => [t.x.buffer, t.y.buffer])];
+    return [{ rows }, []];
   },
   async presets(msg) {
     const kinds = ['scenarios', 'vehicles', 'tyres', 'fis'];

@@ -52,6 +52,8 @@ pub struct Engine {
     term_rules: Vec<u64>,
     free_rules: Vec<u64>,
     active: Vec<u64>,
+    /// scratch: the rules that can fire on one input
+    can: Vec<u64>,
     /// per output: the rules with a consequent there
     out_rules: Vec<u64>,
     out_active: Vec<u64>,
@@ -226,6 +228,7 @@ impl Engine {
             words,
             term_rules,
             free_rules,
+            can: active.clone(),
             active: active.clone(),
             out_rules,
             out_active: active,
@@ -291,6 +294,12 @@ impl Engine {
         self.select_rules(wanted);
         let mut oor = 0u64;
         let n = self.n_in_terms;
+        let words = self.words;
+        // per input: the memberships, and the rules that can fire on it (those that name a
+        // term with membership != 0, or are free on the input); only they are evaluated, the
+        // others are exactly 0 (an AND rule with a zero membership: the product and the
+        // minimum are 0)
+        self.active.copy_from_slice(&self.relevant);
         for (i, v) in self.fis.inputs.iter().enumerate() {
             let xi = x[i];
             if xi < v.range[0] || xi > v.range[1] {
@@ -301,34 +310,34 @@ impl Engine {
                 continue;
             }
             let off = self.in_off[i];
-            for (k, t) in v.terms.iter().enumerate() {
+            let nt = v.terms.len();
+            let can = &mut self.can;
+            can.copy_from_slice(&self.free_rules[i * words..(i + 1) * words]);
+            let (mu_pos, mu_neg) = self.in_mu.split_at_mut(n);
+            let masks = self.term_rules[off * words..(off + nt) * words].chunks_exact(words);
+            for (((t, m), m_not), mask) in v
+                .terms
+                .iter()
+                .zip(&mut mu_pos[off..off + nt])
+                .zip(&mut mu_neg[off..off + nt])
+                .zip(masks)
+            {
                 let mu = t.mf.eval(xi);
-                self.in_mu[off + k] = mu;
-                self.in_mu[n + off + k] = 1.0 - mu;
+                *m = mu;
+                *m_not = 1.0 - mu;
+                // branch-free: which terms are 0 changes from call to call
+                let on = ((mu != 0.0) as u64).wrapping_neg();
+                for (c, &r) in can.iter_mut().zip(mask) {
+                    *c |= r & on;
+                }
+            }
+            for (a, &c) in self.active.iter_mut().zip(can.iter()) {
+                *a &= c;
             }
         }
         let and_prod = self.fis.and_method == AndMethod::Prod;
         let or_probor = self.fis.or_method == OrMethod::Probor;
         let (mu, ante) = (&self.in_mu, &self.ante);
-        // only the rules that can fire are evaluated; the others are exactly 0 (an AND rule
-        // with a zero membership: the product and the minimum are 0)
-        let words = self.words;
-        self.active.copy_from_slice(&self.relevant);
-        for (i, v) in self.fis.inputs.iter().enumerate() {
-            if self.relevant_inputs & (1 << i) == 0 {
-                continue;
-            }
-            let off = self.in_off[i];
-            for w in 0..words {
-                let mut can = self.free_rules[i * words + w];
-                for k in 0..v.terms.len() {
-                    // branch-free: which terms are 0 changes from call to call
-                    let on = ((mu[off + k] != 0.0) as u64).wrapping_neg();
-                    can |= self.term_rules[(off + k) * words + w] & on;
-                }
-                self.active[w] &= can;
-            }
-        }
         self.firing.iter_mut().for_each(|f| *f = 0.0);
         let arity = self.arity;
         let rules = &self.fis.rules;

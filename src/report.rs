@@ -198,7 +198,9 @@ pub fn reproduction_markdown() -> Result<String, String> {
         .iter()
         .filter(|s| s.all_hit)
         .min_by(|a, b| a.mean_diff.total_cmp(&b.mean_diff))
-        .expect("the default hits every target up to 45 km/h");
+        .map_or(("none".to_string(), f64::NAN), |s| {
+            (s.label.to_string(), s.mean_diff)
+        });
     let _ = writeln!(
         w,
         "\nWhat decides the thesis's behaviour: with {} the pilot loses the path at or below 45 km/h (a target missed by more than 5 m), against seed 1628. The readings that keep every target up to 45 km/h ({}) drive within {:.1} % (mean |diff| at 45 and 50 km/h) of the default's {:.1} %: the thesis does not decide between them. Closest to Table 5.2 of them: **{}** ({:.1} %).",
@@ -206,8 +208,8 @@ pub fn reproduction_markdown() -> Result<String, String> {
         close.iter().map(|s| s.label).collect::<Vec<_>>().join(", "),
         spread,
         default.mean_diff,
-        best.label,
-        best.mean_diff
+        best.0,
+        best.1
     );
     let _ = writeln!(w, "\nThe defaults stay: the middle of the output range when no rule fires is what MATLAB's evalfis (and so the thesis's Fuzzy Logic Controller block) outputs, \"hold\" is not; a reach radius of 2 m shortens the path by counting a target reached 2 m before the car gets there (it is then missed by up to 2 m, over our 1 m hit threshold); the 10 ms controller sample equals the output step, and the thesis's \"at every time step\" (seed 1447) is approached by 5 ms, which drives the same line (table above).");
 

@@ -12,7 +12,7 @@
 //! exactly by Newton's method on the pieces; curved forces get `LOAD_PASSES` Newton passes.
 
 use crate::math as m;
-use crate::tyre::{Axle, ForceLine, Tyre, G_MPS2};
+use crate::tyre::{Axle, ForceLine, TableSlip, Tyre, TyreTable, WheelSlip, G_MPS2};
 use crate::vehicle::Vehicle;
 
 pub const NX: usize = 8;
@@ -221,8 +221,65 @@ fn transfer_with_rear_roll(v: &Vehicle, x: &State, (k_r, c_r): (f64, f64)) -> Lo
     }
 }
 
+/// The slip part of each axle's tyre look-up, taken once per evaluation; the load passes ask it
+/// for each wheel's force line and moment.
+trait AxleSections {
+    fn line(&self, axle: usize, fz_n: f64) -> ForceLine;
+    fn moment(&self, axle: usize, fz_n: f64) -> f64;
+}
+
+/// Any tyre, through `Tyre::at_slip`.
+impl AxleSections for [WheelSlip<'_>; 2] {
+    #[inline(always)]
+    fn line(&self, axle: usize, fz_n: f64) -> ForceLine {
+        self[axle].force_line(fz_n)
+    }
+    #[inline(always)]
+    fn moment(&self, axle: usize, fz_n: f64) -> f64 {
+        self[axle].moment_nm(fz_n)
+    }
+}
+
+/// Table tyres directly: the same calls `WheelSlip` makes for them, without its dispatch in
+/// the loop.
+impl AxleSections for ([&TyreTable; 2], [TableSlip; 2]) {
+    #[inline(always)]
+    fn line(&self, axle: usize, fz_n: f64) -> ForceLine {
+        self.1[axle].force_line(self.0[axle], fz_n)
+    }
+    #[inline(always)]
+    fn moment(&self, axle: usize, fz_n: f64) -> f64 {
+        self.1[axle].moment_nm(self.0[axle], fz_n)
+    }
+}
+
 /// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads.
 pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
+    match &v.tyre {
+        Tyre::Table { front, rear } => roll_4dof_on(v, x, u, aux, |af, ar| {
+            (
+                [front, rear],
+                [
+                    front.at_slip(af.to_degrees()),
+                    rear.at_slip(ar.to_degrees()),
+                ],
+            )
+        }),
+        tyre => roll_4dof_on(v, x, u, aux, |af, ar| {
+            [tyre.at_slip(Axle::Front, af), tyre.at_slip(Axle::Rear, ar)]
+        }),
+    }
+}
+
+/// `roll_4dof` with the tyres' slip sections made by `sections(front slip, rear slip)` (rad).
+#[inline(always)]
+fn roll_4dof_on<S: AxleSections>(
+    v: &Vehicle,
+    x: &State,
+    u: &Inputs,
+    aux: Option<&mut Aux>,
+    sections: impl FnOnce(f64, f64) -> S,
+) -> State {
     let (phi, p) = (x[IPHI], x[IP]);
     // roll steer (HANDSIM's Data Entry): the front wheels steer by roll_steer[0] * phi on top of
     // the steering, the rear wheels by roll_steer[1] * phi
@@ -266,17 +323,14 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> S
     // first guess of the lateral acceleration: the steady turn r*U
     let mut ay = x[IR] * x[IU];
     // the slip part of the tyre look-ups is the same in every load pass
-    let sections = [
-        v.tyre.at_slip(Axle::Front, af),
-        v.tyre.at_slip(Axle::Rear, ar),
-    ];
+    let sections = sections(af, ar);
     for pass in 0..LOAD_PASSES {
         let raw = transfer.at(ay);
         let lines: [ForceLine; 4] = std::array::from_fn(|i| {
             if raw[i] <= 0.0 {
                 return ForceLine::lifted(raw[i]);
             }
-            let mut l = sections[i / 2].force_line(raw[i]);
+            let mut l = sections.line(i / 2, raw[i]);
             l.force_n += camber_fy[i / 2];
             if v.friction_ellipse {
                 // |Fy| <= sqrt((mu Fz)^2 - Fx^2): the tangent of the capped force
@@ -340,8 +394,8 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> S
     let fxb = (bxs[FL] + bxs[FR]) + (bxs[RL] + bxs[RR]);
     // the tyres' self-aligning moments (C5's algnmof), summed per axle like the forces
     let mz_tyres = if v.tyre.has_aligning_moment() {
-        (sections[0].moment_nm(fz[FL]) + sections[0].moment_nm(fz[FR]))
-            + (sections[1].moment_nm(fz[RL]) + sections[1].moment_nm(fz[RR]))
+        (sections.moment(0, fz[FL]) + sections.moment(0, fz[FR]))
+            + (sections.moment(1, fz[RL]) + sections.moment(1, fz[RR]))
     } else {
         0.0
     };

@@ -472,9 +472,9 @@ fn interp_load_line<const LINE: bool>(
 ) -> ForceLine {
     let loads = &t.load_n;
     let n = loads.len();
-    let (i, ti, ci) = bracket(loads, t.load_scale, load_n);
     let row = |r: usize| v.at(r, j) * (1.0 - tj) + v.at(r, j + 1) * tj;
     if !LINE {
+        let (i, ti, ci) = bracket(loads, t.load_scale, load_n);
         let value = if n == 1 {
             row(0)
         } else {
@@ -489,23 +489,31 @@ fn interp_load_line<const LINE: bool>(
             clamped: ci,
         };
     }
-    let flat = |value: f64, lo_n: f64, hi_n: f64| ForceLine {
+    // `bracket`'s end cases, each once: flat beyond the table's loads
+    let flat = |value: f64, lo_n: f64, hi_n: f64, clamped: bool| ForceLine {
         force_n: value,
         slope: 0.0,
         fz_n: load_n,
         lo_n,
         hi_n,
-        clamped: ci,
+        clamped,
     };
     if n == 1 {
-        return flat(row(0), f64::NEG_INFINITY, f64::INFINITY);
-    }
-    if load_n >= loads[n - 1] {
-        return flat(row(n - 1), loads[n - 1], f64::INFINITY);
+        return flat(row(0), f64::NEG_INFINITY, f64::INFINITY, load_n != loads[0]);
     }
     if load_n <= loads[0] {
-        return flat(row(0), f64::NEG_INFINITY, loads[0]);
+        return flat(row(0), f64::NEG_INFINITY, loads[0], load_n < loads[0]);
     }
+    if load_n >= loads[n - 1] {
+        return flat(
+            row(n - 1),
+            loads[n - 1],
+            f64::INFINITY,
+            load_n > loads[n - 1],
+        );
+    }
+    let (i, ti) = segment(loads, t.load_scale, load_n);
+    let ci = false;
     let (r0, r1) = (row(i), row(i + 1));
     ForceLine {
         force_n: r0 * (1.0 - ti) + r1 * ti,

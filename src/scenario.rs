@@ -745,9 +745,18 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
         }
     };
     // roll steer and camber with roll: rad per rad of roll, 0 by default, |value| <= limit
-    let coefficient = |key: &str, v: Option<f64>, limit: f64| {
-        within(&format!("vehicle.{key}"), v.unwrap_or(0.0), -limit, limit)
-    };
+    let coefficients =
+        |key: &str, (front, rear): (Option<f64>, Option<f64>), limit: f64| -> R<[f64; 2]> {
+            let one = |end: &str, v: Option<f64>| {
+                within(
+                    &format!("vehicle.suspension.{key}_{end}"),
+                    v.unwrap_or(0.0),
+                    -limit,
+                    limit,
+                )
+            };
+            Ok([one("front", front)?, one("rear", rear)?])
+        };
     let v = Vehicle {
         mass_kg,
         izz_kgm2: izz,
@@ -792,30 +801,19 @@ fn build_vehicle(r: &RawVehicle, four_dof: bool) -> R<Vehicle> {
         )?,
         drag_area_m2: opt("vehicle.drag_area_m2", r.drag_area_m2, 0.0)?,
         friction_ellipse: r.friction_ellipse.unwrap_or(false),
-        roll_steer: [
-            coefficient(
-                "suspension.roll_steer_front",
-                sus(|s| s.roll_steer_front),
-                1.0,
-            )?,
-            coefficient(
-                "suspension.roll_steer_rear",
-                sus(|s| s.roll_steer_rear),
-                1.0,
-            )?,
-        ],
-        camber_with_roll: [
-            coefficient(
-                "suspension.camber_with_roll_front",
+        roll_steer: coefficients(
+            "roll_steer",
+            (sus(|s| s.roll_steer_front), sus(|s| s.roll_steer_rear)),
+            1.0,
+        )?,
+        camber_with_roll: coefficients(
+            "camber_with_roll",
+            (
                 sus(|s| s.camber_with_roll_front),
-                2.0,
-            )?,
-            coefficient(
-                "suspension.camber_with_roll_rear",
                 sus(|s| s.camber_with_roll_rear),
-                2.0,
-            )?,
-        ],
+            ),
+            2.0,
+        )?,
         camber_stiffness_n_per_rad: [
             within(
                 "vehicle.tyre.camber_stiffness_front_n_per_rad",

@@ -513,7 +513,6 @@ fn interp_load_line<const LINE: bool>(
         );
     }
     let (i, ti) = segment(loads, t.load_scale, load_n);
-    let ci = false;
     let (r0, r1) = (row(i), row(i + 1));
     ForceLine {
         force_n: r0 * (1.0 - ti) + r1 * ti,
@@ -521,7 +520,7 @@ fn interp_load_line<const LINE: bool>(
         fz_n: load_n,
         lo_n: loads[i],
         hi_n: loads[i + 1],
-        clamped: ci,
+        clamped: false,
     }
 }
 

@@ -24,29 +24,28 @@ fn set(obj: &js_sys::Object, key: &str, v: &JsValue) -> Result<(), JsValue> {
 /// Runs a scenario. Throws a JS Error with a message a person can act on for bad input.
 #[wasm_bindgen]
 pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
-    run_to_js(scenario_json, None)
+    run_to_js(scenario_json, true)
 }
 
-/// `run_scenario` with only the columns named in `columns` copied out: a sweep needs the
-/// summaries only, and copying every column of every run out of wasm (about 9 MB for the
-/// 11-speed Formula Student sweep) was work and garbage for nothing.
+/// `run_scenario` with the summary only (`names` and `columns` empty): a sweep needs nothing
+/// else, and copying every column of every run out of wasm (about 9 MB for the 11-speed
+/// Formula Student sweep) was work and garbage for nothing.
 #[wasm_bindgen]
-pub fn run_scenario_columns(scenario_json: &str, columns: Vec<String>) -> Result<JsValue, JsValue> {
-    run_to_js(scenario_json, Some(&columns))
+pub fn run_summary(scenario_json: &str) -> Result<JsValue, JsValue> {
+    run_to_js(scenario_json, false)
 }
 
-fn run_to_js(scenario_json: &str, only: Option<&[String]>) -> Result<JsValue, JsValue> {
+fn run_to_js(scenario_json: &str, with_columns: bool) -> Result<JsValue, JsValue> {
     let out = crate::run_json(scenario_json, &[], &now_ms)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;
     let obj = js_sys::Object::new();
     let names = js_sys::Array::new();
     let cols = js_sys::Array::new();
-    for (n, c) in out.columns.names.iter().zip(&out.columns.data) {
-        if only.is_some_and(|o| !o.iter().any(|w| w == n)) {
-            continue;
+    if with_columns {
+        for (n, c) in out.columns.names.iter().zip(&out.columns.data) {
+            names.push(&JsValue::from_str(n));
+            cols.push(&js_sys::Float64Array::from(c.as_slice()));
         }
-        names.push(&JsValue::from_str(n));
-        cols.push(&js_sys::Float64Array::from(c.as_slice()));
     }
     set(&obj, "names", &names)?;
     set(&obj, "columns", &cols)?;

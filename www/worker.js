@@ -44,7 +44,7 @@ const handlers = {
       let err = null;
       try {
         // the summary only: the run's columns stay in wasm
-        summary = core.run_scenario_columns(JSON.stringify(s), []).summary;
+        summary = core.run_summary(JSON.stringify(s)).summary;
       } catch (e) {
         err = String(e.message ?? e);
       }

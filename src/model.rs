@@ -48,14 +48,18 @@ pub struct Inputs {
     /// (sin, cos) of `steer_rad` when the inputs are held over many evaluations (`held`), so
     /// that a controller sample pays for them once; None: the model computes them
     pub steer_sin_cos: Option<(f64, f64)>,
+    /// the heading's sine and cosine at the start of the interval the inputs are held over
+    /// (`held`): the kinematics reach the heading of every evaluation from there
+    pub heading_anchor: Option<m::SinCosAnchor>,
 }
 
 impl Inputs {
     /// These inputs with the sine and cosine of the steer angle computed once, for inputs that
-    /// stay the same over many right-hand-side evaluations.
-    pub fn held(self) -> Inputs {
+    /// stay the same over many right-hand-side evaluations, starting at heading `heading_rad`.
+    pub fn held(self, heading_rad: f64) -> Inputs {
         Inputs {
             steer_sin_cos: Some(m::sin_cos(self.steer_rad)),
+            heading_anchor: Some(m::SinCosAnchor::at(heading_rad)),
             ..self
         }
     }
@@ -109,8 +113,12 @@ pub fn derivatives(
     }
 }
 
-fn kinematics(x: &State, dx: &mut State) {
-    let (s, c) = m::sin_cos(x[IPSI]);
+#[inline]
+fn kinematics(x: &State, u: &Inputs, dx: &mut State) {
+    let (s, c) = match &u.heading_anchor {
+        Some(a) => m::sin_cos_near(x[IPSI], a),
+        None => m::sin_cos(x[IPSI]),
+    };
     dx[IX] = x[IU] * c - x[IV] * s;
     dx[IY] = x[IU] * s + x[IV] * c;
     dx[IPSI] = x[IR];
@@ -156,7 +164,7 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
     let (sd, cd) = u.steer_sin_cos_plus(0.0);
     let mut dx = [0.0; NX];
-    kinematics(x, &mut dx);
+    kinematics(x, u, &mut dx);
     let lat = (fyf * cd + fyr + fxf * sd) / v.mass_kg;
     dx[IV] = lat - x[IR] * x[IU];
     dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd + mz_tyres) / v.izz_kgm2;
@@ -404,7 +412,7 @@ fn roll_4dof_on<S: AxleSections>(
     let resist = v.rolling_resistance_coeff * v.mass_kg * G_MPS2
         + 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2 * uu * uu;
     let mut dx = [0.0; NX];
-    kinematics(x, &mut dx);
+    kinematics(x, u, &mut dx);
     dx[IU] = (fxb - resist * uu.signum()) / v.mass_kg + x[IR] * x[IV];
     dx[IV] = ay - x[IR] * uu;
     dx[IR] = mz / v.izz_kgm2;

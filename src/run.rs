@@ -267,9 +267,21 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         }
         let u_now = inputs_for(t, &controls, closed_steer);
 
+        // the driver's inputs are held until its next sample: the same for every evaluation
+        // (open-loop steering, speed schedules and pulses depend on the time)
+        let held =
+            (closed_steer.is_some() && sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
+                .then(|| u_now.held(x[IPSI]));
+
         // ---- record the sample at t
         let mut aux = Aux::default();
-        let dx = derivatives(sc.model, v, &x, &u_now, Some(&mut aux));
+        let dx = derivatives(
+            sc.model,
+            v,
+            &x,
+            held.as_ref().unwrap_or(&u_now),
+            Some(&mut aux),
+        );
         // the first stage of the next step, if the integration stands at t
         integ.offer_derivative(t, dx);
         if aux.tyre_clamped {
@@ -401,11 +413,6 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         // (controller samples, input corners); in between, dopri5 may run ahead of the
         // output samples, which are read from its dense output
         let t1 = (step + 1) as f64 * sc.output_dt_s;
-        // the driver's inputs are held until its next sample: the same for every evaluation
-        // (open-loop steering, speed schedules and pulses depend on the time)
-        let held =
-            (closed_steer.is_some() && sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
-                .then(|| u_now.held());
         let mut f = |tt: f64, xx: &State| {
             let at_t;
             let u = match &held {

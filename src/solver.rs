@@ -389,13 +389,7 @@ impl Integrator {
                 });
                 self.k1 = Some(k7);
                 self.stats.steps += 1;
-                // below 5.9e-6, 0.9 err^-0.2 > 10.0008: the clamp decides, and the power (a
-                // fifth of a step's own cost) is not needed (steps on straights are there)
-                let fac_free = if err < 5.9e-6 {
-                    10.0
-                } else {
-                    (0.9 * m::pow(err.max(1e-10), -0.2)).clamp(0.2, 10.0)
-                };
+                let fac_free = (0.9 * m::inv_fifth_root(err.max(1e-10))).clamp(0.2, 10.0);
                 // no growth right after a rejection (within this step's retries)
                 let fac = if rejected_last {
                     fac_free.min(1.0)
@@ -421,7 +415,7 @@ impl Integrator {
                 return Ok((t_end, y1));
             } else {
                 self.stats.rejected += 1;
-                self.h = h * (0.9 * m::pow(err, -0.2)).max(0.2);
+                self.h = h * (0.9 * m::inv_fifth_root(err)).max(0.2);
                 rejected_last = true;
             }
         }

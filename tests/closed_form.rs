@@ -282,7 +282,7 @@ fn load_transfer_loop_is_at_its_fixed_point() {
                 steer_rad: rnd(-0.1, 0.1),
                 brake_n: [brake, 0.3 * brake, 0.0, 0.6 * brake],
                 drive_n: [0.0, 0.0, rnd(0.0, 0.03 * weight), rnd(0.0, 0.03 * weight)],
-                steer_sin_cos: None,
+                ..Default::default()
             };
             let mut aux = Aux::default();
             derivatives(ModelKind::FourDof, v, &x, &u, Some(&mut aux));

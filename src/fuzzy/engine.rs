@@ -548,12 +548,25 @@ fn for_each_bit(mask: &[u64], mut f: impl FnMut(usize)) {
 /// Defuzzifies a sampled set as MATLAB's defuzz.m / fuzzy.c; None when the set's area is zero.
 pub fn defuzz(method: Defuzz, x: &[f64], mu: &[f64]) -> Option<f64> {
     if matches!(method, Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum) {
-        // MATLAB: sum(x .* mu) / sum(mu) (not trapz); both sums in one pass, each in order
-        let (mut total, mut num) = (0.0, 0.0);
-        for (a, b) in x.iter().zip(mu) {
-            total += b;
-            num += a * b;
+        // MATLAB: sum(x .* mu) / sum(mu) (not trapz). Both sums in four interleaved partial
+        // sums: a single running sum waits on each addition's latency (the sums are the
+        // evaluation's critical path: six outputs of D2 at every controller step); the
+        // rounding differs from one running sum by a few ulp of the result
+        let (mut total, mut num) = ([0.0f64; 4], [0.0f64; 4]);
+        let (xc, mc) = (x.chunks_exact(4), mu.chunks_exact(4));
+        let (xr, mr) = (xc.remainder(), mc.remainder());
+        for (a, b) in xc.zip(mc) {
+            for l in 0..4 {
+                total[l] += b[l];
+                num[l] += a[l] * b[l];
+            }
         }
+        for (l, (a, b)) in xr.iter().zip(mr).enumerate() {
+            total[l] += b;
+            num[l] += a * b;
+        }
+        let total = (total[0] + total[1]) + (total[2] + total[3]);
+        let num = (num[0] + num[1]) + (num[2] + num[3]);
         return (total > 0.0).then(|| num / total);
     }
     let total: f64 = mu.iter().sum();

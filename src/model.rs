@@ -55,11 +55,11 @@ pub struct Inputs {
 
 impl Inputs {
     /// These inputs with the sine and cosine of the steer angle computed once, for inputs that
-    /// stay the same over many right-hand-side evaluations, starting at heading `heading_rad`.
-    pub fn held(self, heading_rad: f64) -> Inputs {
+    /// stay the same over many right-hand-side evaluations, starting at heading `heading`.
+    pub fn held(self, heading: m::SinCosAnchor) -> Inputs {
         Inputs {
             steer_sin_cos: Some(m::sin_cos(self.steer_rad)),
-            heading_anchor: Some(m::SinCosAnchor::at(heading_rad)),
+            heading_anchor: Some(heading),
             ..self
         }
     }

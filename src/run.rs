@@ -4,7 +4,7 @@
 //! evaluated inside the right-hand side (with step boundaries at their corners); the driver runs
 //! every `driver.sample_time_s` and its outputs are held in between (zero-order hold).
 
-use crate::driver::targets::{pilot_inputs, point_segment_distance_sq};
+use crate::driver::targets::{pilot_inputs_at, point_segment_distance_sq};
 use crate::driver::{Controls, Feedback, FuzzyPilot};
 use crate::math as m;
 use crate::model::*;
@@ -213,17 +213,20 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     let mut step = 0usize;
     loop {
         let t = step as f64 * sc.output_dt_s;
+        // with a driver, the heading's sine and cosine: for its geometry, and the anchor from
+        // which the right-hand side reaches the headings within this sample
+        let heading = pilot.is_some().then(|| m::SinCosAnchor::at(x[IPSI]));
         // ---- targets: advance past those reached (within the reach radius) or passed (x' < 0),
         // then the geometry of the current one, which the driver uses at this sample
         let mut g_now = None;
         if let Some(d) = sc.driver.as_ref() {
             while k_target < sc.path_m.len() {
-                let g = pilot_inputs(
+                let g = pilot_inputs_at(
                     &sc.path_m,
                     k_target,
                     x[IX],
                     x[IY],
-                    x[IPSI],
+                    heading.map_or_else(|| m::sin_cos(x[IPSI]), |h| (h.sin, h.cos)),
                     d.wrap_error2,
                     d.error2_sign,
                 );
@@ -269,9 +272,9 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
 
         // the driver's inputs are held until its next sample: the same for every evaluation
         // (open-loop steering, speed schedules and pulses depend on the time)
-        let held =
-            (closed_steer.is_some() && sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
-                .then(|| u_now.held(x[IPSI]));
+        let held = heading
+            .filter(|_| sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
+            .map(|h| u_now.held(h));
 
         // ---- record the sample at t
         let mut aux = Aux::default();

@@ -8,7 +8,12 @@ use crate::math as m;
 /// Target `(x, y)` in body axes of a car at `(x_m, y_m)` with yaw `psi_rad` (5.4, 5.5).
 #[inline]
 pub fn to_body(p: [f64; 2], x_m: f64, y_m: f64, psi_rad: f64) -> (f64, f64) {
-    let (s, c) = m::sin_cos(psi_rad);
+    to_body_at(p, x_m, y_m, m::sin_cos(psi_rad))
+}
+
+/// `to_body` with the yaw given by its (sine, cosine).
+#[inline]
+fn to_body_at(p: [f64; 2], x_m: f64, y_m: f64, (s, c): (f64, f64)) -> (f64, f64) {
     let (dx, dy) = (p[0] - x_m, p[1] - y_m);
     (dx * c + dy * s, dy * c - dx * s)
 }
@@ -46,6 +51,20 @@ pub fn pilot_inputs(
     wrap: bool,
     error2_sign: f64,
 ) -> PilotInputs {
+    let yaw = m::sin_cos(psi_rad);
+    pilot_inputs_at(points, k, x_m, y_m, yaw, wrap, error2_sign)
+}
+
+/// `pilot_inputs` with the yaw given by its (sine, cosine) (the simulation has them already).
+pub fn pilot_inputs_at(
+    points: &[[f64; 2]],
+    k: usize,
+    x_m: f64,
+    y_m: f64,
+    yaw_sin_cos: (f64, f64),
+    wrap: bool,
+    error2_sign: f64,
+) -> PilotInputs {
     let p1 = points[k];
     let p2 = if k + 1 < points.len() {
         points[k + 1]
@@ -53,8 +72,8 @@ pub fn pilot_inputs(
         let p0 = points[k - 1];
         [2.0 * p1[0] - p0[0], 2.0 * p1[1] - p0[1]]
     };
-    let (x1, y1) = to_body(p1, x_m, y_m, psi_rad);
-    let (x2, y2) = to_body(p2, x_m, y_m, psi_rad);
+    let (x1, y1) = to_body_at(p1, x_m, y_m, yaw_sin_cos);
+    let (x2, y2) = to_body_at(p2, x_m, y_m, yaw_sin_cos);
     let e1 = m::atan2(y1, x1).to_degrees();
     let seg = m::atan2(y2 - y1, x2 - x1).to_degrees();
     let e2 = error2_sign * (e1 - seg);

@@ -137,16 +137,22 @@ pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
 /// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U).
 pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
     let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
-    let (wf, wr) = v.static_axle_loads_n();
-    // an axle carries two tyres, each at half the axle load
-    let (ff, fr, clamped, mz_tyres) = if let Tyre::FixedLoad { front, rear } = &v.tyre {
+    // an axle carries two tyres, each at half the axle load: (front, rear) wheel loads
+    let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = if let Tyre::FixedLoad { front, rear } =
+        &v.tyre
+    {
         // the tables reduced to these loads once (a run's 2DOF car): the same values as the
-        // general path below, without its dispatch
-        debug_assert_eq!((front.load_n(), rear.load_n()), (wf / 2.0, wr / 2.0));
+        // general path below, without its dispatch (and the loads' two divisions)
+        debug_assert_eq!(
+            (front.load_n(), rear.load_n()),
+            (v.static_axle_loads_n().0 / 2.0, v.static_axle_loads_n().1 / 2.0)
+        );
         let (p, q) = (front.at(af.to_degrees()), rear.at(ar.to_degrees()));
         let mz = 2.0 * (p.moment_nm + q.moment_nm);
-        (p.force_n, q.force_n, p.clamped || q.clamped, mz)
+        let loads = (front.load_n(), rear.load_n());
+        (p.force_n, q.force_n, p.clamped || q.clamped, mz, loads)
     } else {
+        let (wf, wr) = v.static_axle_loads_n();
         let (sf, sr) = (
             v.tyre.at_slip(Axle::Front, af),
             v.tyre.at_slip(Axle::Rear, ar),
@@ -158,7 +164,7 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
         } else {
             0.0
         };
-        (ff, fr, c1 || c2, mz)
+        (ff, fr, c1 || c2, mz, (wf / 2.0, wr / 2.0))
     };
     let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
@@ -170,7 +176,7 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
     dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd + mz_tyres) / v.izz_kgm2;
     if let Some(aux) = aux {
         *aux = Aux {
-            fz_n: [wf / 2.0, wf / 2.0, wr / 2.0, wr / 2.0],
+            fz_n: [fz_f, fz_f, fz_r, fz_r],
             fy_n: [ff, ff, fr, fr],
             slip_rad: [af, af, ar, ar],
             lat_acc_mps2: lat,

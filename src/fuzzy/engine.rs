@@ -299,6 +299,9 @@ impl Engine {
         // term with membership != 0, or are free on the input); only they are evaluated, the
         // others are exactly 0 (an AND rule with a zero membership: the product and the
         // minimum are 0)
+        // only the rules the last call evaluated can have a strength != 0
+        let firing = &mut self.firing;
+        for_each_bit(&self.active, |r| firing[r] = 0.0);
         self.active.copy_from_slice(&self.relevant);
         for (i, v) in self.fis.inputs.iter().enumerate() {
             let xi = x[i];
@@ -325,10 +328,12 @@ impl Engine {
                 let mu = t.mf.eval(xi);
                 *m = mu;
                 *m_not = 1.0 - mu;
-                // branch-free: which terms are 0 changes from call to call
-                let on = ((mu != 0.0) as u64).wrapping_neg();
-                for (c, &r) in can.iter_mut().zip(mask) {
-                    *c |= r & on;
+                // a branch: in a closed loop the inputs move little between calls, so which
+                // terms are 0 is predictable, and most are (3.6 of D1's 17 are not, on average)
+                if mu != 0.0 {
+                    for (c, &r) in can.iter_mut().zip(mask) {
+                        *c |= r;
+                    }
                 }
             }
             for (a, &c) in self.active.iter_mut().zip(can.iter()) {
@@ -338,7 +343,6 @@ impl Engine {
         let and_prod = self.fis.and_method == AndMethod::Prod;
         let or_probor = self.fis.or_method == OrMethod::Probor;
         let (mu, ante) = (&self.in_mu, &self.ante);
-        self.firing.iter_mut().for_each(|f| *f = 0.0);
         let arity = self.arity;
         let rules = &self.fis.rules;
         // each rule combines its antecedents in order; AND rules over the padded layout

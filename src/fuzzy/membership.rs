@@ -289,8 +289,10 @@ impl MembershipFn {
         }
     }
 
-    /// Membership degree at `x` (for Sugeno terms: not defined, returns 0).
-    #[inline]
+    /// Membership degree at `x` (for Sugeno terms: not defined, returns 0). The piecewise-linear
+    /// sets that nearly every system uses are evaluated inline (a call per term was a sixth of
+    /// an inference), the others out of line.
+    #[inline(always)]
     pub fn eval(&self, x: f64) -> f64 {
         use MembershipFn::*;
         match *self {
@@ -323,6 +325,14 @@ impl MembershipFn {
                 };
                 y1.min(y2)
             }
+            _ => self.eval_curved(x),
+        }
+    }
+
+    #[inline(never)]
+    fn eval_curved(&self, x: f64) -> f64 {
+        use MembershipFn::*;
+        match *self {
             Gauss { sigma, c } => gauss(x, sigma, c),
             Gauss2 { s1, c1, s2, c2 } => {
                 let l = if x <= c1 { gauss(x, s1, c1) } else { 1.0 };
@@ -361,7 +371,7 @@ impl MembershipFn {
                     (b - x) / (b - a)
                 }
             }
-            Constant { .. } | Linear { .. } => 0.0,
+            Constant { .. } | Linear { .. } | Tri { .. } | Trap { .. } => 0.0,
         }
     }
 

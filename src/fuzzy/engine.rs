@@ -65,6 +65,8 @@ pub struct Engine {
     firing: Vec<f64>,
     /// per output: the largest firing strength of each slot of `cons`
     level: Vec<Vec<f64>>,
+    /// per output: which slots of `level` the current call has set, as bits
+    touched: Vec<Vec<u64>>,
     agg: Vec<Vec<f64>>,
     /// per output: the index range of `agg` that may be non-zero
     agg_dirty: Vec<(usize, usize)>,
@@ -199,7 +201,7 @@ impl Engine {
                 out_rules[j * words + r / 64] |= 1 << (r % 64);
             }
         }
-        let level = fis
+        let level: Vec<Vec<f64>> = fis
             .outputs
             .iter()
             .map(|v| vec![0.0; 2 * v.terms.len()])
@@ -235,6 +237,10 @@ impl Engine {
             support,
             in_mu,
             firing,
+            touched: level
+                .iter()
+                .map(|l| vec![0; l.len().div_ceil(64)])
+                .collect(),
             level,
             agg_dirty,
             agg,
@@ -430,10 +436,11 @@ impl Engine {
             // as the full grid (the others are 0)
             let (mut lo, mut hi) = (self.points, 0usize);
             if self.grouped {
+                // the levels are 0 between calls (the slots a call sets are reset at its end)
+                // and the strengths >= 0, so the max keeps exactly the fired ones (a NaN
+                // strength is dropped by f64::max); `touched` marks the slots set
                 let level = &mut self.level[j];
-                level.iter_mut().for_each(|a| *a = 0.0);
-                // branch-free: the levels start at 0 and the strengths are >= 0, so the max
-                // keeps exactly the fired ones (a NaN strength is dropped by f64::max)
+                let touched = &mut self.touched[j];
                 let n_out = self.fis.outputs.len();
                 let words = self.words;
                 for (w, o) in self.out_active.iter_mut().enumerate() {
@@ -443,20 +450,27 @@ impl Engine {
                 for_each_bit(&self.out_active, |r| {
                     let w = firing[r];
                     any |= w > 0.0;
-                    let l = &mut level[cons_slot[r * n_out + j] as usize];
-                    *l = l.max(w);
+                    let slot = cons_slot[r * n_out + j] as usize;
+                    level[slot] = level[slot].max(w);
+                    touched[slot / 64] |= 1 << (slot % 64);
                 });
-                let (lp, ln) = level.split_at(level.len() / 2);
-                if any {
-                    // the implication method is chosen outside the sample loops so that they
-                    // vectorise; f64::max equals the per-rule max here (all values finite)
-                    for (k, s) in self.samples[j].iter().enumerate() {
-                        let w = lp[k];
-                        let (a, b) = self.support[j][k];
-                        if w > 0.0 && a < b {
+                let (samples, support) = (&self.samples[j], &self.support[j]);
+                let n_terms = samples.len();
+                let points = self.points;
+                // the fired slots only (slot k: term k, slot n_terms + k: its negation); the
+                // implication method is chosen outside the sample loops so that they
+                // vectorise; f64::max equals the per-rule max here (all values finite)
+                for_each_bit(touched, |slot| {
+                    let w = std::mem::take(&mut level[slot]);
+                    if w <= 0.0 {
+                        return;
+                    }
+                    if slot < n_terms {
+                        let (a, b) = support[slot];
+                        if a < b {
                             lo = lo.min(a);
                             hi = hi.max(b);
-                            let (agg, s) = (&mut agg[a..b], &s[a..b]);
+                            let (agg, s) = (&mut agg[a..b], &samples[slot][a..b]);
                             if imp_prod {
                                 agg.iter_mut()
                                     .zip(s)
@@ -467,15 +481,14 @@ impl Engine {
                                 });
                             }
                         }
-                        let w = ln[k];
-                        if w > 0.0 {
-                            (lo, hi) = (0, self.points);
-                            agg.iter_mut()
-                                .zip(s)
-                                .for_each(|(a, &mu)| *a = max_num(*a, imp(w, 1.0 - mu)));
-                        }
+                    } else {
+                        (lo, hi) = (0, points);
+                        agg.iter_mut()
+                            .zip(&samples[slot - n_terms])
+                            .for_each(|(a, &mu)| *a = max_num(*a, imp(w, 1.0 - mu)));
                     }
-                }
+                });
+                touched.iter_mut().for_each(|t| *t = 0);
             } else {
                 let probor = self.fis.agg_method == AggMethod::Probor;
                 for (r, rule) in self.fis.rules.iter().enumerate() {

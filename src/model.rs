@@ -138,14 +138,16 @@ pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
 pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
     let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
     // an axle carries two tyres, each at half the axle load: (front, rear) wheel loads
-    let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = if let Tyre::FixedLoad { front, rear } =
-        &v.tyre
+    let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = if let Tyre::FixedLoad { front, rear } = &v.tyre
     {
         // the tables reduced to these loads once (a run's 2DOF car): the same values as the
         // general path below, without its dispatch (and the loads' two divisions)
         debug_assert_eq!(
             (front.load_n(), rear.load_n()),
-            (v.static_axle_loads_n().0 / 2.0, v.static_axle_loads_n().1 / 2.0)
+            (
+                v.static_axle_loads_n().0 / 2.0,
+                v.static_axle_loads_n().1 / 2.0
+            )
         );
         let (p, q) = (front.at(af.to_degrees()), rear.at(ar.to_degrees()));
         let mz = 2.0 * (p.moment_nm + q.moment_nm);

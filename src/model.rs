@@ -127,15 +127,19 @@ fn kinematics(x: &State, u: &Inputs, dx: &mut State) {
 /// Slip angles of the front and rear axle (small-angle form of the C4/C5 code), rad.
 #[inline]
 pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
-    let uu = x[IU];
+    let inv_u = 1.0 / x[IU];
     (
-        steer_rad - (x[IV] + v.a_m * x[IR]) / uu,
-        -(x[IV] - v.b_m * x[IR]) / uu,
+        steer_rad - (x[IV] + v.a_m * x[IR]) * inv_u,
+        -(x[IV] - v.b_m * x[IR]) * inv_u,
     )
 }
 
 /// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U).
 pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
+    // the divisions by the mass and the inertia as products, their reciprocals computed first:
+    // they overlap the slip and tyre work instead of ending the evaluation's chain of
+    // dependent operations
+    let (inv_mass, inv_izz) = (1.0 / v.mass_kg, 1.0 / v.izz_kgm2);
     let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
     // an axle carries two tyres, each at half the axle load: (front, rear) wheel loads
     let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = if let Tyre::FixedLoad { front, rear } = &v.tyre
@@ -173,9 +177,9 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
     let (sd, cd) = u.steer_sin_cos_plus(0.0);
     let mut dx = [0.0; NX];
     kinematics(x, u, &mut dx);
-    let lat = (fyf * cd + fyr + fxf * sd) / v.mass_kg;
+    let lat = (fyf * cd + fyr + fxf * sd) * inv_mass;
     dx[IV] = lat - x[IR] * x[IU];
-    dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd + mz_tyres) / v.izz_kgm2;
+    dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd + mz_tyres) * inv_izz;
     if let Some(aux) = aux {
         *aux = Aux {
             fz_n: [fz_f, fz_f, fz_r, fz_r],

@@ -301,6 +301,8 @@ fn roll_4dof_on<S: AxleSections>(
     sections: impl FnOnce(f64, f64) -> S,
 ) -> State {
     let (phi, p) = (x[IPHI], x[IP]);
+    // divisions by the mass and inertias as products (as in the 2DOF model)
+    let (inv_mass, inv_izz, inv_ixx) = (1.0 / v.mass_kg, 1.0 / v.izz_kgm2, 1.0 / v.ixx_kgm2);
     // roll steer (HANDSIM's Data Entry): the front wheels steer by roll_steer[0] * phi on top of
     // the steering, the rear wheels by roll_steer[1] * phi
     let steer_f = u.steer_rad + v.roll_steer[0] * phi;
@@ -334,7 +336,7 @@ fn roll_4dof_on<S: AxleSections>(
     let lateral = |f: [f64; 4], fx: [f64; 4]| {
         (((f[FL] + f[FR]) * cd + (fx[FL] + fx[FR]) * sd)
             + ((f[RL] + f[RR]) * cr + (fx[RL] + fx[RR]) * sr))
-            / v.mass_kg
+            * inv_mass
     };
     let no_fx = [0.0; 4];
     let mut fy = [0.0; 4];
@@ -425,16 +427,16 @@ fn roll_4dof_on<S: AxleSections>(
         + 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2 * uu * uu;
     let mut dx = [0.0; NX];
     kinematics(x, u, &mut dx);
-    dx[IU] = (fxb - resist * uu.signum()) / v.mass_kg + x[IR] * x[IV];
+    dx[IU] = (fxb - resist * uu.signum()) * inv_mass + x[IR] * x[IV];
     dx[IV] = ay - x[IR] * uu;
-    dx[IR] = mz / v.izz_kgm2;
+    dx[IR] = mz * inv_izz;
     let ms = v.sprung_mass_kg();
     let d = v.roll_arm_m();
     dx[IPHI] = p;
     dx[IP] = (ms * ay * d + ms * G_MPS2 * d * phi
         - (v.roll_front.damping_nms_per_rad + c_r) * p
         - (v.roll_front.stiffness_nm_per_rad + k_r) * phi)
-        / v.ixx_kgm2;
+        * inv_ixx;
     if let Some(aux) = aux {
         *aux = Aux {
             fz_n: fz,

@@ -612,15 +612,18 @@ fn loss_of_control(sc: &Scenario, x: &State, beta: f64) -> Option<String> {
     }
     if sc.manoeuvre == Manoeuvre::Path {
         let q = [x[IX], x[IY]];
-        // the root of the least square: the same number as the least root (the root is
-        // monotonic and correctly rounded), one root per sample instead of one per segment
-        let dev = sc
-            .path_m
-            .windows(2)
-            .map(|w| point_segment_distance_sq(q, w[0], w[1]))
-            .fold(f64::INFINITY, f64::min)
-            .sqrt();
-        if dev > l.max_path_deviation_m {
+        let d_sq = |w: &[[f64; 2]]| point_segment_distance_sq(q, w[0], w[1]);
+        // beyond the limit from every segment (the test stops at the first segment within it);
+        // then the distance from the path for the message: the root of the least square, the
+        // same number as the least root (the root is monotonic and correctly rounded)
+        let far = |w: &[[f64; 2]]| d_sq(w).sqrt() > l.max_path_deviation_m;
+        if sc.path_m.windows(2).all(far) {
+            let dev = sc
+                .path_m
+                .windows(2)
+                .map(d_sq)
+                .fold(f64::INFINITY, f64::min)
+                .sqrt();
             return Some(format!(
                 "{dev:.1} m from the path, beyond limits.max_path_deviation_m = {}",
                 l.max_path_deviation_m

@@ -105,3 +105,63 @@ fn target_geometry_on_a_straight_line_of_targets() {
     let x_end = *o.columns.get("x_m").unwrap().last().unwrap();
     assert!((79.4..80.2).contains(&x_end), "{x_end}");
 }
+
+#[test]
+fn leaving_the_path_beyond_the_limit_is_lost_control() {
+    // the Formula Student path's corners are cut by a few metres between targets: a tight
+    // limit stops the run where the car first lies that far from every segment
+    let path = [
+        [0.0, 0.0],
+        [30.0, 12.0],
+        [60.0, 0.0],
+        [90.0, 8.0],
+        [120.0, 25.0],
+        [105.0, 70.0],
+        [70.0, 50.0],
+        [40.0, 80.0],
+    ];
+    // distance from the path by hand: the least over the segments of the distance to the
+    // nearest point of the segment
+    let from_path = |q: [f64; 2]| {
+        path.windows(2)
+            .map(|w| {
+                let (a, b) = (w[0], w[1]);
+                let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+                let t = (((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / (dx * dx + dy * dy))
+                    .clamp(0.0, 1.0);
+                (q[0] - a[0] - t * dx).hypot(q[1] - a[1] - t * dy)
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    for limit in [3.0, 6.0] {
+        let o = run_preset(
+            "fs-table-5-1-45kmh-2dof",
+            &[format!("limits.max_path_deviation_m={limit}")],
+        )
+        .unwrap();
+        let s = &o.summary;
+        assert!(
+            s.lost_control && s.end_reason == "lost_control",
+            "{limit}: {s:?}"
+        );
+        let (x, y) = (o.columns.get("x_m").unwrap(), o.columns.get("y_m").unwrap());
+        let n = x.len();
+        let last = from_path([x[n - 1], y[n - 1]]);
+        let before = from_path([x[n - 2], y[n - 2]]);
+        assert!(
+            last > limit && before <= limit,
+            "{limit}: {before} then {last}"
+        );
+        let w = s
+            .warnings
+            .iter()
+            .find(|w| w.contains("from the path"))
+            .unwrap();
+        assert!(
+            w.contains(&format!("{last:.1} m from the path")),
+            "{w} ({last})"
+        );
+    }
+    let o = run_preset("fs-table-5-1-45kmh-2dof", &[]).unwrap();
+    assert!(!o.summary.lost_control && o.summary.completed);
+}

@@ -320,30 +320,20 @@ impl Engine {
             }
             let off = self.in_off[i];
             let nt = v.terms.len();
-            let can = &mut self.can;
-            can.copy_from_slice(&self.free_rules[i * words..(i + 1) * words]);
             let (mu_pos, mu_neg) = self.in_mu.split_at_mut(n);
-            let masks = self.term_rules[off * words..(off + nt) * words].chunks_exact(words);
-            for (((t, m), m_not), mask) in v
-                .terms
-                .iter()
-                .zip(&mut mu_pos[off..off + nt])
-                .zip(&mut mu_neg[off..off + nt])
-                .zip(masks)
-            {
-                let mu = t.mf.eval(xi);
-                *m = mu;
-                *m_not = 1.0 - mu;
-                // a branch: in a closed loop the inputs move little between calls, so which
-                // terms are 0 is predictable, and most are (3.6 of D1's 17 are not, on average)
-                if mu != 0.0 {
-                    for (c, &r) in can.iter_mut().zip(mask) {
-                        *c |= r;
-                    }
-                }
-            }
-            for (a, &c) in self.active.iter_mut().zip(can.iter()) {
-                *a &= c;
+            let args = (
+                &v.terms[..],
+                xi,
+                &mut mu_pos[off..off + nt],
+                &mut mu_neg[off..off + nt],
+                &self.term_rules[off * words..(off + nt) * words],
+                &self.free_rules[i * words..(i + 1) * words],
+            );
+            // the masks in registers for the usual sizes (up to 128 rules), else on the heap
+            match words {
+                1 => fuzzify_input::<1>(args, &mut self.active),
+                2 => fuzzify_input::<2>(args, &mut self.active),
+                _ => fuzzify_input_any(args, &mut self.can, &mut self.active),
             }
         }
         let and_prod = self.fis.and_method == AndMethod::Prod;
@@ -531,6 +521,75 @@ impl Engine {
     }
 }
 
+type InputArgs<'a> = (
+    &'a [super::fis::Term],
+    f64,
+    &'a mut [f64],
+    &'a mut [f64],
+    &'a [u64],
+    &'a [u64],
+);
+
+/// One input's memberships (and their complements) into the `in_mu` slices, and the rules that
+/// can fire on it (the rules free on it, and those naming a term != 0) ANDed into `active`:
+/// masks of `W` words, kept in registers.
+#[inline(always)]
+fn fuzzify_input<const W: usize>(
+    (terms, xi, mu_pos, mu_neg, masks, free): InputArgs,
+    active: &mut [u64],
+) {
+    let mut can = [0u64; W];
+    can.copy_from_slice(free);
+    for (((t, m), m_not), mask) in terms
+        .iter()
+        .zip(mu_pos)
+        .zip(mu_neg)
+        .zip(masks.chunks_exact(W))
+    {
+        let mu = t.mf.eval(xi);
+        *m = mu;
+        *m_not = 1.0 - mu;
+        // a branch: in a closed loop the inputs move little between calls, so which terms
+        // are 0 is predictable, and most are (3.6 of D1's 17 are not, on average)
+        if mu != 0.0 {
+            for w in 0..W {
+                can[w] |= mask[w];
+            }
+        }
+    }
+    for w in 0..W {
+        active[w] &= can[w];
+    }
+}
+
+/// `fuzzify_input` for any number of words (`can`: scratch of that size).
+fn fuzzify_input_any(
+    (terms, xi, mu_pos, mu_neg, masks, free): InputArgs,
+    can: &mut [u64],
+    active: &mut [u64],
+) {
+    can.copy_from_slice(free);
+    let words = can.len();
+    for (((t, m), m_not), mask) in terms
+        .iter()
+        .zip(mu_pos)
+        .zip(mu_neg)
+        .zip(masks.chunks_exact(words))
+    {
+        let mu = t.mf.eval(xi);
+        *m = mu;
+        *m_not = 1.0 - mu;
+        if mu != 0.0 {
+            for (c, &r) in can.iter_mut().zip(mask) {
+                *c |= r;
+            }
+        }
+    }
+    for (a, &c) in active.iter_mut().zip(can.iter()) {
+        *a &= c;
+    }
+}
+
 /// max(a, b) for an `a` that is never NaN, written so that it compiles to the vector max
 /// instruction (f64::max's NaN handling keeps loops scalar); a NaN `b` is dropped, as by f64::max.
 #[inline(always)]
@@ -684,5 +743,39 @@ mod tests {
         }
         let manual = defuzz(Defuzz::Centroid, &b.grid[0], &agg).unwrap();
         assert_eq!(o[0], manual);
+    }
+
+    #[test]
+    fn rule_masks_of_one_two_and_more_words_agree() {
+        // D1's rules (105: 2-word masks) or 40 of them (1 word) after 128 rules of weight 0,
+        // which never contribute, so that they sit in the third and fourth words: the same
+        // outputs and status bit for bit, on a grid over the three inputs
+        let d1 = Fis::parse(include_str!("../../presets/fis/path-2dof.fis")).unwrap();
+        let after = |pad: usize, k: usize| {
+            let mut f = d1.clone();
+            let mut zero = d1.rules[0].clone();
+            zero.weight = 0.0;
+            f.rules = std::iter::repeat_n(zero, pad)
+                .chain(d1.rules[..k].iter().cloned())
+                .collect();
+            Engine::new(f, 101).unwrap()
+        };
+        for k in [105, 40] {
+            let (mut a, mut b) = (after(0, k), after(128, k));
+            assert!(a.words < 3 && b.words >= 3);
+            let (mut ya, mut yb) = ([0.0], [0.0]);
+            let mut fired = 0;
+            for e1 in (-40..=40).step_by(3) {
+                for e2 in (-40..=40).step_by(3) {
+                    for d in [0.0, 2.5, 6.0, 12.0, 30.0] {
+                        let x = [e1 as f64, e2 as f64 * 1.37, d];
+                        let (sa, sb) = (a.eval(&x, &mut ya), b.eval(&x, &mut yb));
+                        assert_eq!((ya[0].to_bits(), sa), (yb[0].to_bits(), sb), "{x:?}");
+                        fired += (sa.no_rule_fired == 0) as usize;
+                    }
+                }
+            }
+            assert!(fired > 500, "{k} rules: {fired} fired");
+        }
     }
 }

@@ -75,7 +75,9 @@ pub fn sin_cos_near(x: f64, anchor: &SinCosAnchor) -> (f64, f64) {
     )
 }
 
-/// x^(-1/5) for x > 0 (finite), within 4 ulp of `pow(x, -0.2)`, for the step-size control.
+/// x^(-1/5) for the step-size control: within 4 ulp of `pow(x, -0.2)` for x in [1e-12, 1e12],
+/// within 1e-14 relative from 1e-300 up to f64::MAX; not for subnormals (the control passes
+/// errors of at least 1e-10).
 /// Written here rather than `pow`: libm's pow costs ~210 instructions, 4 % of a closed-loop
 /// run (one or two per solver step), where this takes ~40. An initial guess from the exponent
 /// bits (within 8 %) and five Newton steps y <- y (6 - x y^5) / 5 (quadratic: 1.8e-2, 9e-4,

@@ -329,11 +329,11 @@ impl Engine {
                 &self.term_rules[off * words..(off + nt) * words],
                 &self.free_rules[i * words..(i + 1) * words],
             );
-            // the masks in registers for the usual sizes (up to 128 rules), else on the heap
+            // the mask loops unrolled for the usual sizes (up to 128 rules)
             match words {
-                1 => fuzzify_input::<1>(args, &mut self.active),
-                2 => fuzzify_input::<2>(args, &mut self.active),
-                _ => fuzzify_input_any(args, &mut self.can, &mut self.active),
+                1 => fuzzify_input::<1>(args, &mut self.can, &mut self.active),
+                2 => fuzzify_input::<2>(args, &mut self.can, &mut self.active),
+                _ => fuzzify_input::<0>(args, &mut self.can, &mut self.active),
             }
         }
         let and_prod = self.fis.and_method == AndMethod::Prod;
@@ -531,45 +531,18 @@ type InputArgs<'a> = (
 );
 
 /// One input's memberships (and their complements) into the `in_mu` slices, and the rules that
-/// can fire on it (the rules free on it, and those naming a term != 0) ANDed into `active`:
-/// masks of `W` words, kept in registers.
+/// can fire on it (the rules free on it, and those naming a term != 0) ANDed into `active`.
+/// `W` is the number of words of a rule mask, fixed at compile time for the usual sizes so
+/// that the mask loops unroll into registers, or 0: `can.len()` (the scratch mask) at run time.
 #[inline(always)]
 fn fuzzify_input<const W: usize>(
-    (terms, xi, mu_pos, mu_neg, masks, free): InputArgs,
-    active: &mut [u64],
-) {
-    let mut can = [0u64; W];
-    can.copy_from_slice(free);
-    for (((t, m), m_not), mask) in terms
-        .iter()
-        .zip(mu_pos)
-        .zip(mu_neg)
-        .zip(masks.chunks_exact(W))
-    {
-        let mu = t.mf.eval(xi);
-        *m = mu;
-        *m_not = 1.0 - mu;
-        // a branch: in a closed loop the inputs move little between calls, so which terms
-        // are 0 is predictable, and most are (3.6 of D1's 17 are not, on average)
-        if mu != 0.0 {
-            for w in 0..W {
-                can[w] |= mask[w];
-            }
-        }
-    }
-    for w in 0..W {
-        active[w] &= can[w];
-    }
-}
-
-/// `fuzzify_input` for any number of words (`can`: scratch of that size).
-fn fuzzify_input_any(
     (terms, xi, mu_pos, mu_neg, masks, free): InputArgs,
     can: &mut [u64],
     active: &mut [u64],
 ) {
-    can.copy_from_slice(free);
-    let words = can.len();
+    let words = if W == 0 { can.len() } else { W };
+    let (can, active) = (&mut can[..words], &mut active[..words]);
+    can.copy_from_slice(&free[..words]);
     for (((t, m), m_not), mask) in terms
         .iter()
         .zip(mu_pos)
@@ -579,6 +552,8 @@ fn fuzzify_input_any(
         let mu = t.mf.eval(xi);
         *m = mu;
         *m_not = 1.0 - mu;
+        // a branch: in a closed loop the inputs move little between calls, so which terms
+        // are 0 is predictable, and most are (3.6 of D1's 17 are not, on average)
         if mu != 0.0 {
             for (c, &r) in can.iter_mut().zip(mask) {
                 *c |= r;

@@ -45,12 +45,19 @@ pub struct Inputs {
     pub drive_n: [f64; 4],
     /// brake force per wheel (positive, opposing motion), N
     pub brake_n: [f64; 4],
-    /// (sin, cos) of `steer_rad` when the inputs are held over many evaluations (`held`), so
-    /// that a controller sample pays for them once; None: the model computes them
-    pub steer_sin_cos: Option<(f64, f64)>,
-    /// the heading's sine and cosine at the start of the interval the inputs are held over
-    /// (`held`): the kinematics reach the heading of every evaluation from there
-    pub heading_anchor: Option<m::SinCosAnchor>,
+    /// set when the inputs are held over many evaluations (`held`), so that a controller
+    /// sample pays for its sines and cosines once; None: the model computes them
+    pub held: Option<HeldTrig>,
+}
+
+/// The sines and cosines of held inputs (`Inputs::held`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeldTrig {
+    /// (sin, cos) of `steer_rad`
+    pub steer: (f64, f64),
+    /// the heading at the start of the interval the inputs are held over: the kinematics reach
+    /// the heading of every evaluation from there
+    pub heading: m::SinCosAnchor,
 }
 
 impl Inputs {
@@ -58,8 +65,10 @@ impl Inputs {
     /// stay the same over many right-hand-side evaluations, starting at heading `heading`.
     pub fn held(self, heading: m::SinCosAnchor) -> Inputs {
         Inputs {
-            steer_sin_cos: Some(m::sin_cos(self.steer_rad)),
-            heading_anchor: Some(heading),
+            held: Some(HeldTrig {
+                steer: m::sin_cos(self.steer_rad),
+                heading,
+            }),
             ..self
         }
     }
@@ -67,10 +76,10 @@ impl Inputs {
     /// (sin, cos) of the steer angle plus `extra_rad` (roll steer).
     #[inline]
     fn steer_sin_cos_plus(&self, extra_rad: f64) -> (f64, f64) {
-        match self.steer_sin_cos {
-            Some(sc) if extra_rad == 0.0 => {
-                debug_assert_eq!(sc, m::sin_cos(self.steer_rad), "stale steer_sin_cos");
-                sc
+        match self.held {
+            Some(h) if extra_rad == 0.0 => {
+                debug_assert_eq!(h.steer, m::sin_cos(self.steer_rad), "stale held steer");
+                h.steer
             }
             _ => m::sin_cos(self.steer_rad + extra_rad),
         }
@@ -115,8 +124,8 @@ pub fn derivatives(
 
 #[inline]
 fn kinematics(x: &State, u: &Inputs, dx: &mut State) {
-    let (s, c) = match &u.heading_anchor {
-        Some(a) => m::sin_cos_near(x[IPSI], a),
+    let (s, c) = match &u.held {
+        Some(h) => m::sin_cos_near(x[IPSI], &h.heading),
         None => m::sin_cos(x[IPSI]),
     };
     dx[IX] = x[IU] * c - x[IV] * s;
@@ -146,13 +155,10 @@ pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -
     {
         // the tables reduced to these loads once (a run's 2DOF car): the same values as the
         // general path below, without its dispatch (and the loads' two divisions)
-        debug_assert_eq!(
-            (front.load_n(), rear.load_n()),
-            (
-                v.static_axle_loads_n().0 / 2.0,
-                v.static_axle_loads_n().1 / 2.0
-            )
-        );
+        debug_assert_eq!((front.load_n(), rear.load_n()), {
+            let (wf, wr) = v.static_axle_loads_n();
+            (wf / 2.0, wr / 2.0)
+        });
         let (p, q) = (front.at(af.to_degrees()), rear.at(ar.to_degrees()));
         let mz = 2.0 * (p.moment_nm + q.moment_nm);
         let loads = (front.load_n(), rear.load_n());
@@ -314,7 +320,8 @@ fn roll_4dof_on<S: AxleSections>(
         0.5 * v.camber_stiffness_n_per_rad[0] * v.camber_with_roll[0] * phi,
         0.5 * v.camber_stiffness_n_per_rad[1] * v.camber_with_roll[1] * phi,
     ];
-    // (steer_f is the steer angle itself without front roll steer: steer + 0 * phi)
+    // (held inputs carry the steer angle's sine and cosine: used when there is no front roll
+    // steer, which leaves steer_f the steer angle itself)
     let (sd, cd) = u.steer_sin_cos_plus(v.roll_steer[0] * phi);
     // (most cars have no rear roll steer: skip the sine and cosine of 0)
     let (sr, cr) = if v.roll_steer[1] == 0.0 {

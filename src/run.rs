@@ -215,18 +215,18 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         let t = step as f64 * sc.output_dt_s;
         // with a driver, the heading's sine and cosine: for its geometry, and the anchor from
         // which the right-hand side reaches the headings within this sample
-        let heading = pilot.is_some().then(|| m::SinCosAnchor::at(x[IPSI]));
+        let heading = sc.driver.is_some().then(|| m::SinCosAnchor::at(x[IPSI]));
         // ---- targets: advance past those reached (within the reach radius) or passed (x' < 0),
         // then the geometry of the current one, which the driver uses at this sample
         let mut g_now = None;
-        if let Some(d) = sc.driver.as_ref() {
+        if let (Some(d), Some(h)) = (sc.driver.as_ref(), heading) {
             while k_target < sc.path_m.len() {
                 let g = pilot_inputs_at(
                     &sc.path_m,
                     k_target,
                     x[IX],
                     x[IY],
-                    heading.map_or_else(|| m::sin_cos(x[IPSI]), |h| (h.sin, h.cos)),
+                    (h.sin, h.cos),
                     d.wrap_error2,
                     d.error2_sign,
                 );
@@ -271,7 +271,8 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         let u_now = inputs_for(t, &controls, closed_steer);
 
         // the driver's inputs are held until its next sample: the same for every evaluation
-        // (open-loop steering, speed schedules and pulses depend on the time)
+        // (open-loop steering, speed schedules and pulses depend on the time; with a driver
+        // there is a heading anchor)
         let held = heading
             .filter(|_| sc.speed_schedule.is_empty() && sc.wheel_pulses.is_empty())
             .map(|h| u_now.held(h));

@@ -301,13 +301,13 @@ impl Engine {
         let mut oor = 0u64;
         let n = self.n_in_terms;
         let words = self.words;
+        // only the rules the last call evaluated can have a strength != 0
+        let firing = &mut self.firing;
+        for_each_bit(&self.active, |r| firing[r] = 0.0);
         // per input: the memberships, and the rules that can fire on it (those that name a
         // term with membership != 0, or are free on the input); only they are evaluated, the
         // others are exactly 0 (an AND rule with a zero membership: the product and the
         // minimum are 0)
-        // only the rules the last call evaluated can have a strength != 0
-        let firing = &mut self.firing;
-        for_each_bit(&self.active, |r| firing[r] = 0.0);
         self.active.copy_from_slice(&self.relevant);
         for (i, v) in self.fis.inputs.iter().enumerate() {
             let xi = x[i];

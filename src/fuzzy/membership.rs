@@ -371,6 +371,7 @@ impl MembershipFn {
                     (b - x) / (b - a)
                 }
             }
+            // (triangles and trapezoids are evaluated by `eval` and never reach here)
             Constant { .. } | Linear { .. } | Tri { .. } | Trap { .. } => 0.0,
         }
     }

@@ -31,8 +31,9 @@ fn main() {
     }
     core.sort_by(f64::total_cmp);
     println!(
-        "{:.3} ms per run, run itself {:.3} ms (median)",
+        "{:.3} ms per run, run itself {:.3} ms (median), {:.3} ms (fastest)",
         t0.elapsed().as_secs_f64() * 1e3 / reps as f64,
-        core[reps / 2]
+        core[reps / 2],
+        core[0]
     );
 }

@@ -122,6 +122,20 @@ pub fn derivatives(
     }
 }
 
+/// A copy of the state `x`, read one element at a time. The state a right-hand side receives
+/// (and the derivative it returns) was just written by the caller (the solver's stage sums,
+/// the model's result) with stores of one or two elements; the compiler reads pairs such as
+/// (U, V) with one 16-byte load, which straddles two of those stores and so cannot be
+/// forwarded from them: the load waits until both stores reach the cache (~15 cycles, at the
+/// head of the evaluation's chain). Volatile reads keep each element a separate 8-byte load,
+/// which is forwarded. Measured (fastest of 10 x 60 runs, the same minute): FS 45 km/h 2DOF
+/// 2.54 -> 2.18 ms, 4DOF 5.82 -> 5.58 ms; the values are the same bits.
+#[inline(always)]
+pub fn state_by_element(x: &State) -> State {
+    // SAFETY: `&x[i]` is a valid, aligned reference to an initialised f64
+    std::array::from_fn(|i| unsafe { std::ptr::read_volatile(&x[i]) })
+}
+
 #[inline]
 fn kinematics(x: &State, u: &Inputs, dx: &mut State) {
     let (s, c) = match &u.held {
@@ -145,6 +159,7 @@ pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
 
 /// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U).
 pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
+    let x = &state_by_element(x);
     // the divisions by the mass and the inertia as products, their reciprocals computed first:
     // they overlap the slip and tyre work instead of ending the evaluation's chain of
     // dependent operations
@@ -281,6 +296,7 @@ impl AxleSections for ([&TyreTable; 2], [TableSlip; 2]) {
 
 /// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads.
 pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
+    let x = &state_by_element(x);
     match &v.tyre {
         Tyre::Table { front, rear } => roll_4dof_on(v, x, u, aux, |af, ar| {
             (

@@ -85,9 +85,9 @@ pub struct TyreTable {
     sym_values: Option<Grid>,
     /// `values` as a flat grid (the look-ups use this)
     grid: Grid,
-    /// (n - 1) / (last - first) of the slip and load grids: the first guess of a bracket
-    slip_scale: f64,
-    load_scale: f64,
+    /// the spacing of the slip and load grids (for their brackets)
+    slip_spacing: Spacing,
+    load_spacing: Spacing,
     /// the aligning-moment table (ISO sign: opposing the slip), and its odd part on a symmetric
     /// grid; None where the table has none or the vehicle does not use it
     pub moment: Option<(Grid, Option<Grid>)>,
@@ -194,8 +194,8 @@ impl TyreTable {
             load_clamped: false,
             odd_part,
             sym_values,
-            slip_scale: guess_scale(&f.slip_deg),
-            load_scale: guess_scale(&f.load.iter().map(|l| l * scale).collect::<Vec<_>>()),
+            slip_spacing: Spacing::of(&f.slip_deg),
+            load_spacing: Spacing::of(&f.load.iter().map(|l| l * scale).collect::<Vec<_>>()),
             moment,
         })
     }
@@ -235,8 +235,8 @@ impl TyreTable {
             odd_part: self.odd_part,
             sym_values: self.sym_values.as_ref().map(one),
             grid: Grid::from_rows(&[grid_row]),
-            slip_scale: self.slip_scale,
-            load_scale: 0.0,
+            slip_spacing: self.slip_spacing.clone(),
+            load_spacing: Spacing::of(&[fz_n]),
             moment: self
                 .moment
                 .as_ref()
@@ -248,7 +248,7 @@ impl TyreTable {
     /// Bilinear interpolation as interp2 (linear), with the point clamped into the table.
     /// Returns (value, clamped).
     pub fn interp2(&self, slip_deg: f64, load_n: f64) -> (f64, bool) {
-        let (j, tj, cj) = bracket(&self.slip_deg, self.slip_scale, slip_deg);
+        let (j, tj, cj) = bracket(&self.slip_deg, &self.slip_spacing, slip_deg);
         let (val, ci) = interp_load(&self.grid, self, (j, tj), load_n);
         (val, ci || cj)
     }
@@ -273,9 +273,9 @@ impl TyreTable {
         } else {
             (SlipMode::AsPrinted, s)
         };
-        let (j, tj, c) = bracket(&self.slip_deg, self.slip_scale, a);
+        let (j, tj, c) = bracket(&self.slip_deg, &self.slip_spacing, a);
         let neg = if mode == SlipMode::OddPart {
-            bracket(&self.slip_deg, self.slip_scale, -s)
+            bracket(&self.slip_deg, &self.slip_spacing, -s)
         } else {
             (0, 0.0, false)
         };
@@ -308,9 +308,9 @@ fn slope_at_zero_slip(f: impl Fn(f64) -> f64) -> f64 {
 /// look-up's load part and its dispatch; tests: `reduced_to_one_load_matches_the_full_table`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SlipCurve {
-    /// the table's slip grid, degrees, and its bracket guess scale
+    /// the table's slip grid, degrees, and its spacing
     slip_deg: Vec<f64>,
-    slip_scale: f64,
+    slip_spacing: Spacing,
     mode: SlipMode,
     /// the values are cornering stiffness per degree (times the slip gives the force)
     per_deg: bool,
@@ -355,7 +355,7 @@ impl SlipCurve {
                 .as_ref()
                 .map(|(mv, odd)| row(odd.as_ref().unwrap_or(mv))),
             per_deg: t.quantity == TableQuantity::CorneringStiffnessNPerDeg,
-            slip_scale: t.slip_scale,
+            slip_spacing: t.slip_spacing.clone(),
             mode,
             load_clamped: t.load_clamped,
             load_n: t.load_n[0],
@@ -392,7 +392,7 @@ impl SlipCurve {
         let (force_n, moment_nm) = match self.mode {
             SlipMode::Symmetric => {
                 // looked up at |slip| and signed, so left and right mirror exactly
-                let at = segment(g, self.slip_scale, s.abs());
+                let at = segment(g, &self.slip_spacing, s.abs());
                 let signed = |v: f64| if s < 0.0 { -v } else { v };
                 let f = lerp(&self.force, at);
                 (
@@ -405,8 +405,8 @@ impl SlipCurve {
                 let neg = (-s).clamp(lo, hi);
                 clamped |= neg != -s;
                 let (at, neg_at) = (
-                    segment(g, self.slip_scale, s),
-                    segment(g, self.slip_scale, neg),
+                    segment(g, &self.slip_spacing, s),
+                    segment(g, &self.slip_spacing, neg),
                 );
                 let f = 0.5
                     * (scaled(lerp(&self.force, at), s) - scaled(lerp(&self.force, neg_at), -s));
@@ -417,7 +417,7 @@ impl SlipCurve {
                 (f, m)
             }
             SlipMode::AsPrinted => {
-                let at = segment(g, self.slip_scale, s);
+                let at = segment(g, &self.slip_spacing, s);
                 (
                     scaled(lerp(&self.force, at), s),
                     self.moment.as_ref().map_or(0.0, |m| lerp(m, at)),
@@ -433,13 +433,14 @@ impl SlipCurve {
     }
 }
 
-/// `bracket` for an `x` known to lie within the sorted grid `v` (`scale` from `guess_scale`):
-/// the index i with v[i] <= x < v[i+1] (n - 2 at the last point) and the fraction, the same
+/// `bracket` for an `x` known to lie within the sorted grid `v` (`sp` its `Spacing`): the
+/// index i with v[i] <= x < v[i+1] (n - 2 at the last point) and the fraction, the same
 /// values `bracket` gives, without its end cases. The index is guessed as if the grid were
 /// uniform (tyre tables nearly always are), then corrected by walking, so any sorted grid
 /// gives the index a search would.
 #[inline(always)]
-fn segment(v: &[f64], scale: f64, x: f64) -> (usize, f64) {
+fn segment(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64) {
+    let scale = sp.scale;
     let n = v.len();
     // (x - v[0]) * scale lies in [0, n - 1]: converted through u32, which needs none of the
     // saturation steps of a 64-bit conversion (the same integer)
@@ -450,7 +451,9 @@ fn segment(v: &[f64], scale: f64, x: f64) -> (usize, f64) {
     while i < n - 2 && v[i + 1] <= x {
         i += 1;
     }
-    (i, (x - v[i]) / (v[i + 1] - v[i]))
+    // times the interval's reciprocal width, not divided by the width: a division's latency
+    // sat in every look-up's chain (slip -> bracket -> force -> derivative)
+    (i, (x - v[i]) * sp.inv_width[i])
 }
 
 /// Bilinear interpolation of `v[load][slip]` with the point clamped into the grid; (value, clamped).
@@ -474,7 +477,7 @@ fn interp_load_line<const LINE: bool>(
     let n = loads.len();
     let row = |r: usize| v.at(r, j) * (1.0 - tj) + v.at(r, j + 1) * tj;
     if !LINE {
-        let (i, ti, ci) = bracket(loads, t.load_scale, load_n);
+        let (i, ti, ci) = bracket(loads, &t.load_spacing, load_n);
         let value = if n == 1 {
             row(0)
         } else {
@@ -512,11 +515,11 @@ fn interp_load_line<const LINE: bool>(
             load_n > loads[n - 1],
         );
     }
-    let (i, ti) = segment(loads, t.load_scale, load_n);
+    let (i, ti) = segment(loads, &t.load_spacing, load_n);
     let (r0, r1) = (row(i), row(i + 1));
     ForceLine {
         force_n: r0 * (1.0 - ti) + r1 * ti,
-        slope: (r1 - r0) / (loads[i + 1] - loads[i]),
+        slope: (r1 - r0) * t.load_spacing.inv_width[i],
         fz_n: load_n,
         lo_n: loads[i],
         hi_n: loads[i + 1],
@@ -705,18 +708,31 @@ fn symmetric_part(rows: &[Vec<f64>], s: f64) -> Grid {
     Grid::from_rows(&parts)
 }
 
-/// (n - 1) / (last - first): multiplies x - first into a first guess of the bracket index.
-fn guess_scale(v: &[f64]) -> f64 {
-    match v {
-        [a, .., b] if b > a => (v.len() - 1) as f64 / (b - a),
-        _ => 0.0,
+/// What a bracket needs of a sorted grid besides its points.
+#[derive(Clone, Debug, PartialEq)]
+struct Spacing {
+    /// (n - 1) / (last - first): multiplies x - first into a first guess of the bracket index
+    scale: f64,
+    /// 1 / (v[i+1] - v[i]) of every interval
+    inv_width: Vec<f64>,
+}
+
+impl Spacing {
+    fn of(v: &[f64]) -> Spacing {
+        Spacing {
+            scale: match v {
+                [a, .., b] if b > a => (v.len() - 1) as f64 / (b - a),
+                _ => 0.0,
+            },
+            inv_width: v.windows(2).map(|w| 1.0 / (w[1] - w[0])).collect(),
+        }
     }
 }
 
 /// Index i, fraction t in [0,1] and whether x was clamped, for x within sorted `v`
-/// (`scale` from `guess_scale(v)`).
+/// (`sp` its `Spacing`).
 #[inline(always)]
-fn bracket(v: &[f64], scale: f64, x: f64) -> (usize, f64, bool) {
+fn bracket(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64, bool) {
     let n = v.len();
     if n == 1 {
         return (0, 0.0, x != v[0]);
@@ -728,7 +744,7 @@ fn bracket(v: &[f64], scale: f64, x: f64) -> (usize, f64, bool) {
         return (n - 2, 1.0, x > v[n - 1]);
     }
     // v[0] < x < v[n-1] here
-    let (i, t) = segment(v, scale, x);
+    let (i, t) = segment(v, sp, x);
     (i, t, false)
 }
 

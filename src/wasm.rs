@@ -174,7 +174,7 @@ impl FuzzySystem {
         self.engine.last_firing().to_vec()
     }
     /// Aggregated output set of output j in the last evaluation (membership at the sample points).
-    pub fn aggregated(&self, j: usize) -> Vec<f64> {
+    pub fn aggregated(&mut self, j: usize) -> Vec<f64> {
         if j < self.n_out {
             self.engine.last_aggregated(j).1.to_vec()
         } else {

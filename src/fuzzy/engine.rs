@@ -70,6 +70,14 @@ pub struct Engine {
     agg: Vec<Vec<f64>>,
     /// per output: the index range of `agg` that may be non-zero
     agg_dirty: Vec<(usize, usize)>,
+    /// per output, per term: the centroid of the term's sampled set (None if the set is empty
+    /// or the method is not a weighted average). With the product implication it is also the
+    /// centroid of w times the set, for any w > 0: the output when that term is the only
+    /// consequent that fired, as it is for D2's four brake pressures at nearly every step
+    term_centroid: Vec<Vec<Option<f64>>>,
+    /// per output: the aggregate set the last call did not sample because one consequent
+    /// fired (its slot and strength); `last_aggregated` samples it when asked
+    agg_single: Vec<Option<(usize, f64)>>,
     grouped: bool,
     /// the outputs `relevant` was built for, the rules with a consequent on one of them and
     /// the inputs those rules name (the others need not be evaluated for these outputs)
@@ -152,7 +160,7 @@ impl Engine {
             );
         }
         let rule_weight = fis.rules.iter().map(|r| r.weight).collect();
-        let support = samples
+        let support: Vec<Vec<(usize, usize)>> = samples
             .iter()
             .map(|terms| {
                 terms
@@ -213,6 +221,27 @@ impl Engine {
             .collect();
         let firing = vec![0.0; fis.rules.len()];
         let agg_dirty = vec![(0, points); fis.outputs.len()];
+        let weighted = matches!(
+            fis.defuzz,
+            Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum
+        );
+        let term_centroid = samples
+            .iter()
+            .zip(&support)
+            .zip(&grid)
+            .map(|((terms, sup), x)| {
+                terms
+                    .iter()
+                    .zip(sup)
+                    .map(|(mu, &(a, b))| {
+                        (weighted && mamdani && a < b)
+                            .then(|| defuzz(fis.defuzz, &x[a..b], &mu[a..b]))
+                            .flatten()
+                    })
+                    .collect()
+            })
+            .collect();
+        let agg_single = vec![None; fis.outputs.len()];
         let grouped = fis.agg_method == AggMethod::Max;
         Ok(Engine {
             fis,
@@ -243,6 +272,8 @@ impl Engine {
                 .collect(),
             level,
             agg_dirty,
+            term_centroid,
+            agg_single,
             agg,
             grouped,
             relevant_for: None,
@@ -263,7 +294,19 @@ impl Engine {
         &self.firing
     }
     /// The aggregated output set of output `j` in the last evaluation (Mamdani), with its abscissae.
-    pub fn last_aggregated(&self, j: usize) -> (&[f64], &[f64]) {
+    pub fn last_aggregated(&mut self, j: usize) -> (&[f64], &[f64]) {
+        if let Some((slot, w)) = self.agg_single[j].take() {
+            // the one consequent that fired, sampled as the aggregation would have (into
+            // zeros: the call cleared the set and wrote nothing)
+            let (a, b) = self.support[j][slot];
+            for (g, &mu) in self.agg[j][a..b]
+                .iter_mut()
+                .zip(&self.samples[j][slot][a..b])
+            {
+                *g = max_num(*g, w * mu);
+            }
+            self.agg_dirty[j] = (a, b);
+        }
         (&self.grid[j], &self.agg[j])
     }
 
@@ -420,6 +463,7 @@ impl Engine {
             // only the part the last call wrote can be non-zero
             let (d0, d1) = self.agg_dirty[j];
             agg[d0..d1].iter_mut().for_each(|a| *a = 0.0);
+            self.agg_single[j] = None;
             let mut any = false;
             // the index range where the aggregate can be > 0 (the union of the fired sets'
             // supports); defuzzification sums over it only, which adds exactly the same terms
@@ -447,6 +491,29 @@ impl Engine {
                 let (samples, support) = (&self.samples[j], &self.support[j]);
                 let n_terms = samples.len();
                 let points = self.points;
+                // one consequent fired (a term, not a negation): with the product implication
+                // the aggregate is w times the term's set, whose centroid is the term's own
+                // (to rounding: the sums of w * mu divided agree with those of mu to a few
+                // ulp); the set is sampled only if `last_aggregated` asks for it. Strengths
+                // far below 1 keep the general path, where w * mu may underflow to an empty set
+                let mut fired = (0usize, 0usize, 0.0f64);
+                for_each_bit(touched, |slot| {
+                    if level[slot] > 0.0 {
+                        fired = (fired.0 + 1, slot, level[slot]);
+                    }
+                });
+                let (n_fired, slot, w) = fired;
+                let single = (n_fired == 1 && imp_prod && slot < n_terms && w >= 1e-100)
+                    .then(|| self.term_centroid[j][slot])
+                    .flatten();
+                if let Some(c) = single {
+                    for_each_bit(touched, |slot| level[slot] = 0.0);
+                    touched.iter_mut().for_each(|t| *t = 0);
+                    self.agg_dirty[j] = (0, 0);
+                    self.agg_single[j] = Some((slot, w));
+                    out[j] = c;
+                    continue;
+                }
                 // the fired slots only (slot k: term k, slot n_terms + k: its negation); the
                 // implication method is chosen outside the sample loops so that they
                 // vectorise; f64::max equals the per-rule max here (all values finite)
@@ -718,6 +785,67 @@ mod tests {
         }
         let manual = defuzz(Defuzz::Centroid, &b.grid[0], &agg).unwrap();
         assert_eq!(o[0], manual);
+    }
+
+    #[test]
+    fn one_fired_consequent_is_the_centroid_of_its_set() {
+        // D2 (six outputs, product implication) on the golden inputs: every output against
+        // the set aggregated rule by rule from the firing strengths and the term samples, the
+        // set bit for bit (asked for at every third call only, so that sets left unsampled by
+        // one call must not leak into the next) and the output to rounding; also with the
+        // consequents of every third rule negated (a negation is never the fast path)
+        let d2 = Fis::parse(include_str!("../../presets/fis/yaw-control.fis")).unwrap();
+        let mut negated = d2.clone();
+        for rule in negated.rules.iter_mut().step_by(3) {
+            rule.consequent.iter_mut().for_each(|c| *c = -*c);
+        }
+        for (fis, singles_at_least) in [(d2, 2000), (negated, 1000)] {
+            one_fired_consequent_case(Engine::new(fis, 101).unwrap(), singles_at_least);
+        }
+    }
+
+    fn one_fired_consequent_case(mut e: Engine, singles_at_least: usize) {
+        let n_out = e.fis.outputs.len();
+        let mut out = vec![0.0; n_out];
+        let mut single = 0;
+        let rows = include_str!("../../tests/golden/fis/yaw_control.csv");
+        for (k, row) in rows.lines().skip(1).step_by(7).enumerate() {
+            let x: Vec<f64> = row.split(',').take(6).map(|v| v.parse().unwrap()).collect();
+            let status = e.eval(&x, &mut out);
+            for (j, &y) in out.iter().enumerate() {
+                let mut set = vec![0.0; 101];
+                let mut fired = std::collections::BTreeSet::new();
+                for (r, rule) in e.fis.rules.iter().enumerate() {
+                    let (c, w) = (rule.consequent[j], e.firing[r]);
+                    if c == 0 || w <= 0.0 {
+                        continue;
+                    }
+                    fired.insert(c);
+                    for (m, &mu) in set.iter_mut().zip(&e.samples[j][(c.abs() - 1) as usize]) {
+                        let mu = if c < 0 { 1.0 - mu } else { mu };
+                        *m = f64::max(*m, w * mu);
+                    }
+                }
+                single += usize::from(fired.len() == 1 && fired.iter().all(|&c| c > 0));
+                let want = defuzz(Defuzz::Centroid, &e.grid[j], &set);
+                assert_eq!(
+                    want.is_none(),
+                    status.no_rule_fired & (1 << j) != 0,
+                    "{x:?}"
+                );
+                let range = e.fis.outputs[j].range;
+                let want = want.unwrap_or(0.5 * (range[0] + range[1]));
+                assert!(
+                    (y - want).abs() <= 1e-12 * (range[1] - range[0]),
+                    "{x:?} output {j}: {y} vs {want}"
+                );
+                if k % 3 == 0 {
+                    assert_eq!(e.last_aggregated(j).1, &set[..], "{x:?} output {j}");
+                }
+            }
+        }
+        // the single-consequent case is the common one in D2 (the brake pressures)
+        assert!(single >= singles_at_least, "{single}");
     }
 
     #[test]

@@ -400,7 +400,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         }
 
         // ---- end conditions at this sample
-        if let Some(why) = loss_of_control(sc, &x, beta) {
+        if let Some(why) = loss_of_control(sc, &x, beta, k_target.saturating_sub(1)) {
             lost = Some(why);
             end_reason = "lost_control".into();
             break;
@@ -582,7 +582,9 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     }
 }
 
-fn loss_of_control(sc: &Scenario, x: &State, beta: f64) -> Option<String> {
+/// `near`: the path segment to test first (the one leading to the current target, which the
+/// car is usually within the limit of: the test then ends there).
+fn loss_of_control(sc: &Scenario, x: &State, beta: f64, near: usize) -> Option<String> {
     let l = &sc.limits;
     if x.iter().any(|v| !v.is_finite()) {
         return Some("the state became non-finite".into());
@@ -618,7 +620,8 @@ fn loss_of_control(sc: &Scenario, x: &State, beta: f64) -> Option<String> {
         // then the distance from the path for the message: the root of the least square, the
         // same number as the least root (the root is monotonic and correctly rounded)
         let far = |w: &[[f64; 2]]| d_sq(w).sqrt() > l.max_path_deviation_m;
-        if sc.path_m.windows(2).all(far) {
+        let near_far = sc.path_m.get(near..near + 2).is_none_or(far);
+        if near_far && sc.path_m.windows(2).all(far) {
             let dev = sc
                 .path_m
                 .windows(2)

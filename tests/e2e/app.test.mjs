@@ -190,6 +190,23 @@ test('fuzzy panel: load yaw_control.fis, move a slider, a rule row strength chan
     return now.some((v, i) => v !== b[i]);
   }, before, { timeout: 5000 });
   await shot(page, 'fuzzy-panel.png');
+  // the aggregated sets the worker returns on request (sampled lazily where one consequent
+  // fired): each output's value is its set's centroid on the 101-point grid
+  const fisText = fs.readFileSync(path.join(ROOT, '../shared/fis/yaw_control.fis'), 'utf8');
+  const ranges = [...fisText.split('[Output').slice(1)].map((sec) => /Range=\[([^\]]+)\]/.exec(sec)[1].trim().split(/\s+/).map(Number));
+  const r = await page.evaluate(() => window.handsim.bridge.request('fisEval', { handle: 'panel', x: [10, 0, 6, 0, 0, 40], aggregated: true }));
+  assert.equal(r.aggregated.length, ranges.length);
+  let sets = 0;
+  r.aggregated.forEach((mu, j) => {
+    const [lo, hi] = ranges[j];
+    const xs = Array.from({ length: mu.length }, (_, i) => lo + (i * (hi - lo)) / (mu.length - 1));
+    const area = mu.reduce((a, m) => a + m, 0);
+    if (area === 0) return;
+    sets += 1;
+    const c = xs.reduce((a, x, i) => a + x * mu[i], 0) / area;
+    assert.ok(Math.abs(c - r.y[j]) <= 1e-9 * (hi - lo), `output ${j}: centroid ${c} vs ${r.y[j]}`);
+  });
+  assert.ok(sets >= 5, `${sets} outputs with a set`);
   // a malformed file shows its problems in the panel
   const bad = path.join(os.tmpdir(), 'bad.fis');
   fs.writeFileSync(bad, fs.readFileSync(path.join(ROOT, '../shared/fis/path_2dof.fis'), 'utf8').replace("'trimf',[-2 0 2]", "'trimf',[2 0 -2]").replace('NumMFs=7', 'NumMFs=6'));

@@ -293,7 +293,9 @@ impl Engine {
     pub fn last_firing(&self) -> &[f64] {
         &self.firing
     }
-    /// The aggregated output set of output `j` in the last evaluation (Mamdani), with its abscissae.
+    /// The aggregated output set of output `j` in the last evaluation (Mamdani), with its
+    /// abscissae. `&mut`: a set the evaluation left unsampled (one consequent fired) is
+    /// sampled here.
     pub fn last_aggregated(&mut self, j: usize) -> (&[f64], &[f64]) {
         if let Some((slot, w)) = self.agg_single[j].take() {
             // the one consequent that fired, sampled as the aggregation would have (into

@@ -304,7 +304,9 @@ pub enum SpeedErrorUnit {
 
 #[derive(Clone, Debug)]
 pub struct DriverCfg {
-    pub fis: Fis,
+    /// shared: a run builds its engine from it, and a scenario (with its driver) is cloned
+    /// for every point of a sweep
+    pub fis: std::sync::Arc<Fis>,
     pub fis_name: String,
     pub output: OutputMode,
     pub sample_time_s: f64,
@@ -1029,7 +1031,7 @@ impl Scenario {
                 return err(format!("driver.sample_time_s must be a whole multiple of output_dt_s ({output_dt_s}), got {sample}"));
             }
             Some(DriverCfg {
-                fis,
+                fis: std::sync::Arc::new(fis),
                 fis_name,
                 output: match d.output.as_deref().unwrap_or("absolute") {
                     "absolute" => OutputMode::Absolute,

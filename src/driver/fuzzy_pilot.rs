@@ -5,7 +5,7 @@
 //! front/rear, relative to the turn).
 
 use super::targets::PilotInputs;
-use crate::fuzzy::Engine;
+use crate::fuzzy::{Engine, Fis};
 use crate::scenario::{DriverCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -48,7 +48,7 @@ pub struct Feedback {
 
 impl FuzzyPilot {
     pub fn new(cfg: &DriverCfg) -> Result<FuzzyPilot, String> {
-        let fis = cfg.fis.clone();
+        let fis = Fis::clone(&cfg.fis);
         let idx = |n: &str| fis.input_index(n);
         let out = |n: &str| fis.output_index(n);
         let o_brakes = match (out("Pbif"), out("Pbir"), out("Pbof"), out("Pbor")) {

@@ -304,8 +304,8 @@ pub enum SpeedErrorUnit {
 
 #[derive(Clone, Debug)]
 pub struct DriverCfg {
-    /// shared: a run builds its engine from it, and a scenario (with its driver) is cloned
-    /// for every point of a sweep
+    /// shared: a run's pilot keeps a copy of this config and builds its engine from the
+    /// system, which then is copied once per run (for the engine), not twice
     pub fis: std::sync::Arc<Fis>,
     pub fis_name: String,
     pub output: OutputMode,

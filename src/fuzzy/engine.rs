@@ -60,6 +60,10 @@ pub struct Engine {
     /// per output, per term: the index range where the sampled set is > 0 (outside it a
     /// positive consequent adds nothing to a max or sum aggregate)
     support: Vec<Vec<(usize, usize)>>,
+    /// per input: which terms can be != 0 where (`TermIndex`), and the terms whose stored
+    /// membership the last evaluation of the input set (the others hold 0, complement 1)
+    term_index: Vec<TermIndex>,
+    live_terms: Vec<u64>,
     // scratch, reused every call
     in_mu: Vec<f64>,
     firing: Vec<f64>,
@@ -136,8 +140,10 @@ impl Engine {
             in_off.push(n_terms);
             n_terms += v.terms.len();
         }
+        // memberships 0 and their complements 1 until an evaluation sets them; the last entry
+        // is the constant 1 of the padded rules
         let mut in_mu = vec![0.0; 2 * n_terms + 1];
-        in_mu[2 * n_terms] = 1.0;
+        in_mu[n_terms..].fill(1.0);
         let mut ante = Vec::new();
         let mut ante_span = Vec::with_capacity(fis.rules.len());
         for rule in &fis.rules {
@@ -243,6 +249,12 @@ impl Engine {
             .collect();
         let agg_single = vec![None; fis.outputs.len()];
         let grouped = fis.agg_method == AggMethod::Max;
+        let term_index = fis
+            .inputs
+            .iter()
+            .map(|v| TermIndex::new(&v.terms))
+            .collect();
+        let n_inputs = fis.inputs.len();
         Ok(Engine {
             fis,
             points,
@@ -264,6 +276,8 @@ impl Engine {
             out_rules,
             out_active: active,
             support,
+            term_index,
+            live_terms: vec![0; n_inputs],
             in_mu,
             firing,
             touched: level
@@ -374,11 +388,12 @@ impl Engine {
                 &self.term_rules[off * words..(off + nt) * words],
                 &self.free_rules[i * words..(i + 1) * words],
             );
+            let terms = (&self.term_index[i], &mut self.live_terms[i]);
             // the mask loops unrolled for the usual sizes (up to 128 rules)
             match words {
-                1 => fuzzify_input::<1>(args, &mut self.can, &mut self.active),
-                2 => fuzzify_input::<2>(args, &mut self.can, &mut self.active),
-                _ => fuzzify_input::<0>(args, &mut self.can, &mut self.active),
+                1 => fuzzify_input::<1>(args, terms, &mut self.can, &mut self.active),
+                2 => fuzzify_input::<2>(args, terms, &mut self.can, &mut self.active),
+                _ => fuzzify_input::<0>(args, terms, &mut self.can, &mut self.active),
             }
         }
         let and_prod = self.fis.and_method == AndMethod::Prod;
@@ -601,36 +616,143 @@ type InputArgs<'a> = (
 
 /// One input's memberships (and their complements) into the `in_mu` slices, and the rules that
 /// can fire on it (the rules free on it, and those naming a term != 0) ANDed into `active`.
+/// Only the terms `index` says can be != 0 at the input's value are evaluated; those the last
+/// evaluation set and this one does not are set to 0 (complement 1), which is what their
+/// membership functions give there, so the slices hold every term's membership after the call.
 /// `W` is the number of words of a rule mask, fixed at compile time for the usual sizes so
 /// that the mask loops unroll into registers, or 0: `can.len()` (the scratch mask) at run time.
 #[inline(always)]
 fn fuzzify_input<const W: usize>(
     (terms, xi, mu_pos, mu_neg, masks, free): InputArgs,
+    (index, live): (&TermIndex, &mut u64),
     can: &mut [u64],
     active: &mut [u64],
 ) {
     let words = if W == 0 { can.len() } else { W };
     let (can, active) = (&mut can[..words], &mut active[..words]);
     can.copy_from_slice(&free[..words]);
-    for (((t, m), m_not), mask) in terms
-        .iter()
-        .zip(mu_pos)
-        .zip(mu_neg)
-        .zip(masks.chunks_exact(words))
-    {
-        let mu = t.mf.eval(xi);
-        *m = mu;
-        *m_not = 1.0 - mu;
+    let mut set = |k: usize, mu: f64, can: &mut [u64]| {
+        mu_pos[k] = mu;
+        mu_neg[k] = 1.0 - mu;
         // a branch: in a closed loop the inputs move little between calls, so which terms
-        // are 0 is predictable, and most are (3.6 of D1's 17 are not, on average)
+        // are 0 is predictable
         if mu != 0.0 {
-            for (c, &r) in can.iter_mut().zip(mask) {
+            for (c, &r) in can.iter_mut().zip(&masks[k * words..(k + 1) * words]) {
                 *c |= r;
+            }
+        }
+    };
+    match index.candidates(xi) {
+        Some(cand) => {
+            let mut gone = *live & !cand;
+            while gone != 0 {
+                set(gone.trailing_zeros() as usize, 0.0, can);
+                gone &= gone - 1;
+            }
+            *live = cand;
+            let mut m = cand;
+            while m != 0 {
+                let k = m.trailing_zeros() as usize;
+                set(k, terms[k].mf.eval(xi), can);
+                m &= m - 1;
+            }
+        }
+        None => {
+            for (k, t) in terms.iter().enumerate() {
+                set(k, t.mf.eval(xi), can);
             }
         }
     }
     for (a, &c) in active.iter_mut().zip(can.iter()) {
         *a &= c;
+    }
+}
+
+/// Which terms of one input can have a membership != 0 at a value. An input's terms are
+/// mostly triangles and trapezoids with bounded supports, of which few are != 0 at any value
+/// (3.6 of D1's 17 on average in a closed loop): the ends of the supports cut the line into
+/// open intervals and the cut points themselves, and each of those has, as bits, the terms
+/// whose closed support (`MembershipFn::support`) meets it, plus every term without one.
+/// Outside its support a term's membership is exactly 0, so evaluating the candidates only
+/// gives the same memberships as evaluating all.
+struct TermIndex {
+    /// the supports' ends, sorted, distinct
+    cuts: Vec<f64>,
+    /// the candidates on (cuts[k - 1], cuts[k]), k in 0..=cuts.len() (unbounded at the ends)
+    open: Vec<u64>,
+    /// the candidates at cuts[k]
+    at_cut: Vec<u64>,
+    all: u64,
+    /// more than 64 terms: not indexed (every call evaluates them all)
+    indexed: bool,
+}
+
+impl TermIndex {
+    fn new(terms: &[super::fis::Term]) -> TermIndex {
+        let n = terms.len();
+        let all = if n >= 64 { !0 } else { (1u64 << n) - 1 };
+        let sup: Vec<Option<(f64, f64)>> = terms.iter().map(|t| t.mf.support()).collect();
+        let mut cuts: Vec<f64> = sup
+            .iter()
+            .flatten()
+            .flat_map(|&(lo, hi)| [lo, hi])
+            .collect();
+        cuts.sort_by(f64::total_cmp);
+        cuts.dedup_by(|a, b| a == b);
+        let meets = |lo_ok: &dyn Fn(f64, f64) -> bool| -> u64 {
+            sup.iter()
+                .enumerate()
+                .filter(|(_, s)| s.is_none_or(|(lo, hi)| lo_ok(lo, hi)))
+                .fold(0, |m, (k, _)| m | 1 << k)
+        };
+        let edge = |k: usize| {
+            (
+                if k == 0 {
+                    f64::NEG_INFINITY
+                } else {
+                    cuts[k - 1]
+                },
+                cuts.get(k).copied().unwrap_or(f64::INFINITY),
+            )
+        };
+        let (open, at_cut) = if n <= 64 {
+            (
+                (0..=cuts.len())
+                    .map(|k| {
+                        let (l, r) = edge(k);
+                        meets(&|lo, hi| lo < r && hi > l)
+                    })
+                    .collect(),
+                cuts.iter()
+                    .map(|&c| meets(&|lo, hi| lo <= c && c <= hi))
+                    .collect(),
+            )
+        } else {
+            (Vec::new(), Vec::new())
+        };
+        TermIndex {
+            cuts,
+            open,
+            at_cut,
+            all,
+            indexed: n <= 64,
+        }
+    }
+
+    /// The terms that can be != 0 at `x` (every term for a NaN); None: not indexed.
+    #[inline(always)]
+    fn candidates(&self, x: f64) -> Option<u64> {
+        if !self.indexed {
+            return None;
+        }
+        if x.is_nan() {
+            return Some(self.all);
+        }
+        let k = self.cuts.partition_point(|&c| c < x);
+        Some(match self.cuts.get(k) {
+            Some(&c) if c == x => self.at_cut[k],
+            _ => self.open[k],
+        })
     }
 }
 
@@ -848,6 +970,73 @@ mod tests {
         }
         // the single-consequent case is the common one in D2 (the brake pressures)
         assert!(single >= singles_at_least, "{single}");
+    }
+
+    #[test]
+    fn memberships_of_the_candidate_terms_only_equal_those_of_all_terms() {
+        // after every call, each term's stored membership and complement are those of its
+        // function at the input, bit for bit, whether or not the call evaluated it: on D1,
+        // D2 and a system of touching, nested, degenerate and unbounded sets; at every cut,
+        // beside it, between cuts, far out, at infinities, -0 and NaN, visited in an order
+        // that jumps between distant intervals (so stale memberships would show)
+        let odd = "[System]\nName='odd'\nType='mamdani'\nNumInputs=1\nNumOutputs=1\n\
+            NumRules=1\nAndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\n\
+            AggMethod='max'\nDefuzzMethod='centroid'\n\n[Input1]\nName='x'\n\
+            Range=[-10 10]\nNumMFs=7\nMF1='a':'trimf',[0 0 1]\nMF2='b':'trimf',[1 2 2]\n\
+            MF3='c':'trapmf',[-1 3 -2 4]\nMF4='d':'trapmf',[2 2 2 2]\n\
+            MF5='e':'gaussmf',[1 0]\nMF6='f':'trimf',[-3 -3 -3]\n\
+            MF7='g':'trapmf',[-9 -9 9 9]\n\n[Output1]\nName='y'\nRange=[0 1]\n\
+            NumMFs=1\nMF1='o':'trimf',[0 0.5 1]\n\n[Rules]\n1, 1 (1) : 1\n";
+        let systems = [
+            include_str!("../../presets/fis/path-2dof.fis"),
+            include_str!("../../presets/fis/yaw-control.fis"),
+            odd,
+        ];
+        for text in systems {
+            let mut e = Engine::new(Fis::parse(text).unwrap(), 101).unwrap();
+            let n_in = e.fis.inputs.len();
+            let mut probes: Vec<f64> = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0];
+            for ix in &e.term_index {
+                for &c in &ix.cuts {
+                    probes.extend([c, c.next_up(), c.next_down(), c + 0.25, c - 0.25, -c]);
+                }
+            }
+            // jump between far-apart values: sort, then interleave from both ends
+            probes.sort_by(f64::total_cmp);
+            let order: Vec<f64> = (0..probes.len())
+                .map(|k| {
+                    probes[if k % 2 == 0 {
+                        k / 2
+                    } else {
+                        probes.len() - 1 - k / 2
+                    }]
+                })
+                .collect();
+            for (step, &v) in order.iter().enumerate() {
+                // each input gets a different probe, so the inputs move independently
+                let x: Vec<f64> = (0..n_in)
+                    .map(|i| order[(step + 7 * i) % order.len()].min(v.abs() + 1e300))
+                    .collect();
+                e.fire_rules(&x, !0);
+                let n = e.n_in_terms;
+                for (i, var) in e.fis.inputs.iter().enumerate() {
+                    // (an input no rule names is not evaluated at all: D2's Speed)
+                    if e.relevant_inputs & (1 << i) == 0 {
+                        continue;
+                    }
+                    for (k, t) in var.terms.iter().enumerate() {
+                        let (mu, want) = (e.in_mu[e.in_off[i] + k], t.mf.eval(x[i]));
+                        let not = e.in_mu[n + e.in_off[i] + k];
+                        assert!(
+                            mu.to_bits() == want.to_bits()
+                                && not.to_bits() == (1.0 - want).to_bits(),
+                            "input {i} term {k} at {}: stored {mu} / {not}, function {want}",
+                            x[i]
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]

@@ -289,6 +289,23 @@ impl MembershipFn {
         }
     }
 
+    /// A closed interval outside which `eval` is exactly 0, for the triangles and trapezoids
+    /// with finite parameters (whatever their order: the least and the greatest parameter);
+    /// None for the others (their support is unbounded or not worth bounding).
+    pub fn support(&self) -> Option<(f64, f64)> {
+        let p: &[f64] = match self {
+            MembershipFn::Tri { a, b, c } => &[*a, *b, *c],
+            MembershipFn::Trap { a, b, c, d } => &[*a, *b, *c, *d],
+            _ => return None,
+        };
+        p.iter().all(|v| v.is_finite()).then(|| {
+            p.iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+                    (lo.min(v), hi.max(v))
+                })
+        })
+    }
+
     /// Membership degree at `x` (for Sugeno terms: not defined, returns 0). The piecewise-linear
     /// sets that nearly every system uses are evaluated inline (a call per term was a sixth of
     /// an inference), the others out of line.

@@ -124,8 +124,8 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         names.push("yaw_rate_ref_degps");
     }
     let n_steps = (sc.duration_s / sc.output_dt_s).round() as usize;
-    let mut cols = Columns::new(names, n_steps + 1);
-    let mut row: Vec<f64> = Vec::with_capacity(cols.names.len());
+    let mut rec = Columns::new(names, n_steps + 1).recorder();
+    let mut row: Vec<f64> = Vec::with_capacity(rec.width());
 
     let mut x: State = [0.0; NX];
     x[IU] = sc.speed_mps;
@@ -391,7 +391,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         if yaw_ctl {
             row.push(x_ref[IR].to_degrees());
         }
-        cols.push_row(&row);
+        rec.push_row(&row);
         max_ay = max_ay.max(aux.lat_acc_mps2.abs());
         max_roll = max_roll.max(x[IPHI].abs().to_degrees());
         max_beta = max_beta.max(beta.abs().to_degrees());
@@ -480,6 +480,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         step += 1;
     }
 
+    let cols = rec.finish();
     let t_end = cols.data[0].last().copied().unwrap_or(0.0);
     let hit_radius = sc.driver.as_ref().map_or(1.0, |d| d.hit_radius_m);
     let miss: Vec<f64> = miss_sq.iter().map(|d| d.sqrt()).collect();

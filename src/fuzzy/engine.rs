@@ -21,6 +21,16 @@ pub struct EvalStatus {
 
 const NO_SLOT: u32 = u32::MAX;
 
+/// One consequent of a rule on an output asked for: where its slot's level and touched bit
+/// are (in `Engine::level` / `Engine::touched`), and the output.
+#[derive(Clone, Copy, Debug)]
+struct ConsRef {
+    level: u32,
+    word: u32,
+    bit: u32,
+    out: u32,
+}
+
 pub struct Engine {
     fis: Fis,
     points: usize,
@@ -41,9 +51,13 @@ pub struct Engine {
     rule_weight: Vec<f64>,
     in_off: Vec<usize>,
     n_in_terms: usize,
-    /// [rule * outputs + j]: the slot of the rule's consequent on output j (slot k is term k,
-    /// slot terms + k its negation), NO_SLOT if none
-    cons_slot: Vec<u32>,
+    /// every rule's consequents as (output, slot) pairs, `cons_list[cons_span[r]]` (slot k is
+    /// term k, slot terms + k its negation); and those on the outputs `relevant` was built for
+    /// (`cons_sel[cons_sel_span[r]]`), where `fire_rules` raises their levels
+    cons_list: Vec<(u32, u32)>,
+    cons_span: Vec<(u32, u32)>,
+    cons_sel: Vec<ConsRef>,
+    cons_sel_span: Vec<(u32, u32)>,
     // rule sets as bit masks of `words` u64 each: per input term, the rules that name it
     // (not negated); per input, the rules that do not name it or name it negated. A rule can
     // fire only if, on every input, it is in the mask of a term with membership != 0 or in
@@ -56,7 +70,6 @@ pub struct Engine {
     can: Vec<u64>,
     /// per output: the rules with a consequent there
     out_rules: Vec<u64>,
-    out_active: Vec<u64>,
     /// per output, per term: the index range where the sampled set is > 0 (outside it a
     /// positive consequent adds nothing to a max or sum aggregate)
     support: Vec<Vec<(usize, usize)>>,
@@ -68,9 +81,12 @@ pub struct Engine {
     in_mu: Vec<f64>,
     firing: Vec<f64>,
     /// per output: the largest firing strength of each slot of `cons`
-    level: Vec<Vec<f64>>,
+    level: Vec<f64>,
     /// per output: which slots of `level` the current call has set, as bits
-    touched: Vec<Vec<u64>>,
+    touched: Vec<u64>,
+    /// per output: its part of `level` and of `touched`
+    level_span: Vec<(usize, usize)>,
+    touched_span: Vec<(usize, usize)>,
     agg: Vec<Vec<f64>>,
     /// per output: the index range of `agg` that may be non-zero
     agg_dirty: Vec<(usize, usize)>,
@@ -183,6 +199,8 @@ impl Engine {
             })
             .collect();
         let n_out = fis.outputs.len();
+        // [rule * outputs + j]: the slot of the rule's consequent on output j (slot k is term
+        // k, slot terms + k its negation), NO_SLOT if none
         let mut cons_slot = vec![NO_SLOT; fis.rules.len() * n_out];
         for (r, rule) in fis.rules.iter().enumerate() {
             for (j, o) in fis.outputs.iter().enumerate() {
@@ -193,6 +211,19 @@ impl Engine {
                 }
             }
         }
+        // the same per rule, as (output, slot) pairs
+        let mut cons_list = Vec::new();
+        let cons_span = (0..fis.rules.len())
+            .map(|r| {
+                let a = cons_list.len() as u32;
+                for j in 0..n_out {
+                    if cons_slot[r * n_out + j] != NO_SLOT {
+                        cons_list.push((j as u32, cons_slot[r * n_out + j]));
+                    }
+                }
+                (a, cons_list.len() as u32)
+            })
+            .collect();
         let words = fis.rules.len().div_ceil(64).max(1);
         let mut term_rules = vec![0u64; n_terms * words];
         let mut free_rules = vec![0u64; fis.inputs.len() * words];
@@ -215,11 +246,15 @@ impl Engine {
                 out_rules[j * words + r / 64] |= 1 << (r % 64);
             }
         }
-        let level: Vec<Vec<f64>> = fis
-            .outputs
-            .iter()
-            .map(|v| vec![0.0; 2 * v.terms.len()])
-            .collect();
+        // per output two slots per term (the term, its negation); the touched bits likewise
+        let (mut level_span, mut touched_span) = (Vec::new(), Vec::new());
+        let (mut n_level, mut n_touched) = (0, 0);
+        for o in &fis.outputs {
+            let slots = 2 * o.terms.len();
+            level_span.push((n_level, n_level + slots));
+            touched_span.push((n_touched, n_touched + slots.div_ceil(64)));
+            (n_level, n_touched) = (n_level + slots, n_touched + slots.div_ceil(64));
+        }
         let agg = fis
             .outputs
             .iter()
@@ -255,6 +290,7 @@ impl Engine {
             .map(|v| TermIndex::new(&v.terms))
             .collect();
         let n_inputs = fis.inputs.len();
+        let n_rules = fis.rules.len();
         Ok(Engine {
             fis,
             points,
@@ -267,24 +303,25 @@ impl Engine {
             rule_weight,
             in_off,
             n_in_terms: n_terms,
-            cons_slot,
+            cons_sel: Vec::with_capacity(cons_list.len()),
+            cons_sel_span: vec![(0, 0); n_rules],
+            cons_list,
+            cons_span,
             words,
             term_rules,
             free_rules,
             can: active.clone(),
             active: active.clone(),
             out_rules,
-            out_active: active,
             support,
             term_index,
             live_terms: vec![0; n_inputs],
             in_mu,
             firing,
-            touched: level
-                .iter()
-                .map(|l| vec![0; l.len().div_ceil(64)])
-                .collect(),
-            level,
+            level: vec![0.0; n_level],
+            touched: vec![0; n_touched],
+            level_span,
+            touched_span,
             agg_dirty,
             term_centroid,
             agg_single,
@@ -350,12 +387,33 @@ impl Engine {
                 }
             }
         }
+        self.cons_sel.clear();
+        for (r, &(a, b)) in self.cons_span.iter().enumerate() {
+            let start = self.cons_sel.len() as u32;
+            for &(j, slot) in &self.cons_list[a as usize..b as usize] {
+                if wanted & (1 << j) != 0 {
+                    let (j, slot) = (j as usize, slot as usize);
+                    self.cons_sel.push(ConsRef {
+                        level: (self.level_span[j].0 + slot) as u32,
+                        word: (self.touched_span[j].0 + slot / 64) as u32,
+                        bit: (slot % 64) as u32,
+                        out: j as u32,
+                    });
+                }
+            }
+            self.cons_sel_span[r] = (start, self.cons_sel.len() as u32);
+        }
         self.relevant_for = Some(wanted);
     }
 
     /// Firing strengths of the rules that can contribute to the outputs in `wanted` (the
-    /// others 0); returns the inputs out of their range, as bits.
-    fn fire_rules(&mut self, x: &[f64], wanted: u64) -> u64 {
+    /// others 0); returns the inputs out of their range and (Mamdani, max aggregation) the
+    /// outputs with a strength > 0, as bits. With max aggregation each rule's strength also
+    /// raises the level of its consequent's slot on every output asked for to the largest
+    /// strength there (the levels are 0 between calls: `eval_outputs` resets the slots a call
+    /// sets; strengths are >= 0, so the max keeps exactly the fired ones, and a NaN strength
+    /// is dropped by f64::max); `touched` marks the slots set.
+    fn fire_rules(&mut self, x: &[f64], wanted: u64) -> (u64, u64) {
         self.select_rules(wanted);
         let mut oor = 0u64;
         let n = self.n_in_terms;
@@ -401,6 +459,10 @@ impl Engine {
         let (mu, ante) = (&self.in_mu, &self.ante);
         let arity = self.arity;
         let rules = &self.fis.rules;
+        let levels = self.grouped && self.fis.kind == FisType::Mamdani;
+        let (cons, span) = (&self.cons_sel, &self.cons_sel_span);
+        let (level, touched) = (&mut self.level, &mut self.touched);
+        let mut fired_out = 0u64;
         // each rule combines its antecedents in order; AND rules over the padded layout
         for_each_bit(&self.active, |r| {
             let acc = if rules[r].or {
@@ -421,9 +483,21 @@ impl Engine {
                     ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
                 }
             };
-            self.firing[r] = acc * self.rule_weight[r];
+            let w = acc * self.rule_weight[r];
+            self.firing[r] = w;
+            if levels {
+                let (a, b) = span[r];
+                for c in &cons[a as usize..b as usize] {
+                    let l = &mut level[c.level as usize];
+                    *l = l.max(w);
+                    touched[c.word as usize] |= 1 << c.bit;
+                    if w > 0.0 {
+                        fired_out |= 1 << c.out;
+                    }
+                }
+            }
         });
-        oor
+        (oor, fired_out)
     }
 
     /// Evaluates the system at `x` (one value per input) into `out` (one per output).
@@ -436,7 +510,7 @@ impl Engine {
     /// status are 0.
     pub fn eval_outputs(&mut self, x: &[f64], out: &mut [f64], wanted: u64) -> EvalStatus {
         assert!(x.len() >= self.fis.inputs.len() && out.len() >= self.fis.outputs.len());
-        let out_of_range = self.fire_rules(x, wanted);
+        let (out_of_range, fired_out) = self.fire_rules(x, wanted);
         let mut no_rule = 0u64;
         if self.fis.kind == FisType::Sugeno {
             for (j, o) in self.fis.outputs.iter().enumerate() {
@@ -487,24 +561,9 @@ impl Engine {
             // as the full grid (the others are 0)
             let (mut lo, mut hi) = (self.points, 0usize);
             if self.grouped {
-                // the levels are 0 between calls (the slots a call sets are reset at its end)
-                // and the strengths >= 0, so the max keeps exactly the fired ones (a NaN
-                // strength is dropped by f64::max); `touched` marks the slots set
-                let level = &mut self.level[j];
-                let touched = &mut self.touched[j];
-                let n_out = self.fis.outputs.len();
-                let words = self.words;
-                for (w, o) in self.out_active.iter_mut().enumerate() {
-                    *o = self.active[w] & self.out_rules[j * words + w];
-                }
-                let (firing, cons_slot) = (&self.firing, &self.cons_slot);
-                for_each_bit(&self.out_active, |r| {
-                    let w = firing[r];
-                    any |= w > 0.0;
-                    let slot = cons_slot[r * n_out + j] as usize;
-                    level[slot] = level[slot].max(w);
-                    touched[slot / 64] |= 1 << (slot % 64);
-                });
+                let level = &mut self.level[self.level_span[j].0..self.level_span[j].1];
+                let touched = &mut self.touched[self.touched_span[j].0..self.touched_span[j].1];
+                any = fired_out & (1 << j) != 0;
                 let (samples, support) = (&self.samples[j], &self.support[j]);
                 let n_terms = samples.len();
                 let points = self.points;

@@ -107,7 +107,8 @@ pub struct Aux {
 }
 
 /// dx/dt of the chosen model; `aux`, if given, receives the quantities computed on the way (the
-/// output channels need them, the solver's stages do not).
+/// output channels need them, the solver's stages do not). Computes the vehicle's constant
+/// terms at every call: a run uses a `Model`, which computes them once.
 #[inline]
 pub fn derivatives(
     kind: ModelKind,
@@ -116,9 +117,98 @@ pub fn derivatives(
     u: &Inputs,
     aux: Option<&mut Aux>,
 ) -> State {
-    match kind {
-        ModelKind::TwoDof => bicycle_2dof(v, x, u, aux),
-        ModelKind::FourDof => roll_4dof(v, x, u, aux),
+    Model::new(kind, v).derivatives(x, u, aux)
+}
+
+/// A model of one vehicle, with the terms of its equations that depend on the vehicle only
+/// computed once (`VehicleTerms`). It borrows the vehicle, so the terms cannot go stale.
+#[derive(Clone, Copy, Debug)]
+pub struct Model<'a> {
+    pub kind: ModelKind,
+    pub vehicle: &'a Vehicle,
+    terms: VehicleTerms,
+}
+
+impl<'a> Model<'a> {
+    pub fn new(kind: ModelKind, vehicle: &'a Vehicle) -> Model<'a> {
+        Model {
+            kind,
+            vehicle,
+            terms: VehicleTerms::of(vehicle),
+        }
+    }
+
+    /// dx/dt at state `x` with inputs `u` (see `derivatives`).
+    #[inline]
+    pub fn derivatives(&self, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
+        match self.kind {
+            ModelKind::TwoDof => bicycle_2dof_with(self.vehicle, &self.terms, x, u, aux),
+            ModelKind::FourDof => roll_4dof_with(self.vehicle, &self.terms, x, u, aux),
+        }
+    }
+}
+
+/// The terms of the models' equations that depend on the vehicle only: each is the same
+/// expression, evaluated in the same order, as where the equations use it, so the results
+/// are the same bits. Computed in every evaluation they cost 8 divisions and about 40
+/// instructions of the 4DOF model's 1,400.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VehicleTerms {
+    /// the divisions by the mass and the inertias as products, with their reciprocals
+    inv_mass: f64,
+    inv_izz: f64,
+    inv_ixx: f64,
+    /// half the static axle loads (front, rear), N: each wheel's static load
+    half_axle_loads_n: (f64, f64),
+    /// load transfer per m/s^2 through the roll centre and the unsprung mass of each axle
+    arm_front: f64,
+    arm_rear: f64,
+    sprung_mass_kg: f64,
+    roll_arm_m: f64,
+    /// sprung mass * g * roll arm
+    ms_g_d: f64,
+    /// camber thrust per rad of roll of one wheel (front, rear)
+    camber_fy_per_rad: [f64; 2],
+    rolling_resistance_n: f64,
+    /// aerodynamic drag per (m/s)^2, N
+    drag_n_per_mps2: f64,
+    /// the wheels' positions (x forward, y left), m
+    wheel_pos_m: [(f64, f64); 4],
+}
+
+impl VehicleTerms {
+    pub fn of(v: &Vehicle) -> VehicleTerms {
+        let (wf, wr) = v.static_axle_loads_n();
+        let (msf, msr) = v.sprung_axle_masses_kg();
+        let ms = v.sprung_mass_kg();
+        let d = v.roll_arm_m();
+        VehicleTerms {
+            inv_mass: 1.0 / v.mass_kg,
+            inv_izz: 1.0 / v.izz_kgm2,
+            inv_ixx: 1.0 / v.ixx_kgm2,
+            half_axle_loads_n: (0.5 * wf, 0.5 * wr),
+            arm_front: (msf * v.roll_centre_front_m
+                + v.unsprung_mass_front_kg * v.unsprung_cg_height_m)
+                / v.track_front_m,
+            arm_rear: (msr * v.roll_centre_rear_m
+                + v.unsprung_mass_rear_kg * v.unsprung_cg_height_m)
+                / v.track_rear_m,
+            sprung_mass_kg: ms,
+            roll_arm_m: d,
+            ms_g_d: ms * G_MPS2 * d,
+            camber_fy_per_rad: [
+                0.5 * v.camber_stiffness_n_per_rad[0] * v.camber_with_roll[0],
+                0.5 * v.camber_stiffness_n_per_rad[1] * v.camber_with_roll[1],
+            ],
+            rolling_resistance_n: v.rolling_resistance_coeff * v.mass_kg * G_MPS2,
+            drag_n_per_mps2: 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2,
+            wheel_pos_m: [
+                (v.a_m, 0.5 * v.track_front_m),
+                (v.a_m, -0.5 * v.track_front_m),
+                (-v.b_m, 0.5 * v.track_rear_m),
+                (-v.b_m, -0.5 * v.track_rear_m),
+            ],
+        }
     }
 }
 
@@ -159,11 +249,21 @@ pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
 
 /// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U).
 pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
+    bicycle_2dof_with(v, &VehicleTerms::of(v), x, u, aux)
+}
+
+/// `bicycle_2dof` with the vehicle's terms given.
+#[inline]
+fn bicycle_2dof_with(
+    v: &Vehicle,
+    k: &VehicleTerms,
+    x: &State,
+    u: &Inputs,
+    aux: Option<&mut Aux>,
+) -> State {
     let x = &state_by_element(x);
-    // the divisions by the mass and the inertia as products, their reciprocals computed first:
-    // they overlap the slip and tyre work instead of ending the evaluation's chain of
-    // dependent operations
-    let (inv_mass, inv_izz) = (1.0 / v.mass_kg, 1.0 / v.izz_kgm2);
+    // the divisions by the mass and the inertia as products with their reciprocals
+    let (inv_mass, inv_izz) = (k.inv_mass, k.inv_izz);
     let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
     // an axle carries two tyres, each at half the axle load: (front, rear) wheel loads
     let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = if let Tyre::FixedLoad { front, rear } = &v.tyre
@@ -234,29 +334,31 @@ impl LoadTransfer {
 
 /// The 4DOF model's load transfer at state `x`.
 pub fn load_transfer(v: &Vehicle, x: &State) -> LoadTransfer {
-    transfer_with_rear_roll(v, x, v.rear_roll_at(x[IPHI]))
+    transfer_with_rear_roll(v, &VehicleTerms::of(v), x, v.rear_roll_at(x[IPHI]))
 }
 
 /// `load_transfer` with the rear axle's roll stiffness and damping at this roll angle given (the
 /// right-hand side has them already).
-fn transfer_with_rear_roll(v: &Vehicle, x: &State, (k_r, c_r): (f64, f64)) -> LoadTransfer {
+#[inline]
+fn transfer_with_rear_roll(
+    v: &Vehicle,
+    k: &VehicleTerms,
+    x: &State,
+    (k_r, c_r): (f64, f64),
+) -> LoadTransfer {
     let (phi, p) = (x[IPHI], x[IP]);
-    let (wf, wr) = v.static_axle_loads_n();
-    let (msf, msr) = v.sprung_axle_masses_kg();
+    let (half_wf, half_wr) = k.half_axle_loads_n;
     let elastic_f = (v.roll_front.stiffness_nm_per_rad * phi
         + v.roll_front.damping_nms_per_rad * p)
         / v.track_front_m;
     let elastic_r = (k_r * phi + c_r * p) / v.track_rear_m;
-    let arm_f = (msf * v.roll_centre_front_m + v.unsprung_mass_front_kg * v.unsprung_cg_height_m)
-        / v.track_front_m;
-    let arm_r = (msr * v.roll_centre_rear_m + v.unsprung_mass_rear_kg * v.unsprung_cg_height_m)
-        / v.track_rear_m;
+    let (arm_f, arm_r) = (k.arm_front, k.arm_rear);
     LoadTransfer {
         base: [
-            0.5 * wf - elastic_f,
-            0.5 * wf + elastic_f,
-            0.5 * wr - elastic_r,
-            0.5 * wr + elastic_r,
+            half_wf - elastic_f,
+            half_wf + elastic_f,
+            half_wr - elastic_r,
+            half_wr + elastic_r,
         ],
         per_ay: [-arm_f, arm_f, -arm_r, arm_r],
     }
@@ -296,9 +398,21 @@ impl AxleSections for ([&TyreTable; 2], [TableSlip; 2]) {
 
 /// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads.
 pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
+    roll_4dof_with(v, &VehicleTerms::of(v), x, u, aux)
+}
+
+/// `roll_4dof` with the vehicle's terms given.
+#[inline]
+fn roll_4dof_with(
+    v: &Vehicle,
+    k: &VehicleTerms,
+    x: &State,
+    u: &Inputs,
+    aux: Option<&mut Aux>,
+) -> State {
     let x = &state_by_element(x);
     match &v.tyre {
-        Tyre::Table { front, rear } => roll_4dof_on(v, x, u, aux, |af, ar| {
+        Tyre::Table { front, rear } => roll_4dof_on(v, k, x, u, aux, |af, ar| {
             (
                 [front, rear],
                 [
@@ -307,7 +421,7 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> S
                 ],
             )
         }),
-        tyre => roll_4dof_on(v, x, u, aux, |af, ar| {
+        tyre => roll_4dof_on(v, k, x, u, aux, |af, ar| {
             [tyre.at_slip(Axle::Front, af), tyre.at_slip(Axle::Rear, ar)]
         }),
     }
@@ -317,6 +431,7 @@ pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> S
 #[inline(always)]
 fn roll_4dof_on<S: AxleSections>(
     v: &Vehicle,
+    k: &VehicleTerms,
     x: &State,
     u: &Inputs,
     aux: Option<&mut Aux>,
@@ -324,7 +439,7 @@ fn roll_4dof_on<S: AxleSections>(
 ) -> State {
     let (phi, p) = (x[IPHI], x[IP]);
     // divisions by the mass and inertias as products (as in the 2DOF model)
-    let (inv_mass, inv_izz, inv_ixx) = (1.0 / v.mass_kg, 1.0 / v.izz_kgm2, 1.0 / v.ixx_kgm2);
+    let (inv_mass, inv_izz, inv_ixx) = (k.inv_mass, k.inv_izz, k.inv_ixx);
     // roll steer (HANDSIM's Data Entry): the front wheels steer by roll_steer[0] * phi on top of
     // the steering, the rear wheels by roll_steer[1] * phi
     let steer_f = u.steer_rad + v.roll_steer[0] * phi;
@@ -332,10 +447,7 @@ fn roll_4dof_on<S: AxleSections>(
     let (af, ar) = axle_slips_rad(v, x, steer_f);
     let ar = ar + steer_r;
     // camber thrust per wheel from camber with roll (half the axle's coefficient each)
-    let camber_fy = [
-        0.5 * v.camber_stiffness_n_per_rad[0] * v.camber_with_roll[0] * phi,
-        0.5 * v.camber_stiffness_n_per_rad[1] * v.camber_with_roll[1] * phi,
-    ];
+    let camber_fy = [k.camber_fy_per_rad[0] * phi, k.camber_fy_per_rad[1] * phi];
     // (held inputs carry the steer angle's sine and cosine: used when there is no front roll
     // steer, which leaves steer_f the steer angle itself)
     let (sd, cd) = u.steer_sin_cos_plus(v.roll_steer[0] * phi);
@@ -353,7 +465,7 @@ fn roll_4dof_on<S: AxleSections>(
     // equation: Newton's method on the current pieces solves it exactly once no load leaves its
     // piece in the step (nearly always the first pass). Curved forces (Magic Formula, friction
     // ellipse) get LOAD_PASSES Newton passes.
-    let transfer = transfer_with_rear_roll(v, x, (k_r, c_r));
+    let transfer = transfer_with_rear_roll(v, k, x, (k_r, c_r));
     // body-y force over the mass; sums are taken per axle (left + right) first, so a mirrored
     // manoeuvre mirrors exactly
     let lateral = |f: [f64; 4], fx: [f64; 4]| {
@@ -421,12 +533,7 @@ fn roll_4dof_on<S: AxleSections>(
         ay = ay_next;
     }
     // body-frame forces and yaw moment of each wheel at (x_i, y_i) steered by delta_i
-    let pos = [
-        (v.a_m, 0.5 * v.track_front_m),
-        (v.a_m, -0.5 * v.track_front_m),
-        (-v.b_m, 0.5 * v.track_rear_m),
-        (-v.b_m, -0.5 * v.track_rear_m),
-    ];
+    let pos = k.wheel_pos_m;
     let mut bxs = [0.0; 4];
     let mut mzs = [0.0; 4];
     for i in 0..4 {
@@ -446,17 +553,15 @@ fn roll_4dof_on<S: AxleSections>(
     };
     let mz = (mzs[FL] + mzs[FR]) + (mzs[RL] + mzs[RR]) + mz_tyres;
     let uu = x[IU];
-    let resist = v.rolling_resistance_coeff * v.mass_kg * G_MPS2
-        + 0.5 * AIR_DENSITY_KGPM3 * v.drag_area_m2 * uu * uu;
+    let resist = k.rolling_resistance_n + k.drag_n_per_mps2 * uu * uu;
     let mut dx = [0.0; NX];
     kinematics(x, u, &mut dx);
     dx[IU] = (fxb - resist * uu.signum()) * inv_mass + x[IR] * x[IV];
     dx[IV] = ay - x[IR] * uu;
     dx[IR] = mz * inv_izz;
-    let ms = v.sprung_mass_kg();
-    let d = v.roll_arm_m();
+    let (ms, d) = (k.sprung_mass_kg, k.roll_arm_m);
     dx[IPHI] = p;
-    dx[IP] = (ms * ay * d + ms * G_MPS2 * d * phi
+    dx[IP] = (ms * ay * d + k.ms_g_d * phi
         - (v.roll_front.damping_nms_per_rad + c_r) * p
         - (v.roll_front.stiffness_nm_per_rad + k_r) * phi)
         * inv_ixx;

@@ -38,6 +38,8 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         v2 = fixed_loads(&sc.vehicle);
         &v2
     };
+    // the vehicle's constant terms computed once for the run
+    let model = Model::new(sc.model, v);
     let path = sc.manoeuvre == Manoeuvre::Path;
     let mut pilot = sc
         .driver
@@ -146,6 +148,9 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         r.b_m = l / 2.0;
         fixed_loads(&r)
     });
+    let ref_model = ref_vehicle
+        .as_ref()
+        .map(|r| Model::new(ModelKind::TwoDof, r));
     let mut x_ref: State = [0.0; NX];
     x_ref[IU] = sc.speed_mps;
     let mut ref_integ = Integrator::new(
@@ -279,13 +284,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
 
         // ---- record the sample at t
         let mut aux = Aux::default();
-        let dx = derivatives(
-            sc.model,
-            v,
-            &x,
-            held.as_ref().unwrap_or(&u_now),
-            Some(&mut aux),
-        );
+        let dx = model.derivatives(&x, held.as_ref().unwrap_or(&u_now), Some(&mut aux));
         // the first stage of the next step, if the integration stands at t
         integ.offer_derivative(t, dx);
         if aux.tyre_clamped {
@@ -426,7 +425,7 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
                     &at_t
                 }
             };
-            derivatives(sc.model, v, xx, u, None)
+            model.derivatives(xx, u, None)
         };
         let mut failed = None;
         let next_break = |after: f64| {
@@ -469,12 +468,12 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
             end_reason = "solver_failed".into();
             break;
         }
-        if let Some(ref_vehicle) = &ref_vehicle {
+        if let Some(ref_model) = &ref_model {
             let u_ref = Inputs {
                 steer_rad: closed_steer.unwrap_or(0.0),
                 ..Default::default()
             };
-            let mut g = |_: f64, xx: &State| bicycle_2dof(ref_vehicle, xx, &u_ref, None);
+            let mut g = |_: f64, xx: &State| ref_model.derivatives(xx, &u_ref, None);
             ref_integ.advance(&mut g, t, t1, &mut x_ref, |_| {});
         }
         step += 1;

@@ -425,7 +425,7 @@ impl Engine {
         // term with membership != 0, or are free on the input); only they are evaluated, the
         // others are exactly 0 (an AND rule with a zero membership: the product and the
         // minimum are 0)
-        self.active.copy_from_slice(&self.relevant);
+        copy_words(&mut self.active, &self.relevant);
         for (i, v) in self.fis.inputs.iter().enumerate() {
             let xi = x[i];
             if xi < v.range[0] || xi > v.range[1] {
@@ -553,7 +553,11 @@ impl Engine {
             let agg = &mut self.agg[j];
             // only the part the last call wrote can be non-zero
             let (d0, d1) = self.agg_dirty[j];
-            agg[d0..d1].iter_mut().for_each(|a| *a = 0.0);
+            // (nothing to clear after a call that took the single-consequent path: skip the
+            // call to memset the compiler makes of this loop)
+            if d0 < d1 {
+                agg[d0..d1].iter_mut().for_each(|a| *a = 0.0);
+            }
             self.agg_single[j] = None;
             let mut any = false;
             // the index range where the aggregate can be > 0 (the union of the fired sets'
@@ -584,7 +588,7 @@ impl Engine {
                     .flatten();
                 if let Some(c) = single {
                     for_each_bit(touched, |slot| level[slot] = 0.0);
-                    touched.iter_mut().for_each(|t| *t = 0);
+                    clear_words(touched);
                     self.agg_dirty[j] = (0, 0);
                     self.agg_single[j] = Some((slot, w));
                     out[j] = c;
@@ -621,7 +625,7 @@ impl Engine {
                             .for_each(|(a, &mu)| *a = max_num(*a, imp(w, 1.0 - mu)));
                     }
                 });
-                touched.iter_mut().for_each(|t| *t = 0);
+                clear_words(touched);
             } else {
                 let probor = self.fis.agg_method == AggMethod::Probor;
                 for (r, rule) in self.fis.rules.iter().enumerate() {
@@ -823,6 +827,26 @@ fn max_num(a: f64, b: f64) -> f64 {
         b
     } else {
         a
+    }
+}
+
+/// Sets the words of a (usually one-word) bit set to 0, without a call to memset for one word.
+#[inline(always)]
+fn clear_words(mask: &mut [u64]) {
+    match mask {
+        [w] => *w = 0,
+        _ => mask.iter_mut().for_each(|w| *w = 0),
+    }
+}
+
+/// `dst.copy_from_slice(src)` for the usual one- or two-word rule masks without a call to
+/// memcpy.
+#[inline(always)]
+fn copy_words(dst: &mut [u64], src: &[u64]) {
+    match (dst, src) {
+        ([d], [s]) => *d = *s,
+        ([d0, d1], [s0, s1]) => (*d0, *d1) = (*s0, *s1),
+        (dst, src) => dst.copy_from_slice(src),
     }
 }
 

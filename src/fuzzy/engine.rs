@@ -21,6 +21,34 @@ pub struct EvalStatus {
 
 const NO_SLOT: u32 = u32::MAX;
 
+/// One output's sampled sets and what its last evaluation left (one struct per output, so
+/// that an evaluation reaches all of it through one index).
+struct OutputSets {
+    /// sample abscissae
+    grid: Vec<f64>,
+    /// per term: membership at the grid (Mamdani)
+    samples: Vec<Vec<f64>>,
+    /// per term: the index range where the sampled set is > 0 (outside it a positive
+    /// consequent adds nothing to a max or sum aggregate)
+    support: Vec<(usize, usize)>,
+    /// per term: the centroid of the term's sampled set (None if the set is empty or the
+    /// method is not a weighted average). With the product implication it is also the
+    /// centroid of w times the set, for any w > 0: the output when that term is the only
+    /// consequent that fired, as it is for D2's four brake pressures at nearly every step
+    term_centroid: Vec<Option<f64>>,
+    /// the aggregate set, and the index range of it that may be non-zero
+    agg: Vec<f64>,
+    dirty: (usize, usize),
+    /// the aggregate the last call did not sample because one consequent fired (its slot and
+    /// strength); `last_aggregated` samples it when asked
+    single: Option<(usize, f64)>,
+    /// this output's part of `Engine::level` and of `Engine::touched`
+    level: (usize, usize),
+    touched: (usize, usize),
+    /// the middle of the range (the output when no rule fires)
+    mid: f64,
+}
+
 /// One consequent of a rule on an output asked for: where its slot's level and touched bit
 /// are (in `Engine::level` / `Engine::touched`), and the output.
 #[derive(Clone, Copy, Debug)]
@@ -34,10 +62,8 @@ struct ConsRef {
 pub struct Engine {
     fis: Fis,
     points: usize,
-    /// per output: sample abscissae
-    grid: Vec<Vec<f64>>,
-    /// per output, per term: membership at the grid (Mamdani)
-    samples: Vec<Vec<Vec<f64>>>,
+    /// per output: its sampled sets and the state of its last evaluation
+    outs: Vec<OutputSets>,
     // the rules compiled to flat arrays (built once): antecedent entries (index into `in_mu`,
     // negated), each rule's span of them, and per output the (rule, consequent) pairs that
     // are not 0
@@ -70,9 +96,6 @@ pub struct Engine {
     can: Vec<u64>,
     /// per output: the rules with a consequent there
     out_rules: Vec<u64>,
-    /// per output, per term: the index range where the sampled set is > 0 (outside it a
-    /// positive consequent adds nothing to a max or sum aggregate)
-    support: Vec<Vec<(usize, usize)>>,
     /// per input: which terms can be != 0 where (`TermIndex`), and the terms whose stored
     /// membership the last evaluation of the input set (the others hold 0, complement 1)
     term_index: Vec<TermIndex>,
@@ -80,24 +103,10 @@ pub struct Engine {
     // scratch, reused every call
     in_mu: Vec<f64>,
     firing: Vec<f64>,
-    /// per output: the largest firing strength of each slot of `cons`
+    /// per output (its part is `OutputSets::level` / `touched`): the largest firing strength
+    /// of each consequent slot, and which slots the current call has set, as bits
     level: Vec<f64>,
-    /// per output: which slots of `level` the current call has set, as bits
     touched: Vec<u64>,
-    /// per output: its part of `level` and of `touched`
-    level_span: Vec<(usize, usize)>,
-    touched_span: Vec<(usize, usize)>,
-    agg: Vec<Vec<f64>>,
-    /// per output: the index range of `agg` that may be non-zero
-    agg_dirty: Vec<(usize, usize)>,
-    /// per output, per term: the centroid of the term's sampled set (None if the set is empty
-    /// or the method is not a weighted average). With the product implication it is also the
-    /// centroid of w times the set, for any w > 0: the output when that term is the only
-    /// consequent that fired, as it is for D2's four brake pressures at nearly every step
-    term_centroid: Vec<Vec<Option<f64>>>,
-    /// per output: the aggregate set the last call did not sample because one consequent
-    /// fired (its slot and strength); `last_aggregated` samples it when asked
-    agg_single: Vec<Option<(usize, f64)>>,
     grouped: bool,
     /// the outputs `relevant` was built for, the rules with a consequent on one of them and
     /// the inputs those rules name (the others need not be evaluated for these outputs)
@@ -255,34 +264,37 @@ impl Engine {
             touched_span.push((n_touched, n_touched + slots.div_ceil(64)));
             (n_level, n_touched) = (n_level + slots, n_touched + slots.div_ceil(64));
         }
-        let agg = fis
-            .outputs
-            .iter()
-            .map(|_| vec![0.0; if mamdani { points } else { 0 }])
-            .collect();
         let firing = vec![0.0; fis.rules.len()];
-        let agg_dirty = vec![(0, points); fis.outputs.len()];
         let weighted = matches!(
             fis.defuzz,
             Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum
         );
-        let term_centroid = samples
-            .iter()
-            .zip(&support)
-            .zip(&grid)
-            .map(|((terms, sup), x)| {
-                terms
+        let outs = samples
+            .into_iter()
+            .zip(support)
+            .zip(grid)
+            .enumerate()
+            .map(|(j, ((samples, support), grid))| OutputSets {
+                term_centroid: samples
                     .iter()
-                    .zip(sup)
+                    .zip(&support)
                     .map(|(mu, &(a, b))| {
                         (weighted && mamdani && a < b)
-                            .then(|| defuzz(fis.defuzz, &x[a..b], &mu[a..b]))
+                            .then(|| defuzz(fis.defuzz, &grid[a..b], &mu[a..b]))
                             .flatten()
                     })
-                    .collect()
+                    .collect(),
+                agg: vec![0.0; if mamdani { points } else { 0 }],
+                dirty: (0, points),
+                single: None,
+                level: level_span[j],
+                touched: touched_span[j],
+                mid: 0.5 * (fis.outputs[j].range[0] + fis.outputs[j].range[1]),
+                grid,
+                samples,
+                support,
             })
             .collect();
-        let agg_single = vec![None; fis.outputs.len()];
         let grouped = fis.agg_method == AggMethod::Max;
         let term_index = fis
             .inputs
@@ -294,8 +306,7 @@ impl Engine {
         Ok(Engine {
             fis,
             points,
-            grid,
-            samples,
+            outs,
             ante,
             ante_span,
             ante_padded,
@@ -313,19 +324,12 @@ impl Engine {
             can: active.clone(),
             active: active.clone(),
             out_rules,
-            support,
             term_index,
             live_terms: vec![0; n_inputs],
             in_mu,
             firing,
             level: vec![0.0; n_level],
             touched: vec![0; n_touched],
-            level_span,
-            touched_span,
-            agg_dirty,
-            term_centroid,
-            agg_single,
-            agg,
             grouped,
             relevant_for: None,
             relevant: vec![0; words],
@@ -348,19 +352,17 @@ impl Engine {
     /// abscissae. `&mut`: a set the evaluation left unsampled (one consequent fired) is
     /// sampled here.
     pub fn last_aggregated(&mut self, j: usize) -> (&[f64], &[f64]) {
-        if let Some((slot, w)) = self.agg_single[j].take() {
+        let o = &mut self.outs[j];
+        if let Some((slot, w)) = o.single.take() {
             // the one consequent that fired, sampled as the aggregation would have (into
             // zeros: the call cleared the set and wrote nothing)
-            let (a, b) = self.support[j][slot];
-            for (g, &mu) in self.agg[j][a..b]
-                .iter_mut()
-                .zip(&self.samples[j][slot][a..b])
-            {
+            let (a, b) = o.support[slot];
+            for (g, &mu) in o.agg[a..b].iter_mut().zip(&o.samples[slot][a..b]) {
                 *g = max_num(*g, w * mu);
             }
-            self.agg_dirty[j] = (a, b);
+            o.dirty = (a, b);
         }
-        (&self.grid[j], &self.agg[j])
+        (&o.grid, &o.agg)
     }
 
     /// The rules that can contribute to the outputs in `wanted`, and the inputs they name.
@@ -394,8 +396,8 @@ impl Engine {
                 if wanted & (1 << j) != 0 {
                     let (j, slot) = (j as usize, slot as usize);
                     self.cons_sel.push(ConsRef {
-                        level: (self.level_span[j].0 + slot) as u32,
-                        word: (self.touched_span[j].0 + slot / 64) as u32,
+                        level: (self.outs[j].level.0 + slot) as u32,
+                        word: (self.outs[j].touched.0 + slot / 64) as u32,
                         bit: (slot % 64) as u32,
                         out: j as u32,
                     });
@@ -545,30 +547,30 @@ impl Engine {
 
         let imp_prod = self.fis.imp_method == ImpMethod::Prod;
         let imp = |w: f64, mu: f64| if imp_prod { w * mu } else { w.min(mu) };
-        #[allow(clippy::needless_range_loop)] // j indexes five parallel per-output arrays
-        for j in 0..self.fis.outputs.len() {
+        let (level_all, touched_all) = (&mut self.level, &mut self.touched);
+        for (j, o) in self.outs.iter_mut().enumerate() {
             if wanted & (1 << j) == 0 {
                 continue;
             }
-            let agg = &mut self.agg[j];
+            let agg = &mut o.agg;
             // only the part the last call wrote can be non-zero
-            let (d0, d1) = self.agg_dirty[j];
+            let (d0, d1) = o.dirty;
             // (nothing to clear after a call that took the single-consequent path: skip the
             // call to memset the compiler makes of this loop)
             if d0 < d1 {
                 agg[d0..d1].iter_mut().for_each(|a| *a = 0.0);
             }
-            self.agg_single[j] = None;
+            o.single = None;
             let mut any = false;
             // the index range where the aggregate can be > 0 (the union of the fired sets'
             // supports); defuzzification sums over it only, which adds exactly the same terms
             // as the full grid (the others are 0)
             let (mut lo, mut hi) = (self.points, 0usize);
             if self.grouped {
-                let level = &mut self.level[self.level_span[j].0..self.level_span[j].1];
-                let touched = &mut self.touched[self.touched_span[j].0..self.touched_span[j].1];
+                let level = &mut level_all[o.level.0..o.level.1];
+                let touched = &mut touched_all[o.touched.0..o.touched.1];
                 any = fired_out & (1 << j) != 0;
-                let (samples, support) = (&self.samples[j], &self.support[j]);
+                let (samples, support) = (&o.samples, &o.support);
                 let n_terms = samples.len();
                 let points = self.points;
                 // one consequent fired (a term, not a negation): with the product implication
@@ -584,13 +586,13 @@ impl Engine {
                 });
                 let (n_fired, slot, w) = fired;
                 let single = (n_fired == 1 && imp_prod && slot < n_terms && w >= 1e-100)
-                    .then(|| self.term_centroid[j][slot])
+                    .then(|| o.term_centroid[slot])
                     .flatten();
                 if let Some(c) = single {
                     for_each_bit(touched, |slot| level[slot] = 0.0);
                     clear_words(touched);
-                    self.agg_dirty[j] = (0, 0);
-                    self.agg_single[j] = Some((slot, w));
+                    o.dirty = (0, 0);
+                    o.single = Some((slot, w));
                     out[j] = c;
                     continue;
                 }
@@ -636,7 +638,7 @@ impl Engine {
                     }
                     any = true;
                     (lo, hi) = (0, self.points);
-                    let s = &self.samples[j][(c.unsigned_abs() - 1) as usize];
+                    let s = &o.samples[(c.unsigned_abs() - 1) as usize];
                     for (a, &mu) in agg.iter_mut().zip(s) {
                         let mu = if c < 0 { 1.0 - mu } else { mu };
                         let v = imp(w, mu);
@@ -645,14 +647,13 @@ impl Engine {
                 }
             }
             let hi = hi.max(lo);
-            self.agg_dirty[j] = (lo.min(hi), hi);
-            let range = self.fis.outputs[j].range;
-            let mid = 0.5 * (range[0] + range[1]);
+            o.dirty = (lo.min(hi), hi);
+            let mid = o.mid;
             out[j] = if !any {
                 no_rule |= 1 << j;
                 mid
             } else {
-                match defuzz(self.fis.defuzz, &self.grid[j][lo..hi], &agg[lo..hi]) {
+                match defuzz(self.fis.defuzz, &o.grid[lo..hi], &agg[lo..hi]) {
                     Some(v) => v,
                     None => {
                         no_rule |= 1 << j;
@@ -987,10 +988,10 @@ mod tests {
                 continue;
             }
             for (i, m) in agg.iter_mut().enumerate() {
-                *m = f64::max(*m, b.firing[r] * b.samples[0][(c - 1) as usize][i]);
+                *m = f64::max(*m, b.firing[r] * b.outs[0].samples[(c - 1) as usize][i]);
             }
         }
-        let manual = defuzz(Defuzz::Centroid, &b.grid[0], &agg).unwrap();
+        let manual = defuzz(Defuzz::Centroid, &b.outs[0].grid, &agg).unwrap();
         assert_eq!(o[0], manual);
     }
 
@@ -1028,13 +1029,16 @@ mod tests {
                         continue;
                     }
                     fired.insert(c);
-                    for (m, &mu) in set.iter_mut().zip(&e.samples[j][(c.abs() - 1) as usize]) {
+                    for (m, &mu) in set
+                        .iter_mut()
+                        .zip(&e.outs[j].samples[(c.abs() - 1) as usize])
+                    {
                         let mu = if c < 0 { 1.0 - mu } else { mu };
                         *m = f64::max(*m, w * mu);
                     }
                 }
                 single += usize::from(fired.len() == 1 && fired.iter().all(|&c| c > 0));
-                let want = defuzz(Defuzz::Centroid, &e.grid[j], &set);
+                let want = defuzz(Defuzz::Centroid, &e.outs[j].grid, &set);
                 assert_eq!(
                     want.is_none(),
                     status.no_rule_fired & (1 << j) != 0,

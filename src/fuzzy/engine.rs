@@ -21,6 +21,20 @@ pub struct EvalStatus {
 
 const NO_SLOT: u32 = u32::MAX;
 
+/// One input's terms for the fuzzification: its range, its membership functions, where its
+/// memberships sit in `Engine::in_mu`, the rule masks (`words` u64 each) of its terms and of
+/// the rules free on it, which terms can be != 0 where (`TermIndex`), and the terms whose
+/// stored membership the last evaluation of the input set (the others hold 0, complement 1).
+struct InputTerms {
+    range: [f64; 2],
+    mfs: Vec<super::membership::MembershipFn>,
+    off: usize,
+    term_rules: Vec<u64>,
+    free_rules: Vec<u64>,
+    index: TermIndex,
+    live: u64,
+}
+
 /// One output's sampled sets and what its last evaluation left (one struct per output, so
 /// that an evaluation reaches all of it through one index).
 struct OutputSets {
@@ -75,7 +89,6 @@ pub struct Engine {
     ante_padded: Vec<u32>,
     arity: usize,
     rule_weight: Vec<f64>,
-    in_off: Vec<usize>,
     n_in_terms: usize,
     /// every rule's consequents as (output, slot) pairs, `cons_list[cons_span[r]]` (slot k is
     /// term k, slot terms + k its negation); and those on the outputs `relevant` was built for
@@ -89,17 +102,14 @@ pub struct Engine {
     // fire only if, on every input, it is in the mask of a term with membership != 0 or in
     // the free mask (AND rules: a factor 0 makes the product and the minimum exactly 0)
     words: usize,
-    term_rules: Vec<u64>,
-    free_rules: Vec<u64>,
     active: Vec<u64>,
     /// scratch: the rules that can fire on one input
     can: Vec<u64>,
     /// per output: the rules with a consequent there
     out_rules: Vec<u64>,
-    /// per input: which terms can be != 0 where (`TermIndex`), and the terms whose stored
-    /// membership the last evaluation of the input set (the others hold 0, complement 1)
-    term_index: Vec<TermIndex>,
-    live_terms: Vec<u64>,
+    /// per input: what its fuzzification needs (one struct per input, reached through one
+    /// index)
+    inputs: Vec<InputTerms>,
     // scratch, reused every call
     in_mu: Vec<f64>,
     firing: Vec<f64>,
@@ -296,12 +306,23 @@ impl Engine {
             })
             .collect();
         let grouped = fis.agg_method == AggMethod::Max;
-        let term_index = fis
+        let inputs = fis
             .inputs
             .iter()
-            .map(|v| TermIndex::new(&v.terms))
+            .enumerate()
+            .map(|(i, v)| {
+                let (off, nt) = (in_off[i], v.terms.len());
+                InputTerms {
+                    range: v.range,
+                    mfs: v.terms.iter().map(|t| t.mf.clone()).collect(),
+                    off,
+                    term_rules: term_rules[off * words..(off + nt) * words].to_vec(),
+                    free_rules: free_rules[i * words..(i + 1) * words].to_vec(),
+                    index: TermIndex::new(&v.terms),
+                    live: 0,
+                }
+            })
             .collect();
-        let n_inputs = fis.inputs.len();
         let n_rules = fis.rules.len();
         Ok(Engine {
             fis,
@@ -312,20 +333,16 @@ impl Engine {
             ante_padded,
             arity,
             rule_weight,
-            in_off,
             n_in_terms: n_terms,
             cons_sel: Vec::with_capacity(cons_list.len()),
             cons_sel_span: vec![(0, 0); n_rules],
             cons_list,
             cons_span,
             words,
-            term_rules,
-            free_rules,
             can: active.clone(),
             active: active.clone(),
             out_rules,
-            term_index,
-            live_terms: vec![0; n_inputs],
+            inputs,
             in_mu,
             firing,
             level: vec![0.0; n_level],
@@ -428,32 +445,25 @@ impl Engine {
         // others are exactly 0 (an AND rule with a zero membership: the product and the
         // minimum are 0)
         copy_words(&mut self.active, &self.relevant);
-        for (i, v) in self.fis.inputs.iter().enumerate() {
-            let xi = x[i];
-            if xi < v.range[0] || xi > v.range[1] {
+        let (mu_pos, mu_neg) = self.in_mu.split_at_mut(n);
+        for (i, (inp, &xi)) in self.inputs.iter_mut().zip(x).enumerate() {
+            if xi < inp.range[0] || xi > inp.range[1] {
                 oor |= 1 << i;
             }
             // an input no selected rule names: every selected rule is free on it
             if self.relevant_inputs & (1 << i) == 0 {
                 continue;
             }
-            let off = self.in_off[i];
-            let nt = v.terms.len();
-            let (mu_pos, mu_neg) = self.in_mu.split_at_mut(n);
-            let args = (
-                &v.terms[..],
-                xi,
-                &mut mu_pos[off..off + nt],
-                &mut mu_neg[off..off + nt],
-                &self.term_rules[off * words..(off + nt) * words],
-                &self.free_rules[i * words..(i + 1) * words],
+            let nt = inp.mfs.len();
+            let mu = (
+                &mut mu_pos[inp.off..inp.off + nt],
+                &mut mu_neg[inp.off..inp.off + nt],
             );
-            let terms = (&self.term_index[i], &mut self.live_terms[i]);
             // the mask loops unrolled for the usual sizes (up to 128 rules)
             match words {
-                1 => fuzzify_input::<1>(args, terms, &mut self.can, &mut self.active),
-                2 => fuzzify_input::<2>(args, terms, &mut self.can, &mut self.active),
-                _ => fuzzify_input::<0>(args, terms, &mut self.can, &mut self.active),
+                1 => fuzzify_input::<1>(inp, xi, mu, &mut self.can, &mut self.active),
+                2 => fuzzify_input::<2>(inp, xi, mu, &mut self.can, &mut self.active),
+                _ => fuzzify_input::<0>(inp, xi, mu, &mut self.can, &mut self.active),
             }
         }
         let and_prod = self.fis.and_method == AndMethod::Prod;
@@ -669,15 +679,6 @@ impl Engine {
     }
 }
 
-type InputArgs<'a> = (
-    &'a [super::fis::Term],
-    f64,
-    &'a mut [f64],
-    &'a mut [f64],
-    &'a [u64],
-    &'a [u64],
-);
-
 /// One input's memberships (and their complements) into the `in_mu` slices, and the rules that
 /// can fire on it (the rules free on it, and those naming a term != 0) ANDed into `active`.
 /// Only the terms `index` says can be != 0 at the input's value are evaluated; those the last
@@ -687,14 +688,16 @@ type InputArgs<'a> = (
 /// that the mask loops unroll into registers, or 0: `can.len()` (the scratch mask) at run time.
 #[inline(always)]
 fn fuzzify_input<const W: usize>(
-    (terms, xi, mu_pos, mu_neg, masks, free): InputArgs,
-    (index, live): (&TermIndex, &mut u64),
+    inp: &mut InputTerms,
+    xi: f64,
+    (mu_pos, mu_neg): (&mut [f64], &mut [f64]),
     can: &mut [u64],
     active: &mut [u64],
 ) {
     let words = if W == 0 { can.len() } else { W };
     let (can, active) = (&mut can[..words], &mut active[..words]);
-    can.copy_from_slice(&free[..words]);
+    can.copy_from_slice(&inp.free_rules[..words]);
+    let (mfs, masks) = (&inp.mfs, &inp.term_rules);
     let mut set = |k: usize, mu: f64, can: &mut [u64]| {
         mu_pos[k] = mu;
         mu_neg[k] = 1.0 - mu;
@@ -706,24 +709,24 @@ fn fuzzify_input<const W: usize>(
             }
         }
     };
-    match index.candidates(xi) {
+    match inp.index.candidates(xi) {
         Some(cand) => {
-            let mut gone = *live & !cand;
+            let mut gone = inp.live & !cand;
             while gone != 0 {
                 set(gone.trailing_zeros() as usize, 0.0, can);
                 gone &= gone - 1;
             }
-            *live = cand;
+            inp.live = cand;
             let mut m = cand;
             while m != 0 {
                 let k = m.trailing_zeros() as usize;
-                set(k, terms[k].mf.eval(xi), can);
+                set(k, mfs[k].eval(xi), can);
                 m &= m - 1;
             }
         }
         None => {
-            for (k, t) in terms.iter().enumerate() {
-                set(k, t.mf.eval(xi), can);
+            for (k, mf) in mfs.iter().enumerate() {
+                set(k, mf.eval(xi), can);
             }
         }
     }
@@ -1083,7 +1086,7 @@ mod tests {
             let mut e = Engine::new(Fis::parse(text).unwrap(), 101).unwrap();
             let n_in = e.fis.inputs.len();
             let mut probes: Vec<f64> = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0];
-            for ix in &e.term_index {
+            for ix in e.inputs.iter().map(|i| &i.index) {
                 for &c in &ix.cuts {
                     probes.extend([c, c.next_up(), c.next_down(), c + 0.25, c - 0.25, -c]);
                 }
@@ -1112,8 +1115,8 @@ mod tests {
                         continue;
                     }
                     for (k, t) in var.terms.iter().enumerate() {
-                        let (mu, want) = (e.in_mu[e.in_off[i] + k], t.mf.eval(x[i]));
-                        let not = e.in_mu[n + e.in_off[i] + k];
+                        let (mu, want) = (e.in_mu[e.inputs[i].off + k], t.mf.eval(x[i]));
+                        let not = e.in_mu[n + e.inputs[i].off + k];
                         assert!(
                             mu.to_bits() == want.to_bits()
                                 && not.to_bits() == (1.0 - want).to_bits(),

@@ -63,6 +63,17 @@ struct OutputSets {
     mid: f64,
 }
 
+/// One rule as its evaluation reads it: its weight, whether it is an OR rule, its span of
+/// `Engine::ante` (OR rules; AND rules read their `arity` padded entries), and its span of
+/// `Engine::cons_sel` (its consequents on the outputs asked for).
+#[derive(Clone, Copy, Debug)]
+struct RulePlan {
+    weight: f64,
+    ante: (u32, u32),
+    sel: (u32, u32),
+    or: bool,
+}
+
 /// One consequent of a rule on an output asked for: where its slot's level and touched bit
 /// are (in `Engine::level` / `Engine::touched`), and the output.
 #[derive(Clone, Copy, Debug)]
@@ -83,20 +94,19 @@ pub struct Engine {
     // are not 0
     // (a negated antecedent indexes the complement 1 - mu, stored after the memberships)
     ante: Vec<u32>,
-    ante_span: Vec<(u32, u32)>,
     /// the same, every rule padded to `arity` entries with the index of a constant 1
     /// (1 * mu == mu and min(1, mu) == mu exactly, for mu in [0, 1])
     ante_padded: Vec<u32>,
     arity: usize,
-    rule_weight: Vec<f64>,
+    /// per rule: what its evaluation needs, in one place
+    plans: Vec<RulePlan>,
     n_in_terms: usize,
     /// every rule's consequents as (output, slot) pairs, `cons_list[cons_span[r]]` (slot k is
     /// term k, slot terms + k its negation); and those on the outputs `relevant` was built for
-    /// (`cons_sel[cons_sel_span[r]]`), where `fire_rules` raises their levels
+    /// (`cons_sel[plans[r].sel]`), where `fire_rules` raises their levels
     cons_list: Vec<(u32, u32)>,
     cons_span: Vec<(u32, u32)>,
     cons_sel: Vec<ConsRef>,
-    cons_sel_span: Vec<(u32, u32)>,
     // rule sets as bit masks of `words` u64 each: per input term, the rules that name it
     // (not negated); per input, the rules that do not name it or name it negated. A rule can
     // fire only if, on every input, it is in the mask of a term with membership != 0 or in
@@ -200,7 +210,17 @@ impl Engine {
                 2 * n_terms as u32,
             );
         }
-        let rule_weight = fis.rules.iter().map(|r| r.weight).collect();
+        let plans = fis
+            .rules
+            .iter()
+            .zip(&ante_span)
+            .map(|(r, &ante)| RulePlan {
+                weight: r.weight,
+                ante,
+                sel: (0, 0),
+                or: r.or,
+            })
+            .collect();
         let support: Vec<Vec<(usize, usize)>> = samples
             .iter()
             .map(|terms| {
@@ -323,19 +343,16 @@ impl Engine {
                 }
             })
             .collect();
-        let n_rules = fis.rules.len();
         Ok(Engine {
             fis,
             points,
             outs,
             ante,
-            ante_span,
             ante_padded,
             arity,
-            rule_weight,
+            plans,
             n_in_terms: n_terms,
             cons_sel: Vec::with_capacity(cons_list.len()),
-            cons_sel_span: vec![(0, 0); n_rules],
             cons_list,
             cons_span,
             words,
@@ -420,7 +437,7 @@ impl Engine {
                     });
                 }
             }
-            self.cons_sel_span[r] = (start, self.cons_sel.len() as u32);
+            self.plans[r].sel = (start, self.cons_sel.len() as u32);
         }
         self.relevant_for = Some(wanted);
     }
@@ -470,15 +487,16 @@ impl Engine {
         let or_probor = self.fis.or_method == OrMethod::Probor;
         let (mu, ante) = (&self.in_mu, &self.ante);
         let arity = self.arity;
-        let rules = &self.fis.rules;
+        let plans = &self.plans;
         let levels = self.grouped && self.fis.kind == FisType::Mamdani;
-        let (cons, span) = (&self.cons_sel, &self.cons_sel_span);
+        let cons = &self.cons_sel;
         let (level, touched) = (&mut self.level, &mut self.touched);
         let mut fired_out = 0u64;
         // each rule combines its antecedents in order; AND rules over the padded layout
         for_each_bit(&self.active, |r| {
-            let acc = if rules[r].or {
-                let (a, b) = self.ante_span[r];
+            let plan = &plans[r];
+            let acc = if plan.or {
+                let (a, b) = plan.ante;
                 ante[a as usize..b as usize].iter().fold(0.0f64, |acc, &i| {
                     let m = mu[i as usize];
                     if or_probor {
@@ -495,13 +513,14 @@ impl Engine {
                     ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
                 }
             };
-            let w = acc * self.rule_weight[r];
+            let w = acc * plan.weight;
             self.firing[r] = w;
             if levels {
-                let (a, b) = span[r];
+                let (a, b) = plan.sel;
                 for c in &cons[a as usize..b as usize] {
                     let l = &mut level[c.level as usize];
-                    *l = l.max(w);
+                    // (the level is never NaN: a NaN strength is dropped, as f64::max drops it)
+                    *l = max_num(*l, w);
                     touched[c.word as usize] |= 1 << c.bit;
                     if w > 0.0 {
                         fired_out |= 1 << c.out;

@@ -56,7 +56,7 @@ const RECORDER_BLOCK_ROWS: usize = 64;
 /// Records rows into `Columns` a block of rows at a time: a row is appended to a small
 /// row-major block, and a full block is moved into the columns, each column's part in one
 /// contiguous write. Pushing every value of a row onto its own column cost 14 instructions a
-/// value (each column's length, capacity and pointer, at every sample), a fifth of the 2DOF
+/// value (each column's length, capacity and pointer, at every sample), a seventh of the 2DOF
 /// run's loop outside the solver and the driver.
 pub struct Recorder {
     cols: Columns,

@@ -89,10 +89,9 @@ pub struct Engine {
     points: usize,
     /// per output: its sampled sets and the state of its last evaluation
     outs: Vec<OutputSets>,
-    // the rules compiled to flat arrays (built once): antecedent entries (index into `in_mu`,
-    // negated), each rule's span of them, and per output the (rule, consequent) pairs that
-    // are not 0
-    // (a negated antecedent indexes the complement 1 - mu, stored after the memberships)
+    // the rules compiled to flat arrays (built once): antecedent entries (index into `in_mu`;
+    // a negated antecedent indexes the complement 1 - mu, stored after the memberships), each
+    // rule's span of them in its `RulePlan`
     ante: Vec<u32>,
     /// the same, every rule padded to `arity` entries with the index of a constant 1
     /// (1 * mu == mu and min(1, mu) == mu exactly, for mu in [0, 1])

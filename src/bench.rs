@@ -16,11 +16,12 @@ pub fn rhs_4dof(n: usize) -> f64 {
         ..Default::default()
     };
     let mut aux = Aux::default();
+    let model = Model::new(ModelKind::FourDof, &sc.vehicle);
     let mut s = 0.0;
     for i in 0..n {
         let mut xx = x;
         xx[IV] += i as f64 * 1e-9;
-        s += derivatives(ModelKind::FourDof, &sc.vehicle, &xx, &u, Some(&mut aux))[IR];
+        s += model.derivatives(&xx, &u, Some(&mut aux))[IR];
     }
     s
 }

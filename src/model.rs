@@ -142,8 +142,8 @@ impl<'a> Model<'a> {
     #[inline]
     pub fn derivatives(&self, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
         match self.kind {
-            ModelKind::TwoDof => bicycle_2dof_with(self.vehicle, &self.terms, x, u, aux),
-            ModelKind::FourDof => roll_4dof_with(self.vehicle, &self.terms, x, u, aux),
+            ModelKind::TwoDof => bicycle_2dof(self.vehicle, &self.terms, x, u, aux),
+            ModelKind::FourDof => roll_4dof(self.vehicle, &self.terms, x, u, aux),
         }
     }
 }
@@ -247,14 +247,10 @@ pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
     )
 }
 
-/// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U).
-pub fn bicycle_2dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
-    bicycle_2dof_with(v, &VehicleTerms::of(v), x, u, aux)
-}
-
-/// `bicycle_2dof` with the vehicle's terms given.
+/// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U), with
+/// the vehicle's terms given (`Model` holds them).
 #[inline]
-fn bicycle_2dof_with(
+fn bicycle_2dof(
     v: &Vehicle,
     k: &VehicleTerms,
     x: &State,
@@ -396,20 +392,10 @@ impl AxleSections for ([&TyreTable; 2], [TableSlip; 2]) {
     }
 }
 
-/// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads.
-pub fn roll_4dof(v: &Vehicle, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
-    roll_4dof_with(v, &VehicleTerms::of(v), x, u, aux)
-}
-
-/// `roll_4dof` with the vehicle's terms given.
+/// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads, with the vehicle's
+/// terms given (`Model` holds them).
 #[inline]
-fn roll_4dof_with(
-    v: &Vehicle,
-    k: &VehicleTerms,
-    x: &State,
-    u: &Inputs,
-    aux: Option<&mut Aux>,
-) -> State {
+fn roll_4dof(v: &Vehicle, k: &VehicleTerms, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
     let x = &state_by_element(x);
     match &v.tyre {
         Tyre::Table { front, rear } => roll_4dof_on(v, k, x, u, aux, |af, ar| {

@@ -100,11 +100,10 @@ pub struct Engine {
     /// per rule: what its evaluation needs, in one place
     plans: Vec<RulePlan>,
     n_in_terms: usize,
-    /// every rule's consequents as (output, slot) pairs, `cons_list[cons_span[r]]` (slot k is
-    /// term k, slot terms + k its negation); and those on the outputs `relevant` was built for
-    /// (`cons_sel[plans[r].sel]`), where `fire_rules` raises their levels
-    cons_list: Vec<(u32, u32)>,
-    cons_span: Vec<(u32, u32)>,
+    /// [rule * outputs + j]: the slot of the rule's consequent on output j (slot k is term k,
+    /// slot terms + k its negation), NO_SLOT if none; and the consequents on the outputs
+    /// `relevant` was built for (`cons_sel[plans[r].sel]`), where `fire_rules` raises their levels
+    cons_slot: Vec<u32>,
     cons_sel: Vec<ConsRef>,
     // rule sets as bit masks of `words` u64 each: per input term, the rules that name it
     // (not negated); per input, the rules that do not name it or name it negated. A rule can
@@ -237,8 +236,7 @@ impl Engine {
             })
             .collect();
         let n_out = fis.outputs.len();
-        // [rule * outputs + j]: the slot of the rule's consequent on output j (slot k is term
-        // k, slot terms + k its negation), NO_SLOT if none
+        // (see the field)
         let mut cons_slot = vec![NO_SLOT; fis.rules.len() * n_out];
         for (r, rule) in fis.rules.iter().enumerate() {
             for (j, o) in fis.outputs.iter().enumerate() {
@@ -249,19 +247,6 @@ impl Engine {
                 }
             }
         }
-        // the same per rule, as (output, slot) pairs
-        let mut cons_list = Vec::new();
-        let cons_span = (0..fis.rules.len())
-            .map(|r| {
-                let a = cons_list.len() as u32;
-                for j in 0..n_out {
-                    if cons_slot[r * n_out + j] != NO_SLOT {
-                        cons_list.push((j as u32, cons_slot[r * n_out + j]));
-                    }
-                }
-                (a, cons_list.len() as u32)
-            })
-            .collect();
         let words = fis.rules.len().div_ceil(64).max(1);
         let mut term_rules = vec![0u64; n_terms * words];
         let mut free_rules = vec![0u64; fis.inputs.len() * words];
@@ -351,9 +336,8 @@ impl Engine {
             arity,
             plans,
             n_in_terms: n_terms,
-            cons_sel: Vec::with_capacity(cons_list.len()),
-            cons_list,
-            cons_span,
+            cons_sel: Vec::with_capacity(cons_slot.len()),
+            cons_slot,
             words,
             can: active.clone(),
             active: active.clone(),
@@ -423,11 +407,15 @@ impl Engine {
             }
         }
         self.cons_sel.clear();
-        for (r, &(a, b)) in self.cons_span.iter().enumerate() {
+        let n_out = self.outs.len();
+        for r in 0..self.plans.len() {
             let start = self.cons_sel.len() as u32;
-            for &(j, slot) in &self.cons_list[a as usize..b as usize] {
-                if wanted & (1 << j) != 0 {
-                    let (j, slot) = (j as usize, slot as usize);
+            for (j, &slot) in self.cons_slot[r * n_out..(r + 1) * n_out]
+                .iter()
+                .enumerate()
+            {
+                if slot != NO_SLOT && wanted & (1 << j) != 0 {
+                    let slot = slot as usize;
                     self.cons_sel.push(ConsRef {
                         level: (self.outs[j].level.0 + slot) as u32,
                         word: (self.outs[j].touched.0 + slot / 64) as u32,

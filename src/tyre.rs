@@ -445,11 +445,15 @@ fn segment(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64) {
     // (x - v[0]) * scale lies in [0, n - 1]: converted through u32, which needs none of the
     // saturation steps of a 64-bit conversion (the same integer)
     let mut i = (((x - v[0]) * scale) as u32 as usize).min(n - 2);
-    while i > 0 && v[i] > x {
-        i -= 1;
-    }
-    while i < n - 2 && v[i + 1] <= x {
-        i += 1;
+    // the guess is right (nearly always): one test of both ends instead of the walks' four
+    let hit = matches!(v.get(i..i + 2), Some(&[a, b]) if a <= x && x < b);
+    if !hit {
+        while i > 0 && v[i] > x {
+            i -= 1;
+        }
+        while i < n - 2 && v[i + 1] <= x {
+            i += 1;
+        }
     }
     // times the interval's reciprocal width, not divided by the width: a division's latency
     // sat in every look-up's chain (slip -> bracket -> force -> derivative)
@@ -991,6 +995,46 @@ mod tests {
             aligning_moment_nm: Some(vec![vec![3.0, 0.5, -2.0], vec![5.0, 1.0, -4.0]]),
         };
         TyreTable::from_file(&f, true).unwrap()
+    }
+
+    /// `segment` finds the interval a search finds (the last v[i] <= x, at most n - 2), with the
+    /// fraction through it, on uniform, nearly uniform, uneven and two-point grids, at every
+    /// grid point, the floats either side of it, between points, at the ends and for NaN.
+    #[test]
+    fn segment_is_the_searched_interval() {
+        let grids: [Vec<f64>; 5] = [
+            (-10..=10).map(f64::from).collect(),
+            (0..=16).map(|i| -8.0 + 0.5 * f64::from(i)).collect(),
+            // tenths: not representable, so the guess from the spacing can miss by one
+            (0..=30).map(|i| -1.5 + 0.1 * f64::from(i)).collect(),
+            vec![-10.0, -4.0, -3.5, -1.0, 0.0, 0.25, 2.0, 9.0, 10.0],
+            vec![1.0, 3.0],
+        ];
+        for v in &grids {
+            let sp = Spacing::of(v);
+            let n = v.len();
+            let mut xs = vec![f64::NAN];
+            for w in v.windows(2) {
+                for x in [w[0], w[0].next_up(), w[1].next_down(), 0.5 * (w[0] + w[1])] {
+                    xs.push(x);
+                }
+                xs.extend((1..10).map(|k| w[0] + (w[1] - w[0]) * f64::from(k) / 10.0));
+            }
+            xs.push(v[n - 1]);
+            for x in xs {
+                let (i, t) = segment(v, &sp, x);
+                let want = if x.is_nan() {
+                    0
+                } else {
+                    v.partition_point(|&g| g <= x).saturating_sub(1).min(n - 2)
+                };
+                assert_eq!(i, want, "grid {v:?}, x = {x:e}");
+                if !x.is_nan() {
+                    assert_eq!(t, (x - v[i]) * sp.inv_width[i], "x = {x:e}");
+                    assert!((0.0..=1.0 + 1e-15).contains(&t), "x = {x:e}: t = {t}");
+                }
+            }
+        }
     }
 
     /// A table reduced to one load gives the full table's force and moment at that load (to

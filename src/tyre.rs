@@ -311,6 +311,8 @@ pub struct SlipCurve {
     /// the table's slip grid, degrees, and its spacing
     slip_deg: Vec<f64>,
     slip_spacing: Spacing,
+    /// the grid's first and last slip, degrees (read at every look-up)
+    slip_range_deg: (f64, f64),
     mode: SlipMode,
     /// the values are cornering stiffness per degree (times the slip gives the force)
     per_deg: bool,
@@ -359,6 +361,7 @@ impl SlipCurve {
             mode,
             load_clamped: t.load_clamped,
             load_n: t.load_n[0],
+            slip_range_deg: (t.slip_deg[0], t.slip_deg[t.slip_deg.len() - 1]),
             slip_deg: t.slip_deg,
         }
     }
@@ -384,7 +387,7 @@ impl SlipCurve {
     #[inline(always)]
     pub fn at(&self, slip_deg: f64) -> CurvePoint {
         let g = &self.slip_deg;
-        let (lo, hi) = (g[0], g[g.len() - 1]);
+        let (lo, hi) = self.slip_range_deg;
         let s = slip_deg.clamp(lo, hi);
         let mut clamped = s != slip_deg || self.load_clamped;
         let lerp = |v: &[f64], (j, t): (usize, f64)| v[j] * (1.0 - t) + v[j + 1] * t;

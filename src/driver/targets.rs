@@ -21,7 +21,9 @@ fn to_body_at(p: [f64; 2], x_m: f64, y_m: f64, (s, c): (f64, f64)) -> (f64, f64)
 /// Wraps an angle in degrees to (-180, 180].
 #[inline]
 pub fn wrap_deg(a: f64) -> f64 {
-    let mut w = a % 360.0;
+    // `%` is a call to fmod (~35 instructions), and the error angles are nearly always within
+    // one turn, where it returns `a` itself (-0 included; NaN takes the call)
+    let mut w = if a.abs() < 360.0 { a } else { a % 360.0 };
     if w > 180.0 {
         w -= 360.0;
     } else if w <= -180.0 {
@@ -140,6 +142,34 @@ mod tests {
         assert_eq!(wrap_deg(180.0), 180.0);
         assert_eq!(wrap_deg(-180.0), 180.0);
         assert_eq!(wrap_deg(540.0), 180.0);
+    }
+
+    /// The shortcut inside one turn gives what the remainder gives, at and around +-360 and 0.
+    #[test]
+    fn wrap_deg_is_the_remainder_wrapped() {
+        let reference = |a: f64| {
+            let w = a % 360.0;
+            if w > 180.0 {
+                w - 360.0
+            } else if w <= -180.0 {
+                w + 360.0
+            } else {
+                w
+            }
+        };
+        let mut angles = vec![0.0, -0.0, 180.0, -180.0, 359.0, 720.5, -1e6, f64::INFINITY];
+        for a in [360.0f64, -360.0, 180.0, -180.0] {
+            angles.extend([a, a.next_up(), a.next_down()]);
+        }
+        angles.extend((-2000..=2000).map(|i| f64::from(i) * 0.37));
+        for a in angles {
+            let (got, want) = (wrap_deg(a), reference(a));
+            assert!(
+                got.to_bits() == want.to_bits() || got.is_nan() && want.is_nan(),
+                "{a}"
+            );
+        }
+        assert!(wrap_deg(f64::NAN).is_nan());
     }
 
     #[test]

@@ -10,7 +10,7 @@ use crate::math as m;
 use crate::model::*;
 use crate::results::{Columns, SolverSummary, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
-use crate::solver::{Integrator, Method};
+use crate::solver::{Integrator, Method, Moving};
 use crate::tyre::{Axle, G_MPS2};
 use crate::vehicle::Vehicle;
 
@@ -138,6 +138,10 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         Method::Rk4 { step_s } => format!("rk4 step_s={step_s}"),
     };
     let mut integ = Integrator::new(sc.solver, sc.max_step_s);
+    if !four {
+        // the 2DOF car's speed and roll do not move (its derivatives there are 0)
+        integ.set_moving(Moving::Planar);
+    }
     integ.start(0.0, x);
 
     // reference 2DOF neutral-steer car (50/50 weight) for the yaw controller (ch. 7.2)

@@ -349,6 +349,67 @@ fn vertical_loads_sum_to_weight() {
         .any(|(r, l)| (r - l).abs() > 100.0));
 }
 
+/// The 2DOF car's speed U and its roll (phi, p) have derivatives of exactly +0 (the solver
+/// then integrates the planar states only: `solver::Moving::Planar`), on linear, table and
+/// Magic Formula tyres, with the tables at the static loads as a run uses them, and with
+/// braking and drive forces in the inputs.
+#[test]
+fn two_dof_moves_only_the_planar_states() {
+    let mut cars = Vec::new();
+    for name in [
+        "carsimed-constant-steer-40kmh",
+        "fs-table-5-1-45kmh-2dof",
+        "b1-passenger-path-50kmh-2dof",
+    ] {
+        let text = handsim_core::presets::get("scenarios", name).unwrap();
+        let v = Scenario::from_json(text, &["model=2dof".into()])
+            .unwrap()
+            .vehicle;
+        let mut fixed = v.clone();
+        let (wf, wr) = v.static_axle_loads_n();
+        fixed.tyre = v.tyre.at_fixed_loads(wf / 2.0, wr / 2.0);
+        cars.extend([v, fixed]);
+    }
+    let text = serde_json::to_string(&json!({
+        "model": "2dof", "speed_kmh": 50, "duration_s": 1,
+        "vehicle": {"mass_kg": 1200, "izz_kgm2": 1800, "a_m": 1.1, "b_m": 1.3, "steering_ratio": 16,
+            "tyre": {"kind": "magic_formula", "magic_formula": {"b": 10, "c": 1.3, "mu": 1.0, "e": -1.0, "fz_nominal_n": 3000}}},
+        "manoeuvre": {"kind": "constant_steer", "steer_deg": 2}
+    }))
+    .unwrap();
+    cars.push(Scenario::from_json(&text, &[]).unwrap().vehicle);
+    let mut r = uniform(7);
+    for v in &cars {
+        for _ in 0..500 {
+            let x: State = [
+                r(-100.0, 100.0),
+                r(-100.0, 100.0),
+                r(-7.0, 7.0),
+                r(1.0, 40.0),
+                r(-3.0, 3.0),
+                r(-2.0, 2.0),
+                0.0,
+                0.0,
+            ];
+            let u = Inputs {
+                steer_rad: r(-0.3, 0.3),
+                brake_n: [r(0.0, 900.0), r(0.0, 900.0), 0.0, 0.0],
+                drive_n: [r(0.0, 500.0), 0.0, 0.0, 0.0],
+                ..Default::default()
+            };
+            let dx = derivatives(ModelKind::TwoDof, v, &x, &u, None);
+            for i in [IU, IPHI, IP] {
+                assert_eq!(
+                    dx[i].to_bits(),
+                    0,
+                    "d/dt of state {i} is {:e} at {x:?}",
+                    dx[i]
+                );
+            }
+        }
+    }
+}
+
 #[test]
 fn rhs_is_pure() {
     let text = std::fs::read_to_string(concat!(

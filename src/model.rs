@@ -248,8 +248,10 @@ pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
 }
 
 /// Two-degree-of-freedom bicycle model (lateral velocity V and yaw rate r at constant U), with
-/// the vehicle's terms given (`Model` holds them).
-#[inline]
+/// the vehicle's terms given (`Model` holds them). (Not inlined into `Model::derivatives`,
+/// which then grew too large to be inlined into the solver's stages: +1 % instructions per
+/// 4DOF run.)
+#[inline(never)]
 fn bicycle_2dof(
     v: &Vehicle,
     k: &VehicleTerms,
@@ -257,24 +259,35 @@ fn bicycle_2dof(
     u: &Inputs,
     aux: Option<&mut Aux>,
 ) -> State {
-    let x = &state_by_element(x);
-    // the divisions by the mass and the inertia as products with their reciprocals
-    let (inv_mass, inv_izz) = (k.inv_mass, k.inv_izz);
-    let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
-    // an axle carries two tyres, each at half the axle load: (front, rear) wheel loads
-    let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = if let Tyre::FixedLoad { front, rear } = &v.tyre
-    {
-        // the tables reduced to these loads once (a run's 2DOF car): the same values as the
-        // general path below, without its dispatch (and the loads' two divisions)
-        debug_assert_eq!((front.load_n(), rear.load_n()), {
-            let (wf, wr) = v.static_axle_loads_n();
-            (wf / 2.0, wr / 2.0)
-        });
-        let (p, q) = (front.at(af.to_degrees()), rear.at(ar.to_degrees()));
-        let mz = 2.0 * (p.moment_nm + q.moment_nm);
-        let loads = (front.load_n(), rear.load_n());
-        (p.force_n, q.force_n, p.clamped || q.clamped, mz, loads)
-    } else {
+    match &v.tyre {
+        Tyre::FixedLoad { front, rear } => bicycle_2dof_on(v, k, x, u, aux, |af, ar| {
+            // the tables reduced to these loads once (a run's 2DOF car): the same values as
+            // the general path, without its dispatch (and the loads' two divisions)
+            debug_assert_eq!((front.load_n(), rear.load_n()), {
+                let (wf, wr) = v.static_axle_loads_n();
+                (wf / 2.0, wr / 2.0)
+            });
+            let (p, q) = (front.at(af.to_degrees()), rear.at(ar.to_degrees()));
+            let mz = 2.0 * (p.moment_nm + q.moment_nm);
+            let loads = (front.load_n(), rear.load_n());
+            (p.force_n, q.force_n, p.clamped || q.clamped, mz, loads)
+        }),
+        _ => bicycle_2dof_any_tyre(v, k, x, u, aux),
+    }
+}
+
+/// `bicycle_2dof` on any tyre model, at the static loads. A separate function: in the same
+/// one as the `Tyre::FixedLoad` path (a run's 2DOF car), its calls made that path keep its
+/// values on the stack (spills at every evaluation).
+#[inline(never)]
+fn bicycle_2dof_any_tyre(
+    v: &Vehicle,
+    k: &VehicleTerms,
+    x: &State,
+    u: &Inputs,
+    aux: Option<&mut Aux>,
+) -> State {
+    bicycle_2dof_on(v, k, x, u, aux, |af, ar| {
         let (wf, wr) = v.static_axle_loads_n();
         let (sf, sr) = (
             v.tyre.at_slip(Axle::Front, af),
@@ -288,7 +301,27 @@ fn bicycle_2dof(
             0.0
         };
         (ff, fr, c1 || c2, mz, (wf / 2.0, wr / 2.0))
-    };
+    })
+}
+
+/// The 2DOF model with the tyres given as `forces(front slip, rear slip)`, rad: the force of
+/// one front and one rear tyre, N, whether a look-up was clamped, the aligning moment of all
+/// four tyres, N m, and the (front, rear) wheel loads, N (an axle carries two tyres, each at
+/// half the axle load).
+#[inline(always)]
+fn bicycle_2dof_on(
+    v: &Vehicle,
+    k: &VehicleTerms,
+    x: &State,
+    u: &Inputs,
+    aux: Option<&mut Aux>,
+    forces: impl FnOnce(f64, f64) -> (f64, f64, bool, f64, (f64, f64)),
+) -> State {
+    let x = &state_by_element(x);
+    // the divisions by the mass and the inertia as products with their reciprocals
+    let (inv_mass, inv_izz) = (k.inv_mass, k.inv_izz);
+    let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
+    let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = forces(af, ar);
     let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
     let (sd, cd) = u.steer_sin_cos_plus(0.0);

@@ -66,8 +66,21 @@ pub struct Recorder {
 
 impl Recorder {
     pub fn push_row(&mut self, row: &[f64]) {
-        assert_eq!(row.len(), self.width, "a row has one value per channel");
-        self.block.extend_from_slice(row);
+        self.push_row_with(|block| block.extend_from_slice(row));
+    }
+
+    /// Appends the row that `write` pushes onto the end of the block (one value per channel,
+    /// in channel order): written in place, not built elsewhere and copied in (a call to
+    /// memcpy at every sample).
+    #[inline]
+    pub fn push_row_with(&mut self, write: impl FnOnce(&mut Vec<f64>)) {
+        let before = self.block.len();
+        write(&mut self.block);
+        assert_eq!(
+            self.block.len() - before,
+            self.width,
+            "a row has one value per channel"
+        );
         if self.block.len() >= self.width * RECORDER_BLOCK_ROWS {
             self.flush();
         }

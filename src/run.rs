@@ -127,7 +127,6 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
     }
     let n_steps = (sc.duration_s / sc.output_dt_s).round() as usize;
     let mut rec = Columns::new(names, n_steps + 1).recorder();
-    let mut row: Vec<f64> = Vec::with_capacity(rec.width());
 
     let mut x: State = [0.0; NX];
     x[IU] = sc.speed_mps;
@@ -313,88 +312,88 @@ pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
         let delta = u_now.steer_rad;
         let gain = |num: f64| if delta.abs() > 1e-9 { num / delta } else { 0.0 };
         let speed = m::hypot(x[IU], x[IV]);
-        row.clear();
-        row.extend_from_slice(&[
-            t,
-            x[IX],
-            x[IY],
-            x[IPSI].to_degrees(),
-            x[IR].to_degrees(),
-            dx[IR].to_degrees(),
-            x[IV],
-            aux.lat_acc_mps2,
-            x[IU] * 3.6,
-            delta.to_degrees(),
-            delta.to_degrees() * v.steering_ratio,
-            beta.to_degrees(),
-            gain(x[IR]),
-            gain(beta),
-            gain(if speed > 0.0 { x[IR] / speed } else { 0.0 }),
-            aux.aligning_moment_nm,
-        ]);
-        let cs = |i: usize| {
-            let axle = if i < 2 { Axle::Front } else { Axle::Rear };
-            if aux.slip_rad[i].abs() > 1e-6 {
-                aux.fy_n[i] / aux.slip_rad[i]
-            } else {
-                v.tyre
-                    .wheel_cornering_stiffness_n_per_rad(axle, aux.fz_n[i])
-            }
-        };
-        if four {
-            let fb: [f64; 4] = std::array::from_fn(|i| u_now.brake_n[i]);
+        rec.push_row_with(|row| {
             row.extend_from_slice(&[
-                x[IPHI].to_degrees(),
-                x[IP].to_degrees(),
-                dx[IP].to_degrees(),
-                if aux.lat_acc_mps2.abs() > 1e-6 {
-                    x[IPHI].to_degrees() / aux.lat_acc_mps2
+                t,
+                x[IX],
+                x[IY],
+                x[IPSI].to_degrees(),
+                x[IR].to_degrees(),
+                dx[IR].to_degrees(),
+                x[IV],
+                aux.lat_acc_mps2,
+                x[IU] * 3.6,
+                delta.to_degrees(),
+                delta.to_degrees() * v.steering_ratio,
+                beta.to_degrees(),
+                gain(x[IR]),
+                gain(beta),
+                gain(if speed > 0.0 { x[IR] / speed } else { 0.0 }),
+                aux.aligning_moment_nm,
+            ]);
+            let cs = |i: usize| {
+                let axle = if i < 2 { Axle::Front } else { Axle::Rear };
+                if aux.slip_rad[i].abs() > 1e-6 {
+                    aux.fy_n[i] / aux.slip_rad[i]
                 } else {
-                    0.0
-                },
-                dx[IU] - x[IR] * x[IV],
-            ]);
-            row.extend_from_slice(&aux.fz_n);
-            row.extend(aux.slip_rad.iter().map(|s| s.to_degrees()));
-            row.extend_from_slice(&aux.fy_n);
-            row.extend((0..4).map(cs));
-            row.extend_from_slice(
-                &controls
-                    .brake_mpa
-                    .map(|p| p.clamp(0.0, v.max_brake_pressure_pa / 1e6)),
-            );
-            row.extend_from_slice(&fb);
-            row.push(controls.throttle);
-            row.push(u_now.drive_n[RL] + u_now.drive_n[RR]);
-        } else {
-            row.extend_from_slice(&[
-                aux.slip_rad[FL].to_degrees(),
-                aux.slip_rad[RL].to_degrees(),
-                2.0 * aux.fy_n[FL],
-                2.0 * aux.fy_n[RL],
-                2.0 * cs(FL),
-                2.0 * cs(RL),
-            ]);
-        }
-        if path {
-            let g = geom.unwrap_or(crate::driver::targets::PilotInputs {
-                error1_deg: 0.0,
-                error2_deg: 0.0,
-                distance_m: 0.0,
-                x1_body_m: 0.0,
-            });
-            row.extend_from_slice(&[
-                g.error1_deg,
-                g.error2_deg,
-                g.distance_m,
-                k_target as f64,
-                if controls.no_rule_fired { 1.0 } else { 0.0 },
-            ]);
-        }
-        if yaw_ctl {
-            row.push(x_ref[IR].to_degrees());
-        }
-        rec.push_row(&row);
+                    v.tyre
+                        .wheel_cornering_stiffness_n_per_rad(axle, aux.fz_n[i])
+                }
+            };
+            if four {
+                let fb: [f64; 4] = std::array::from_fn(|i| u_now.brake_n[i]);
+                row.extend_from_slice(&[
+                    x[IPHI].to_degrees(),
+                    x[IP].to_degrees(),
+                    dx[IP].to_degrees(),
+                    if aux.lat_acc_mps2.abs() > 1e-6 {
+                        x[IPHI].to_degrees() / aux.lat_acc_mps2
+                    } else {
+                        0.0
+                    },
+                    dx[IU] - x[IR] * x[IV],
+                ]);
+                row.extend_from_slice(&aux.fz_n);
+                row.extend(aux.slip_rad.iter().map(|s| s.to_degrees()));
+                row.extend_from_slice(&aux.fy_n);
+                row.extend((0..4).map(cs));
+                row.extend_from_slice(
+                    &controls
+                        .brake_mpa
+                        .map(|p| p.clamp(0.0, v.max_brake_pressure_pa / 1e6)),
+                );
+                row.extend_from_slice(&fb);
+                row.push(controls.throttle);
+                row.push(u_now.drive_n[RL] + u_now.drive_n[RR]);
+            } else {
+                row.extend_from_slice(&[
+                    aux.slip_rad[FL].to_degrees(),
+                    aux.slip_rad[RL].to_degrees(),
+                    2.0 * aux.fy_n[FL],
+                    2.0 * aux.fy_n[RL],
+                    2.0 * cs(FL),
+                    2.0 * cs(RL),
+                ]);
+            }
+            if path {
+                let g = geom.unwrap_or(crate::driver::targets::PilotInputs {
+                    error1_deg: 0.0,
+                    error2_deg: 0.0,
+                    distance_m: 0.0,
+                    x1_body_m: 0.0,
+                });
+                row.extend_from_slice(&[
+                    g.error1_deg,
+                    g.error2_deg,
+                    g.distance_m,
+                    k_target as f64,
+                    if controls.no_rule_fired { 1.0 } else { 0.0 },
+                ]);
+            }
+            if yaw_ctl {
+                row.push(x_ref[IR].to_degrees());
+            }
+        });
         max_ay = max_ay.max(aux.lat_acc_mps2.abs());
         max_roll = max_roll.max(x[IPHI].abs().to_degrees());
         max_beta = max_beta.max(beta.abs().to_degrees());

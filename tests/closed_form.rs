@@ -356,13 +356,15 @@ fn vertical_loads_sum_to_weight() {
 #[test]
 fn two_dof_moves_only_the_planar_states() {
     let mut cars = Vec::new();
-    for name in [
-        "carsimed-constant-steer-40kmh",
-        "fs-table-5-1-45kmh-2dof",
-        "b1-passenger-path-50kmh-2dof",
+    for tyre in [
+        r#"{"kind":"table","table":"avon"}"#,
+        r#"{"kind":"table","table":"goodyear-fsae"}"#,
+        r#"{"kind":"table","table":"dunlop-d8"}"#,
+        r#"{"kind":"linear","cornering_stiffness_front_n_per_rad":35000,"cornering_stiffness_rear_n_per_rad":45000}"#,
+        r#"{"kind":"magic_formula","magic_formula":{"b":10,"c":1.3,"mu":1.0,"e":-1.0,"fz_nominal_n":3000}}"#,
     ] {
-        let text = handsim_core::presets::get("scenarios", name).unwrap();
-        let v = Scenario::from_json(text, &["model=2dof".into()])
+        let text = handsim_core::presets::get("scenarios", "fs-table-5-1-45kmh-2dof").unwrap();
+        let v = Scenario::from_json(text, &[format!("vehicle.tyre={tyre}")])
             .unwrap()
             .vehicle;
         let mut fixed = v.clone();
@@ -370,14 +372,13 @@ fn two_dof_moves_only_the_planar_states() {
         fixed.tyre = v.tyre.at_fixed_loads(wf / 2.0, wr / 2.0);
         cars.extend([v, fixed]);
     }
-    let text = serde_json::to_string(&json!({
-        "model": "2dof", "speed_kmh": 50, "duration_s": 1,
-        "vehicle": {"mass_kg": 1200, "izz_kgm2": 1800, "a_m": 1.1, "b_m": 1.3, "steering_ratio": 16,
-            "tyre": {"kind": "magic_formula", "magic_formula": {"b": 10, "c": 1.3, "mu": 1.0, "e": -1.0, "fz_nominal_n": 3000}}},
-        "manoeuvre": {"kind": "constant_steer", "steer_deg": 2}
-    }))
-    .unwrap();
-    cars.push(Scenario::from_json(&text, &[]).unwrap().vehicle);
+    // (each tyre set took: five different cars)
+    let kinds: std::collections::BTreeSet<String> = cars
+        .iter()
+        .step_by(2)
+        .map(|v| format!("{:?}", v.tyre))
+        .collect();
+    assert_eq!(kinds.len(), 5);
     let mut r = uniform(7);
     for v in &cars {
         for _ in 0..500 {

@@ -94,11 +94,6 @@ impl Recorder {
         self.block.clear();
     }
 
-    /// The number of channels (values in a row).
-    pub fn width(&self) -> usize {
-        self.width
-    }
-
     /// The columns with every row pushed.
     pub fn finish(mut self) -> Columns {
         self.flush();

@@ -8,7 +8,7 @@ copy of itself came out 0.94-0.98x over 25-150 alternating rounds (docs/benchmar
 session). So the builds are interleaved finely: each pair runs every build once, in shuffled
 order, for a short invocation (the fastest of 5 runs), and the figures are the lower quantiles
 of those fastest runs, which the slow phases touch least, and the median of the per-pair ratio
-to the first build. Differences under about 2 % are not resolved; instruction counts
+to the first build. Differences under about 2-3 % are not resolved; instruction counts
 (valgrind --tool=callgrind) are the measure for smaller ones.
 """
 import argparse

@@ -65,10 +65,6 @@ pub struct Recorder {
 }
 
 impl Recorder {
-    pub fn push_row(&mut self, row: &[f64]) {
-        self.push_row_with(|block| block.extend_from_slice(row));
-    }
-
     /// Appends the row that `write` pushes onto the end of the block (one value per channel,
     /// in channel order): written in place, not built elsewhere and copied in (a call to
     /// memcpy at every sample).
@@ -181,7 +177,7 @@ mod tests {
             let mut rec = Columns::new(vec!["a", "b", "c"], rows).recorder();
             for r in 0..rows {
                 let r = r as f64;
-                rec.push_row(&[r, -r, r * 0.5]);
+                rec.push_row_with(|row| row.extend_from_slice(&[r, -r, r * 0.5]));
             }
             let cols = rec.finish();
             assert_eq!(cols.rows(), rows);

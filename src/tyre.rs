@@ -303,9 +303,10 @@ fn slope_at_zero_slip(f: impl Fn(f64) -> f64) -> f64 {
 
 /// A tyre table reduced to one wheel load (`TyreTable::at_load`): force and aligning moment as
 /// functions of the slip alone, for a model whose wheel loads never change (2DOF). A look-up
-/// gives the reduced table's values bit for bit (the same brackets, interpolation and symmetry
-/// rules, `SlipCurve::at` mirrors `TableSlip::lookup` for one load) without the general
-/// look-up's load part and its dispatch; tests: `reduced_to_one_load_matches_the_full_table`.
+/// gives the reduced table's values to rounding (the same brackets and symmetry rules,
+/// `SlipCurve::at` mirrors `TableSlip::lookup` for one load; each interval is held as its line,
+/// `lines_of`) without the general look-up's load part and its dispatch; tests:
+/// `reduced_to_one_load_matches_the_full_table`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SlipCurve {
     /// the table's slip grid, degrees, and its spacing
@@ -316,11 +317,12 @@ pub struct SlipCurve {
     mode: SlipMode,
     /// the values are cornering stiffness per degree (times the slip gives the force)
     per_deg: bool,
-    /// the values on the slip grid at the load: in `Symmetric` mode the odd (force) or even
-    /// (cornering stiffness) part, otherwise the table as printed
-    force: Vec<f64>,
+    /// the values on the slip grid at the load (in `Symmetric` mode the odd (force) or even
+    /// (cornering stiffness) part, otherwise the table as printed), as the line
+    /// `[intercept, slope]` of each interval (`lines_of`)
+    force: Vec<[f64; 2]>,
     /// the aligning moment likewise (its odd part in `Symmetric` mode); None without one
-    moment: Option<Vec<f64>>,
+    moment: Option<Vec<[f64; 2]>>,
     /// the load lies outside the original table: every look-up reports clamping
     load_clamped: bool,
     load_n: f64,
@@ -348,7 +350,7 @@ impl SlipCurve {
         } else {
             SlipMode::AsPrinted
         };
-        let row = |g: &Grid| g.data[..t.slip_deg.len()].to_vec();
+        let row = |g: &Grid| lines_of(&g.data[..t.slip_deg.len()], &t.slip_deg, &t.slip_spacing);
         SlipCurve {
             force: row(t.sym_values.as_ref().unwrap_or(&t.grid)),
             // on a symmetric grid the odd part of the moment exists with the force's
@@ -383,19 +385,23 @@ impl SlipCurve {
     }
 
     /// Force and moment at slip `slip_deg`: `TableSlip`'s look-up on a table of one load,
-    /// written out (its brackets, interpolation and symmetry rules, so bit for bit the same).
+    /// written out (its brackets and symmetry rules; its interpolation to rounding).
     #[inline(always)]
     pub fn at(&self, slip_deg: f64) -> CurvePoint {
         let g = &self.slip_deg;
         let (lo, hi) = self.slip_range_deg;
         let s = slip_deg.clamp(lo, hi);
         let mut clamped = s != slip_deg || self.load_clamped;
-        let lerp = |v: &[f64], (j, t): (usize, f64)| v[j] * (1.0 - t) + v[j + 1] * t;
+        // the interval's line at x: one product and one sum after the index, where the
+        // interpolation between the interval's ends waits for its fraction (x - v[j]) / width
+        // (the look-up is on the chain from one solver stage to the next: see `lines_of`)
+        let lerp = |v: &[[f64; 2]], (j, x): (usize, f64)| v[j][0] + v[j][1] * x;
         let scaled = |v: f64, by: f64| if self.per_deg { v * by } else { v };
         let (force_n, moment_nm) = match self.mode {
             SlipMode::Symmetric => {
                 // looked up at |slip| and signed, so left and right mirror exactly
-                let at = segment(g, &self.slip_spacing, s.abs());
+                let a = s.abs();
+                let at = (segment_of_magnitude(g, &self.slip_spacing, slip_deg, a), a);
                 let signed = |v: f64| if s < 0.0 { -v } else { v };
                 let f = lerp(&self.force, at);
                 (
@@ -408,8 +414,8 @@ impl SlipCurve {
                 let neg = (-s).clamp(lo, hi);
                 clamped |= neg != -s;
                 let (at, neg_at) = (
-                    segment(g, &self.slip_spacing, s),
-                    segment(g, &self.slip_spacing, neg),
+                    (segment(g, &self.slip_spacing, s).0, s),
+                    (segment(g, &self.slip_spacing, neg).0, neg),
                 );
                 let f = 0.5
                     * (scaled(lerp(&self.force, at), s) - scaled(lerp(&self.force, neg_at), -s));
@@ -420,7 +426,7 @@ impl SlipCurve {
                 (f, m)
             }
             SlipMode::AsPrinted => {
-                let at = segment(g, &self.slip_spacing, s);
+                let at = (segment(g, &self.slip_spacing, s).0, s);
                 (
                     scaled(lerp(&self.force, at), s),
                     self.moment.as_ref().map_or(0.0, |m| lerp(m, at)),
@@ -434,6 +440,22 @@ impl SlipCurve {
             fz_n: self.load_n,
         }
     }
+}
+
+/// The linear interpolation of `values` on the sorted grid `v` as one line per interval,
+/// `[intercept, slope]`: the value at x in interval j is `intercept + slope * x`. The same
+/// function as interpolating between the interval's ends, to rounding (it meets the tabulated
+/// values at the points within a few ulp). Used where the look-up sits on a run's critical
+/// path: a 2DOF solver stage's slip -> force -> derivative -> next stage chain; there the
+/// interpolation's fraction, (x - v[j]) / width, waited for the load of v[j] after the index.
+/// Lengthening that chain by about 20 cycles slowed the FS 45 km/h 2DOF run by 5.2 %.
+fn lines_of(values: &[f64], v: &[f64], sp: &Spacing) -> Vec<[f64; 2]> {
+    (0..v.len() - 1)
+        .map(|j| {
+            let slope = (values[j + 1] - values[j]) * sp.inv_width[j];
+            [values[j] - slope * v[j], slope]
+        })
+        .collect()
 }
 
 /// `bracket` for an `x` known to lie within the sorted grid `v` (`sp` its `Spacing`): the
@@ -461,6 +483,30 @@ fn segment(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64) {
     // times the interval's reciprocal width, not divided by the width: a division's latency
     // sat in every look-up's chain (slip -> bracket -> force -> derivative)
     (i, (x - v[i]) * sp.inv_width[i])
+}
+
+/// `segment(v, sp, a).0` on a grid symmetric about 0, for `a` = |x| clamped into the grid,
+/// with the guess made from x itself: |x| times the scale, plus the half grid's offset, and
+/// the saturating conversion and the `min` do the clamping. The guess (and the look-up's
+/// chain) then need neither the clamp nor the shift by the grid's first point, while the walk
+/// still tests the guess against `a`, so the index is `segment`'s.
+#[inline(always)]
+fn segment_of_magnitude(v: &[f64], sp: &Spacing, x: f64, a: f64) -> usize {
+    let n = v.len();
+    // (x - v[0]) * scale with v[0] = -v[n-1]: |x| * scale + (n - 1) / 2; for an even n the
+    // guess may be one short, and the walk below steps it on
+    let half = (n - 1) / 2;
+    let mut i = ((x.abs() * sp.scale) as u32 as usize).min(n - 2 - half) + half;
+    let hit = matches!(v.get(i..i + 2), Some(&[lo, hi]) if lo <= a && a < hi);
+    if !hit {
+        while i > 0 && v[i] > a {
+            i -= 1;
+        }
+        while i < n - 2 && v[i + 1] <= a {
+            i += 1;
+        }
+    }
+    i
 }
 
 /// Bilinear interpolation of `v[load][slip]` with the point clamped into the grid; (value, clamped).
@@ -1040,8 +1086,85 @@ mod tests {
         }
     }
 
+    /// On grids symmetric about 0 (integer degrees, an even number of points without 0,
+    /// tenths, uneven spacing), `segment_of_magnitude` finds the interval `segment` finds at
+    /// the clamped magnitude, for slips inside, on, beside and beyond the grid, +-0 and +-inf.
+    #[test]
+    fn segment_of_magnitude_is_segment_at_the_clamped_magnitude() {
+        let grids: [Vec<f64>; 5] = [
+            (-10..=10).map(f64::from).collect(),
+            (0..8).map(|i| -3.5 + f64::from(i)).collect(),
+            (0..=30).map(|i| 0.1 * f64::from(i - 15)).collect(),
+            vec![-9.0, -2.0, -0.5, 0.0, 0.5, 2.0, 9.0],
+            vec![-1.0, 1.0],
+        ];
+        for v in &grids {
+            let (sp, n) = (Spacing::of(v), v.len());
+            assert!((0..n).all(|i| v[i] == -v[n - 1 - i]), "{v:?} is symmetric");
+            let (lo, hi) = (v[0], v[n - 1]);
+            let mut xs = vec![
+                0.0,
+                -0.0,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                2.0 * hi,
+                -3.0 * hi,
+            ];
+            for &g in v {
+                xs.extend([g, g.next_up(), g.next_down()]);
+            }
+            for w in v.windows(2) {
+                xs.extend((1..10).map(|k| w[0] + (w[1] - w[0]) * f64::from(k) / 10.0));
+            }
+            for x in xs {
+                let a = x.clamp(lo, hi).abs();
+                assert_eq!(
+                    segment_of_magnitude(v, &sp, x, a),
+                    segment(v, &sp, a).0,
+                    "grid {v:?}, x = {x:e}"
+                );
+            }
+        }
+    }
+
+    /// `lines_of` is the linear interpolation between the grid's values: at the points and
+    /// between them, to rounding (relative to the values' size).
+    #[test]
+    fn lines_of_is_the_interpolation() {
+        let v: Vec<f64> = (0..=30).map(|i| 0.1 * f64::from(i - 15)).collect();
+        let u = [-10.0, -4.0, -3.5, -1.0, 0.0, 0.25, 2.0, 9.0, 10.0];
+        for grid in [&v[..], &u[..]] {
+            let sp = Spacing::of(grid);
+            let values: Vec<f64> = grid
+                .iter()
+                .map(|g| 1500.0 * (0.3 * g).sin() + 7.0)
+                .collect();
+            let size = values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let lines = lines_of(&values, grid, &sp);
+            assert_eq!(lines.len(), grid.len() - 1);
+            for (j, w) in grid.windows(2).enumerate() {
+                let [c0, c1] = lines[j];
+                for k in 0..=10 {
+                    let t = f64::from(k) / 10.0;
+                    let x = if k == 10 {
+                        w[1]
+                    } else {
+                        w[0] + (w[1] - w[0]) * t
+                    };
+                    let t = (x - w[0]) / (w[1] - w[0]);
+                    let want = values[j] * (1.0 - t) + values[j + 1] * t;
+                    let got = c0 + c1 * x;
+                    assert!(
+                        (got - want).abs() <= 1e-14 * size,
+                        "interval {j}, x = {x}: {got} vs {want}"
+                    );
+                }
+            }
+        }
+    }
+
     /// A table reduced to one load gives the full table's force and moment at that load (to
-    /// rounding), with its clamping, and its `SlipCurve` gives them bit for bit, for loads inside, below and above the table, in all three
+    /// rounding), with its clamping, and so does its `SlipCurve`, for loads inside, below and above the table, in all three
     /// slip modes (symmetric odd part, odd part on an asymmetric grid, as printed).
     #[test]
     fn reduced_to_one_load_matches_the_full_table() {
@@ -1082,15 +1205,21 @@ mod tests {
                         r.at_slip(slip).moment_nm(&r, fz),
                     );
                     assert!((ma - mb).abs() <= 1e-12 * (1.0 + ma.abs()));
-                    // the curve the 2DOF model uses gives the reduced table's values exactly
+                    // the curve the 2DOF model uses gives the reduced table's values (to
+                    // rounding: its intervals are lines, see `lines_of`) and clamps alike
                     let p = SlipCurve::new(t, fz).at(slip);
-                    assert_eq!(
-                        (p.force_n, p.clamped),
-                        (b, cb),
-                        "{} fz {fz} slip {slip}",
+                    assert!(
+                        (p.force_n - b).abs() <= 1e-12 * (1.0 + b.abs()),
+                        "{} fz {fz} slip {slip}: {} vs {b}",
+                        t.name,
+                        p.force_n
+                    );
+                    assert_eq!(p.clamped, cb, "{} fz {fz} slip {slip}: clamped", t.name);
+                    assert!(
+                        (p.moment_nm - mb).abs() <= 1e-12 * (1.0 + mb.abs()),
+                        "{} fz {fz} slip {slip}: moment",
                         t.name
                     );
-                    assert_eq!(p.moment_nm, mb, "{} fz {fz} slip {slip}: moment", t.name);
                 }
             }
         }

@@ -260,14 +260,21 @@ fn bicycle_2dof(
     aux: Option<&mut Aux>,
 ) -> State {
     match &v.tyre {
-        Tyre::FixedLoad { front, rear } => bicycle_2dof_on(v, k, x, u, aux, |af, ar| {
+        Tyre::FixedLoad { front, rear } => bicycle_2dof_on(v, k, x, u, aux, |x, steer_rad| {
             // the tables reduced to these loads once (a run's 2DOF car): the same values as
             // the general path, without its dispatch (and the loads' two divisions)
             debug_assert_eq!((front.load_n(), rear.load_n()), {
                 let (wf, wr) = v.static_axle_loads_n();
                 (wf / 2.0, wr / 2.0)
             });
-            let (p, q) = (front.at(af.to_degrees()), rear.at(ar.to_degrees()));
+            // the slips in degrees straight from the state (the conversion folded into 1/U,
+            // off the chain from the state to the forces)
+            let deg_per_u = (180.0 / std::f64::consts::PI) / x[IU];
+            let (af_deg, ar_deg) = (
+                steer_rad.to_degrees() - (x[IV] + v.a_m * x[IR]) * deg_per_u,
+                (v.b_m * x[IR] - x[IV]) * deg_per_u,
+            );
+            let (p, q) = (front.at(af_deg), rear.at(ar_deg));
             let mz = 2.0 * (p.moment_nm + q.moment_nm);
             let loads = (front.load_n(), rear.load_n());
             (p.force_n, q.force_n, p.clamped || q.clamped, mz, loads)
@@ -287,7 +294,8 @@ fn bicycle_2dof_any_tyre(
     u: &Inputs,
     aux: Option<&mut Aux>,
 ) -> State {
-    bicycle_2dof_on(v, k, x, u, aux, |af, ar| {
+    bicycle_2dof_on(v, k, x, u, aux, |x, steer_rad| {
+        let (af, ar) = axle_slips_rad(v, x, steer_rad);
         let (wf, wr) = v.static_axle_loads_n();
         let (sf, sr) = (
             v.tyre.at_slip(Axle::Front, af),
@@ -304,8 +312,9 @@ fn bicycle_2dof_any_tyre(
     })
 }
 
-/// The 2DOF model with the tyres given as `forces(front slip, rear slip)`, rad: the force of
-/// one front and one rear tyre, N, whether a look-up was clamped, the aligning moment of all
+/// The 2DOF model with the tyres given as `forces(state, road-wheel steer in rad)`, which takes
+/// the axles' slip angles from them (`axle_slips_rad`, in whatever unit its tyres want): the
+/// force of one front and one rear tyre, N, whether a look-up was clamped, the aligning moment of all
 /// four tyres, N m, and the (front, rear) wheel loads, N (an axle carries two tyres, each at
 /// half the axle load).
 #[inline(always)]
@@ -315,22 +324,32 @@ fn bicycle_2dof_on(
     x: &State,
     u: &Inputs,
     aux: Option<&mut Aux>,
-    forces: impl FnOnce(f64, f64) -> (f64, f64, bool, f64, (f64, f64)),
+    forces: impl FnOnce(&State, f64) -> (f64, f64, bool, f64, (f64, f64)),
 ) -> State {
     let x = &state_by_element(x);
     // the divisions by the mass and the inertia as products with their reciprocals
     let (inv_mass, inv_izz) = (k.inv_mass, k.inv_izz);
-    let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
-    let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = forces(af, ar);
-    let (fyf, fyr) = (2.0 * ff, 2.0 * fr);
+    let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = forces(x, u.steer_rad);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
     let (sd, cd) = u.steer_sin_cos_plus(0.0);
     let mut dx = [0.0; NX];
     kinematics(x, u, &mut dx);
-    let lat = (fyf * cd + fyr + fxf * sd) * inv_mass;
-    dx[IV] = lat - x[IR] * x[IU];
-    dx[IR] = (v.a_m * fyf * cd - v.b_m * fyr + v.a_m * fxf * sd + mz_tyres) * inv_izz;
+    // The tyre forces come last on the chain from one solver stage to the next (state ->
+    // slip -> force -> derivative -> next stage), so each enters with one product and one sum:
+    // the two tyres of an axle, the steer cosine, the lever arm and the division by the mass or
+    // inertia are folded into its factor, and the terms without a tyre force are summed first
+    // (a mirrored state still gives the mirrored derivative exactly: every term changes sign).
+    // lat = (2 ff cos(delta) + 2 fr + fxf sin(delta)) / m
+    // r' = (a (2 ff cos(delta) + fxf sin(delta)) - b 2 fr + mz) / Izz
+    let (two_cd, rest_lat) = (2.0 * cd, fxf * sd);
+    let lat_of =
+        |ff: f64, fr: f64, rest: f64| ff * (two_cd * inv_mass) + (fr * (2.0 * inv_mass) + rest);
+    dx[IV] = lat_of(ff, fr, rest_lat * inv_mass - x[IR] * x[IU]);
+    dx[IR] = ff * (v.a_m * two_cd * inv_izz)
+        + (fr * (-2.0 * v.b_m * inv_izz) + (v.a_m * rest_lat + mz_tyres) * inv_izz);
     if let Some(aux) = aux {
+        let lat = lat_of(ff, fr, rest_lat * inv_mass);
+        let (af, ar) = axle_slips_rad(v, x, u.steer_rad);
         *aux = Aux {
             fz_n: [fz_f, fz_f, fz_r, fz_r],
             fy_n: [ff, ff, fr, fr],

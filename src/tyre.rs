@@ -469,17 +469,7 @@ fn segment(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64) {
     let n = v.len();
     // (x - v[0]) * scale lies in [0, n - 1]: converted through u32, which needs none of the
     // saturation steps of a 64-bit conversion (the same integer)
-    let mut i = (((x - v[0]) * scale) as u32 as usize).min(n - 2);
-    // the guess is right (nearly always): one test of both ends instead of the walks' four
-    let hit = matches!(v.get(i..i + 2), Some(&[a, b]) if a <= x && x < b);
-    if !hit {
-        while i > 0 && v[i] > x {
-            i -= 1;
-        }
-        while i < n - 2 && v[i + 1] <= x {
-            i += 1;
-        }
-    }
+    let i = settle(v, (((x - v[0]) * scale) as u32 as usize).min(n - 2), x);
     // times the interval's reciprocal width, not divided by the width: a division's latency
     // sat in every look-up's chain (slip -> bracket -> force -> derivative)
     (i, (x - v[i]) * sp.inv_width[i])
@@ -496,13 +486,25 @@ fn segment_of_magnitude(v: &[f64], sp: &Spacing, x: f64, a: f64) -> usize {
     // (x - v[0]) * scale with v[0] = -v[n-1]: |x| * scale + (n - 1) / 2; for an even n the
     // guess may be one short, and the walk below steps it on
     let half = (n - 1) / 2;
-    let mut i = ((x.abs() * sp.scale) as u32 as usize).min(n - 2 - half) + half;
-    let hit = matches!(v.get(i..i + 2), Some(&[lo, hi]) if lo <= a && a < hi);
+    settle(
+        v,
+        ((x.abs() * sp.scale) as u32 as usize).min(n - 2 - half) + half,
+        a,
+    )
+}
+
+/// The interval of the sorted grid `v` that holds `x` (v[i] <= x < v[i+1]; n - 2 at the last
+/// point), from a guess `i` <= n - 2. The guess is right nearly always: one test of both ends
+/// instead of the walks' four comparisons; the walks run only when it misses.
+#[inline(always)]
+fn settle(v: &[f64], mut i: usize, x: f64) -> usize {
+    let n = v.len();
+    let hit = matches!(v.get(i..i + 2), Some(&[a, b]) if a <= x && x < b);
     if !hit {
-        while i > 0 && v[i] > a {
+        while i > 0 && v[i] > x {
             i -= 1;
         }
-        while i < n - 2 && v[i + 1] <= a {
+        while i < n - 2 && v[i + 1] <= x {
             i += 1;
         }
     }

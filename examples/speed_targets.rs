@@ -72,7 +72,8 @@ fn main() {
     let mut samples: Vec<Vec<Sample>> = kinds.iter().map(|_| Vec::new()).collect();
     let mut workload = Vec::new();
     let mut last = workload_ms();
-    while t0.elapsed().as_secs_f64() < seconds {
+    // (one round at least, whatever SECONDS says)
+    while samples[0].is_empty() || t0.elapsed().as_secs_f64() < seconds {
         for (k, sc) in scenarios.iter().enumerate() {
             let before_ms = last;
             let run_ms = run(sc, &clock).summary.solver.run_time_ms;

@@ -240,10 +240,17 @@ fn kinematics(x: &State, u: &Inputs, dx: &mut State) {
 /// Slip angles of the front and rear axle (small-angle form of the C4/C5 code), rad.
 #[inline]
 pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
-    let inv_u = 1.0 / x[IU];
+    axle_slips(v, x, steer_rad, 1.0)
+}
+
+/// `axle_slips_rad` in the unit of which one radian is `per_rad` (1, or `1f64.to_degrees()`
+/// for degrees), the conversion folded into 1/U: off the chain from the state to the forces.
+#[inline(always)]
+fn axle_slips(v: &Vehicle, x: &State, steer_rad: f64, per_rad: f64) -> (f64, f64) {
+    let per_u = per_rad / x[IU];
     (
-        steer_rad - (x[IV] + v.a_m * x[IR]) * inv_u,
-        -(x[IV] - v.b_m * x[IR]) * inv_u,
+        steer_rad * per_rad - (x[IV] + v.a_m * x[IR]) * per_u,
+        (v.b_m * x[IR] - x[IV]) * per_u,
     )
 }
 
@@ -267,13 +274,8 @@ fn bicycle_2dof(
                 let (wf, wr) = v.static_axle_loads_n();
                 (wf / 2.0, wr / 2.0)
             });
-            // the slips in degrees straight from the state (the conversion folded into 1/U,
-            // off the chain from the state to the forces)
-            let deg_per_u = (180.0 / std::f64::consts::PI) / x[IU];
-            let (af_deg, ar_deg) = (
-                steer_rad.to_degrees() - (x[IV] + v.a_m * x[IR]) * deg_per_u,
-                (v.b_m * x[IR] - x[IV]) * deg_per_u,
-            );
+            // the slips in degrees straight from the state
+            let (af_deg, ar_deg) = axle_slips(v, x, steer_rad, 1f64.to_degrees());
             let (p, q) = (front.at(af_deg), rear.at(ar_deg));
             let mz = 2.0 * (p.moment_nm + q.moment_nm);
             let loads = (front.load_n(), rear.load_n());

@@ -758,6 +758,8 @@ struct TermIndex {
     all: u64,
     /// more than 64 terms: not indexed (every call evaluates them all)
     indexed: bool,
+    /// the interval the last value fell in (`candidates`' guess for the next)
+    last: usize,
 }
 
 impl TermIndex {
@@ -809,19 +811,31 @@ impl TermIndex {
             at_cut,
             all,
             indexed: n <= 64,
+            last: 0,
         }
     }
 
     /// The terms that can be != 0 at `x` (every term for a NaN); None: not indexed.
     #[inline(always)]
-    fn candidates(&self, x: f64) -> Option<u64> {
+    fn candidates(&mut self, x: f64) -> Option<u64> {
         if !self.indexed {
             return None;
         }
         if x.is_nan() {
             return Some(self.all);
         }
-        let k = self.cuts.partition_point(|&c| c < x);
+        // k = the first cut >= x. In a closed loop an input moves little between calls, so
+        // the last call's k is checked first (two compares) before the binary search, whose
+        // chain of dependent loads and compares was a sixth of D1's evaluation time
+        let cuts = &self.cuts;
+        let k = self.last;
+        let fits = (k == 0 || cuts[k - 1] < x) && cuts.get(k).is_none_or(|&c| c >= x);
+        let k = if fits {
+            k
+        } else {
+            cuts.partition_point(|&c| c < x)
+        };
+        self.last = k;
         Some(match self.cuts.get(k) {
             Some(&c) if c == x => self.at_cut[k],
             _ => self.open[k],

@@ -1111,9 +1111,11 @@ mod tests {
                     probes.extend([c, c.next_up(), c.next_down(), c + 0.25, c - 0.25, -c]);
                 }
             }
-            // jump between far-apart values: sort, then interleave from both ends
+            // jump between far-apart values: sort, then interleave from both ends; then walk
+            // the sorted values up and down, from each to its neighbour (where the term
+            // index's guess, the last call's interval, is right or one off)
             probes.sort_by(f64::total_cmp);
-            let order: Vec<f64> = (0..probes.len())
+            let mut order: Vec<f64> = (0..probes.len())
                 .map(|k| {
                     probes[if k % 2 == 0 {
                         k / 2
@@ -1122,6 +1124,7 @@ mod tests {
                     }]
                 })
                 .collect();
+            order.extend(probes.iter().chain(probes.iter().rev()));
             for (step, &v) in order.iter().enumerate() {
                 // each input gets a different probe, so the inputs move independently
                 let x: Vec<f64> = (0..n_in)

@@ -35,6 +35,16 @@ pub fn run_json(
     sets: &[String],
     clock_ms: &dyn Fn() -> f64,
 ) -> Result<run::RunOutput, scenario::ScenarioError> {
+    run_json_keeping(text, sets, clock_ms, run::Keep::Channels)
+}
+
+/// `run_json` keeping what `keep` says (`Keep::Summary`: the summary alone, for sweeps).
+pub fn run_json_keeping(
+    text: &str,
+    sets: &[String],
+    clock_ms: &dyn Fn() -> f64,
+    keep: run::Keep,
+) -> Result<run::RunOutput, scenario::ScenarioError> {
     let sc = scenario::Scenario::from_json(text, sets)?;
-    Ok(run::run(&sc, clock_ms))
+    Ok(run::run_keeping(&sc, clock_ms, keep))
 }

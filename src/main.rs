@@ -7,6 +7,7 @@
 
 use handsim_core::fuzzy::{fis::problems_to_string, Engine, Fis};
 use handsim_core::results::format_float;
+use handsim_core::run::Keep;
 use handsim_core::scenario::ScenarioError;
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -234,7 +235,7 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
                     let value = start + i as f64 * stepv;
                     let mut s = sets.clone();
                     s.push(format!("{key}={value}"));
-                    let row = handsim_core::run_json(text, &s, &clk)
+                    let row = handsim_core::run_json_keeping(text, &s, &clk, Keep::Summary)
                         .map(|o| sweep_row(value, &o))
                         .map_err(Fail::from);
                     if tx.send((i, row)).is_err() {
@@ -275,16 +276,7 @@ fn sweep_row(value: f64, o: &handsim_core::run::RunOutput) -> String {
     } else {
         m.miss_m.iter().sum::<f64>() / m.miss_m.len() as f64
     };
-    let steer = o
-        .columns
-        .get("steer_deg")
-        .and_then(|c| c.last().copied())
-        .unwrap_or(0.0)
-        .to_radians();
-    let yaw_gain = m
-        .yaw_rate_ss_degps
-        .filter(|_| steer.abs() > 1e-12)
-        .map(|r| r.to_radians() / steer);
+    let yaw_gain = m.yaw_gain_ss_per_s;
     let nan_empty = |v: f64| {
         if v.is_nan() {
             String::new()

@@ -21,6 +21,18 @@ impl Columns {
             block: Vec::with_capacity(width * RECORDER_BLOCK_ROWS),
             width,
             cols: self,
+            keep: true,
+        }
+    }
+    /// A `Recorder` that keeps nothing: a row's values are not even computed (`push_row_with`
+    /// does not call its writer) and `finish` gives no columns. For runs whose summary is all
+    /// that is read (sweeps).
+    pub fn discarding_recorder() -> Recorder {
+        Recorder {
+            cols: Columns::default(),
+            block: Vec::new(),
+            width: 0,
+            keep: false,
         }
     }
     pub fn rows(&self) -> usize {
@@ -62,6 +74,8 @@ pub struct Recorder {
     cols: Columns,
     block: Vec<f64>,
     width: usize,
+    /// false: a `discarding_recorder`
+    keep: bool,
 }
 
 impl Recorder {
@@ -70,6 +84,9 @@ impl Recorder {
     /// memcpy at every sample).
     #[inline]
     pub fn push_row_with(&mut self, write: impl FnOnce(&mut Vec<f64>)) {
+        if !self.keep {
+            return;
+        }
         let before = self.block.len();
         write(&mut self.block);
         assert_eq!(
@@ -147,6 +164,9 @@ pub struct Summary {
     pub yaw_rate_ss_degps: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub lat_acc_ss_mps2: Option<f64>,
+    /// yaw rate over road-wheel steer at the end (1/s), where the steer is not 0
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub yaw_gain_ss_per_s: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub understeer_gradient_deg_per_g: Option<f64>,
     /// from the linearised car at static loads: K = m/L (b/Cf - a/Cr)

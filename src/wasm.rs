@@ -29,14 +29,20 @@ pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
 
 /// `run_scenario` with the summary only (`names` and `columns` empty): a sweep needs nothing
 /// else, and copying every column of every run out of wasm (about 9 MB for the 11-speed
-/// Formula Student sweep) was work and garbage for nothing.
+/// Formula Student sweep) was work and garbage for nothing. The run does not record them
+/// either (`Keep::Summary`).
 #[wasm_bindgen]
 pub fn run_summary(scenario_json: &str) -> Result<JsValue, JsValue> {
     run_to_js(scenario_json, false)
 }
 
 fn run_to_js(scenario_json: &str, with_columns: bool) -> Result<JsValue, JsValue> {
-    let out = crate::run_json(scenario_json, &[], &now_ms)
+    let keep = if with_columns {
+        crate::run::Keep::Channels
+    } else {
+        crate::run::Keep::Summary
+    };
+    let out = crate::run_json_keeping(scenario_json, &[], &now_ms, keep)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;
     let obj = js_sys::Object::new();
     let names = js_sys::Array::new();

@@ -221,6 +221,7 @@ function showSummary(run) {
   rows.push(['Lost control', s.lost_control ? 'yes' : 'no']);
   if (s.yaw_rate_ss_degps !== undefined) rows.push(['Steady yaw rate', `${s.yaw_rate_ss_degps.toFixed(3)} deg/s`]);
   if (s.lat_acc_ss_mps2 !== undefined) rows.push(['Steady lat. acc.', `${s.lat_acc_ss_mps2.toFixed(3)} m/s²`]);
+  if (s.yaw_gain_ss_per_s !== undefined) rows.push(['Steady yaw gain r/δ', `${s.yaw_gain_ss_per_s.toFixed(3)} 1/s`]);
   if (s.understeer_gradient_deg_per_g !== undefined) rows.push(['Understeer gradient', `${s.understeer_gradient_deg_per_g.toFixed(3)} deg/g`]);
   rows.push(['Steer characteristic', `${s.steer_characteristic} (linear K ${s.understeer_gradient_linear_deg_per_g.toFixed(3)} deg/g)`]);
   if (s.characteristic_speed_kmh) rows.push(['Characteristic speed', `${s.characteristic_speed_kmh.toFixed(1)} km/h`]);
@@ -416,7 +417,6 @@ function drawSweep(key, rows) {
   const x = rows.map((r) => r.value);
   const pick = (f) => rows.map((r) => (r.summary ? f(r.summary) : null));
   const path = rows.some((r) => r.summary?.targets_total > 0);
-  const steer = app.scenario.manoeuvre?.steer_deg;
   const sets = path
     ? [
         ['Time to complete (s)', pick((s) => s.time_s)],
@@ -425,7 +425,7 @@ function drawSweep(key, rows) {
         ['Targets hit', pick((s) => s.targets_reached)],
       ]
     : [
-        ['Yaw gain r/δ (1/s)', pick((s) => (s.yaw_rate_ss_degps !== undefined && steer ? s.yaw_rate_ss_degps / steer : null))],
+        ['Yaw gain r/δ (1/s)', pick((s) => s.yaw_gain_ss_per_s ?? null)],
         ['Steady lateral acceleration (m/s²)', pick((s) => s.lat_acc_ss_mps2 ?? null)],
         ['Understeer gradient (deg/g)', pick((s) => s.understeer_gradient_deg_per_g ?? null)],
         ['Max sideslip (deg)', pick((s) => s.max_sideslip_deg)],

@@ -260,20 +260,40 @@ impl TyreTable {
 
     /// The part of a look-up that depends on the slip angle only (its brackets), so that the
     /// load passes of the 4DOF model, where only the loads change, repeat just the load part.
+    #[inline]
     pub fn at_slip(&self, slip_deg: f64) -> TableSlip {
+        // (a symmetric part needs >= 2 slip angles, which every table has: symmetric tables
+        // all take this branch)
+        let (Some(_), &[lo, .., hi]) = (&self.sym_values, self.slip_deg.as_slice()) else {
+            return self.at_slip_asymmetric(slip_deg);
+        };
+        // the usual table, inline (the 4DOF model takes two sections per evaluation, and a
+        // call returned its 48 bytes through memory): looked up at |slip| and signed, so left
+        // and right mirror exactly
+        let s = slip_deg.clamp(lo, hi);
+        let (j, tj, c) = bracket(&self.slip_deg, &self.slip_spacing, s.abs());
+        TableSlip {
+            slip_deg: s,
+            at: (j, tj),
+            neg_at: (0, 0.0),
+            mode: SlipMode::Symmetric,
+            clamped: s != slip_deg || c || self.load_clamped,
+        }
+    }
+
+    /// `at_slip` on a table without a symmetric part: the odd part from two brackets, or the
+    /// table as printed.
+    #[inline(never)]
+    fn at_slip_asymmetric(&self, slip_deg: f64) -> TableSlip {
         let lo = self.slip_deg[0];
         let hi = *self.slip_deg.last().unwrap();
         let s = slip_deg.clamp(lo, hi);
-        let clamped = s != slip_deg;
-        let (mode, a) = if self.sym_values.is_some() {
-            // looked up at |slip| and signed, so left and right mirror exactly
-            (SlipMode::Symmetric, s.abs())
-        } else if self.odd_part {
-            (SlipMode::OddPart, s)
+        let mode = if self.odd_part {
+            SlipMode::OddPart
         } else {
-            (SlipMode::AsPrinted, s)
+            SlipMode::AsPrinted
         };
-        let (j, tj, c) = bracket(&self.slip_deg, &self.slip_spacing, a);
+        let (j, tj, c) = bracket(&self.slip_deg, &self.slip_spacing, s);
         let neg = if mode == SlipMode::OddPart {
             bracket(&self.slip_deg, &self.slip_spacing, -s)
         } else {
@@ -284,7 +304,7 @@ impl TyreTable {
             at: (j, tj),
             neg_at: (neg.0, neg.1),
             mode,
-            clamped: clamped || c || neg.2 || self.load_clamped,
+            clamped: s != slip_deg || c || neg.2 || self.load_clamped,
         }
     }
 

@@ -25,8 +25,8 @@ pub enum Keep {
     /// every output channel at every output step
     Channels,
     /// the summary alone (`RunOutput::columns` empty): what a sweep reads. The same summary
-    /// as with `Channels`, without building, storing and transposing the rows (FS 45 km/h
-    /// 2DOF: 19.7 -> 18.8 M instructions per run, 4DOF 54.3 -> 52.7 M; and no columns
+    /// as with `Channels`, without building, storing and transposing the rows (FS 45 km/h,
+    /// the run itself: 2DOF 18.6 -> 17.6 M instructions, 4DOF 51.7 -> 49.9 M; and no columns
     /// of 2-5 MB allocated per run of a 150 s sweep)
     Summary,
 }

@@ -127,14 +127,11 @@ fn unquote(v: &str) -> String {
     }
 }
 
+/// A number as MATLAB writes it; `f64`'s parser also reads inf, -inf and nan in any case
+/// (and "infinity"). (Lower-casing every token first allocated a string per number: two
+/// thirds of the time to read D1's 105 rules, which a sweep does once per run.)
 fn parse_number(s: &str) -> Option<f64> {
-    let s = s.trim();
-    match s.to_ascii_lowercase().as_str() {
-        "inf" | "+inf" => Some(f64::INFINITY),
-        "-inf" => Some(f64::NEG_INFINITY),
-        "nan" => Some(f64::NAN),
-        _ => s.parse::<f64>().ok(),
-    }
+    s.trim().parse::<f64>().ok()
 }
 
 fn parse_vector(s: &str) -> Result<Vec<f64>, String> {
@@ -207,7 +204,11 @@ fn parse_rule(line: &str, ni: usize, no: usize) -> Result<Rule, String> {
         .split(|c: char| c.is_whitespace() || c == ',')
         .filter(|x| !x.is_empty())
     {
-        let v = parse_number(tok).ok_or_else(|| format!("index '{tok}' is not a number"))?;
+        // (integers, as MATLAB writes them, read as such; "2.0" and the like as numbers)
+        let v = match tok.parse::<i32>() {
+            Ok(i) => i as f64,
+            Err(_) => parse_number(tok).ok_or_else(|| format!("index '{tok}' is not a number"))?,
+        };
         if v.fract() != 0.0 || v.abs() > 1e6 {
             return Err(format!("index '{tok}' is not an integer"));
         }

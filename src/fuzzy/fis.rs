@@ -727,6 +727,20 @@ mod tests {
     const D2: &str = include_str!("../../presets/fis/yaw-control.fis");
 
     #[test]
+    fn numbers_and_rule_indices_as_matlab_writes_them() {
+        let v = parse_vector("[-Inf inf 1e3,-2.5; +0.25 NaN]").unwrap();
+        assert_eq!(v[..5], [f64::NEG_INFINITY, f64::INFINITY, 1e3, -2.5, 0.25]);
+        assert!(v[5].is_nan());
+        assert!(parse_vector("[1 x]").is_err());
+        // integer indices, negated ones, and indices written as reals
+        let r = parse_rule("1 -2 0, 3.0 (0.5) : 2", 3, 1).unwrap();
+        assert_eq!((r.antecedent, r.consequent), (vec![1, -2, 0], vec![3]));
+        assert_eq!((r.weight, r.or), (0.5, true));
+        assert!(parse_rule("1 2.5 0, 3 (1) : 1", 3, 1).is_err());
+        assert!(parse_rule("1 two 0, 3 (1) : 1", 3, 1).is_err());
+    }
+
+    #[test]
     fn reads_thesis_systems() {
         let d1 = Fis::parse(D1).unwrap();
         assert_eq!(

@@ -495,7 +495,12 @@ impl Engine {
             } else {
                 let ix = &self.ante_padded[r * arity..(r + 1) * arity];
                 if and_prod {
-                    ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
+                    // (D1's three inputs and D2's six unrolled: the same products in order)
+                    match arity {
+                        3 => product_of::<3>(ix, mu),
+                        6 => product_of::<6>(ix, mu),
+                        _ => ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize]),
+                    }
                 } else {
                     ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
                 }
@@ -841,6 +846,13 @@ impl TermIndex {
             _ => self.open[k],
         })
     }
+}
+
+/// The product of `mu` at the `N` indices `ix` (`ix.len()` == N), left to right from 1.
+#[inline(always)]
+fn product_of<const N: usize>(ix: &[u32], mu: &[f64]) -> f64 {
+    let ix: &[u32; N] = ix.try_into().expect("a rule has `arity` entries");
+    ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
 }
 
 /// max(a, b) for an `a` that is never NaN, written so that it compiles to the vector max

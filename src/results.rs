@@ -39,19 +39,19 @@ impl Drop for Columns {
 
 impl Columns {
     pub fn new(names: Vec<&'static str>, capacity: usize) -> Self {
-        let data = SPARE
-            .try_with(|spare| {
-                let mut spare = spare.borrow_mut();
-                names
-                    .iter()
-                    .map(|_| {
-                        let mut c = spare.pop().unwrap_or_default();
-                        c.reserve_exact(capacity);
-                        c
-                    })
-                    .collect()
+        let data = names
+            .iter()
+            .map(|_| {
+                // a spare buffer if this thread has one (none while it is going away)
+                let mut c = SPARE
+                    .try_with(|spare| spare.borrow_mut().pop())
+                    .ok()
+                    .flatten()
+                    .unwrap_or_default();
+                c.reserve_exact(capacity);
+                c
             })
-            .unwrap_or_else(|_| names.iter().map(|_| Vec::with_capacity(capacity)).collect());
+            .collect();
         Columns { names, data }
     }
     /// A `Recorder` that fills these columns row by row.

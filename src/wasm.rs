@@ -3,6 +3,7 @@
 //! JS-owned copy that the worker transfers (not copies) to the page.
 #![cfg(target_arch = "wasm32")]
 
+use crate::run::Keep;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen]
@@ -24,7 +25,7 @@ fn set(obj: &js_sys::Object, key: &str, v: &JsValue) -> Result<(), JsValue> {
 /// Runs a scenario. Throws a JS Error with a message a person can act on for bad input.
 #[wasm_bindgen]
 pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
-    run_to_js(scenario_json, true)
+    run_to_js(scenario_json, Keep::Channels)
 }
 
 /// `run_scenario` with the summary only (`names` and `columns` empty): a sweep needs nothing
@@ -33,25 +34,19 @@ pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
 /// either (`Keep::Summary`).
 #[wasm_bindgen]
 pub fn run_summary(scenario_json: &str) -> Result<JsValue, JsValue> {
-    run_to_js(scenario_json, false)
+    run_to_js(scenario_json, Keep::Summary)
 }
 
-fn run_to_js(scenario_json: &str, with_columns: bool) -> Result<JsValue, JsValue> {
-    let keep = if with_columns {
-        crate::run::Keep::Channels
-    } else {
-        crate::run::Keep::Summary
-    };
+fn run_to_js(scenario_json: &str, keep: Keep) -> Result<JsValue, JsValue> {
     let out = crate::run_json_keeping(scenario_json, &[], &now_ms, keep)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;
     let obj = js_sys::Object::new();
     let names = js_sys::Array::new();
     let cols = js_sys::Array::new();
-    if with_columns {
-        for (n, c) in out.columns.names.iter().zip(&out.columns.data) {
-            names.push(&JsValue::from_str(n));
-            cols.push(&js_sys::Float64Array::from(c.as_slice()));
-        }
+    // (none with `Keep::Summary`)
+    for (n, c) in out.columns.names.iter().zip(&out.columns.data) {
+        names.push(&JsValue::from_str(n));
+        cols.push(&js_sys::Float64Array::from(c.as_slice()));
     }
     set(&obj, "names", &names)?;
     set(&obj, "columns", &cols)?;

@@ -82,33 +82,26 @@ try {
       workers = (await sweepOnWorkers(text, 'speed_kmh', values)).workers;
       pool.push(performance.now() - t0);
     }
-    return { one, pool, workers };
-  });
-  console.log(`wasm (Chromium worker): 11-speed sweep 2DOF in the worker: median ${med(sweep.one).toFixed(2)} ms; on ${sweep.workers} workers (the sweep view): median ${med(sweep.pool).toFixed(2)} ms`);
-  // the same one-worker sweep between two timings of a fixed workload in the same worker (a
-  // batch of 4DOF right-hand sides), as examples/speed_targets brackets the native runs: a
-  // sweep counts as uncontended when both timings lie within 10 % of the workload's fastest
-  // (this VM's cores are shared: the selection is made on the workload, not on the sweep)
-  const bracketed = await page.evaluate(async () => {
-    const { bridge, app } = window.handsim;
-    const base = JSON.parse(app.presets.scenarios['fs-table-5-1-45kmh-2dof']);
-    const text = JSON.stringify({ ...base, duration_s: 150 });
-    const values = [];
-    for (let v = 10; v <= 60; v += 5) values.push(v);
+    // the same one-worker sweep between two timings of a fixed workload in the same worker (a
+    // batch of 4DOF right-hand sides), as examples/speed_targets brackets the native runs: a
+    // sweep counts as uncontended when both timings lie within 10 % of the workload's fastest
+    // (this VM's cores are shared: the selection is made on the workload, not on the sweep)
     const work = async () => (await bridge.request('benchRhs', { n: 100000 })).ns;
-    const rounds = [];
+    const bracketed = [];
     let before = await work();
     for (let k = 0; k < 15; k++) {
       const t0 = performance.now();
       await bridge.request('sweep', { scenario: text, key: 'speed_kmh', values });
       const ms = performance.now() - t0;
       const after = await work();
-      rounds.push({ ms, before, after });
+      bracketed.push({ ms, before, after });
       before = after;
     }
-    return rounds;
+    return { one, pool, workers, bracketed };
   });
+  console.log(`wasm (Chromium worker): 11-speed sweep 2DOF in the worker: median ${med(sweep.one).toFixed(2)} ms; on ${sweep.workers} workers (the sweep view): median ${med(sweep.pool).toFixed(2)} ms`);
   {
+    const { bracketed } = sweep;
     const fastest = Math.min(...bracketed.flatMap((r) => [r.before, r.after]));
     const calm = bracketed.filter((r) => r.before <= 1.1 * fastest && r.after <= 1.1 * fastest).map((r) => r.ms);
     const all = bracketed.map((r) => r.ms);

@@ -20,6 +20,7 @@ const USAGE: &str = "usage:
   handsim fis check SYSTEM.fis
   handsim fis surface SYSTEM.fis --x IN1 --y IN2 [--fix IN=VALUE]... [--grid N] [--points N]
   handsim presets                                 (lists the presets by kind)
+  handsim schema                                  (the scenario format as JSON)
   handsim report [OUT.md]                         (regenerates docs/reproduction.md)
 A preset name (e.g. fs-table-5-1-45kmh-2dof) may stand for SCENARIO.json.";
 
@@ -64,6 +65,10 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
                 .unwrap_or_else(|| "docs/reproduction.md".into());
             std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
             println!("wrote {path}");
+            Ok(())
+        }
+        Some("schema") => {
+            println!("{}", handsim_core::scenario::schema::schema().to_json());
             Ok(())
         }
         Some("presets") => {

@@ -79,6 +79,13 @@ pub fn validate_scenario(scenario_json: &str) -> Option<String> {
         .map(|e| e.0)
 }
 
+/// The scenario schema (`handsim schema`): every key with its type, unit, default, range or
+/// options, label and description, as JSON text.
+#[wasm_bindgen]
+pub fn scenario_schema() -> String {
+    crate::scenario::schema::schema().to_json()
+}
+
 /// The text of a preset (kind: "scenarios", "vehicles", "tyres", "fis"), or undefined.
 #[wasm_bindgen]
 pub fn preset(kind: &str, name: &str) -> Option<String> {

@@ -1,0 +1,183 @@
+//! `driver`: the Fuzzy Pilot of path runs, with its speed and yaw-rate control.
+
+use super::reader::{Obj, Reader};
+use crate::fuzzy::{fis::problems_to_string, Fis};
+use crate::presets;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OutputMode {
+    Absolute,
+    Incremental,
+}
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NoRule {
+    MidRange,
+    Hold,
+}
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum YawErrorUnit {
+    RadPerS,
+    DegPerS,
+}
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SpeedErrorUnit {
+    MPerS,
+    KmPerH,
+    Fraction,
+}
+
+#[derive(Clone, Debug)]
+pub struct DriverCfg {
+    /// shared: a run's pilot keeps a copy of this config and builds its engine from the
+    /// system, which then is copied once per run (for the engine), not twice
+    pub fis: std::sync::Arc<Fis>,
+    pub fis_name: String,
+    pub output: OutputMode,
+    pub sample_time_s: f64,
+    pub reach_radius_m: f64,
+    pub hit_radius_m: f64,
+    pub steering_wheel_limit_deg: f64,
+    pub wrap_error2: bool,
+    pub error2_sign: f64,
+    pub no_rule: NoRule,
+    pub points: usize,
+    pub speed_control: bool,
+    pub yaw_control: bool,
+    pub yaw_error_unit: YawErrorUnit,
+    pub speed_error_unit: SpeedErrorUnit,
+    pub incremental_rate_per_s: f64,
+}
+
+/// A fuzzy system by preset name, or its `.fis` text.
+fn load_fis(r: &mut Reader, spec: &str) -> Option<(Fis, String)> {
+    let (text, name) = if spec.contains("[System]") {
+        (spec.to_string(), "inline".to_string())
+    } else {
+        let Some(t) = presets::get("fis", spec) else {
+            r.bad(format!(
+                "driver.fis: no fuzzy system named \"{spec}\" (presets: {}; or give the .fis text)",
+                presets::names("fis").join(", ")
+            ));
+            return None;
+        };
+        (t.to_string(), spec.to_string())
+    };
+    match Fis::parse(&text) {
+        Ok(f) => Some((f, name)),
+        Err(p) => {
+            r.bad(format!(
+                "driver.fis ({name}) has problems:\n{}",
+                problems_to_string(&p)
+            ));
+            None
+        }
+    }
+}
+
+/// The driver of a path run; `output_dt_s` is the scenario's output step (the sample time is
+/// a whole multiple of it).
+pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option<DriverCfg> {
+    r.unknown_keys(d, |_| Ok(()));
+    let four = r.four;
+    let default_fis = if four { "yaw-control" } else { "path-2dof" };
+    let spec = r.text(d, "fis").unwrap_or_else(|| default_fis.to_string());
+    let loaded = load_fis(r, &spec);
+    let mut caps = None;
+    if let Some((fis, name)) = &loaded {
+        for need_in in ["Error1", "Error2", "Distance"] {
+            if fis.input_index(need_in).is_none() {
+                r.bad(format!(
+                    "driver.fis ({name}) must have an input named {need_in}; its inputs are {:?}",
+                    fis.inputs.iter().map(|v| &v.name).collect::<Vec<_>>()
+                ));
+            }
+        }
+        if fis.output_index("SteerAngle").is_none() {
+            r.bad(format!(
+                "driver.fis ({name}) must have an output named SteerAngle"
+            ));
+        }
+        let has_yaw = fis.input_index("YawError").is_some();
+        let has_speed =
+            fis.input_index("SpeedError").is_some() && fis.output_index("Throttle").is_some();
+        caps = Some((has_speed, has_yaw, name.clone()));
+    }
+    let speed_control = r.flag(d, "speed_control");
+    let yaw_control = r.flag(d, "yaw_control");
+    let (speed_control, yaw_control) = match caps {
+        Some((has_speed, has_yaw, name)) => {
+            let speed = speed_control.unwrap_or(four && has_speed);
+            let yaw = yaw_control.unwrap_or(false);
+            if speed && !four {
+                r.bad(
+                    "driver.speed_control needs the 4dof model (the 2dof model has constant speed)",
+                );
+            } else if speed && !has_speed {
+                r.bad(format!("driver.speed_control needs a fuzzy system with input SpeedError and output Throttle ({name} has neither)"));
+            }
+            if yaw && !four {
+                r.bad("driver.yaw_control needs the 4dof model");
+            } else if yaw && !has_yaw {
+                r.bad(format!("driver.yaw_control needs a fuzzy system with input YawError and outputs Pbif, Pbir, Pbof, Pbor ({name} has none)"));
+            }
+            (speed, yaw)
+        }
+        None => (false, false),
+    };
+    let sample = match (r.num(d, "sample_time_s"), d.has("sample_time_s")) {
+        (Some(s), _) => Some(s),
+        (None, false) => output_dt_s,
+        (None, true) => None,
+    };
+    if let (Some(s), Some(dt)) = (sample, output_dt_s) {
+        let ratio = s / dt;
+        if (ratio - ratio.round()).abs() > 1e-9 || ratio.round() < 1.0 {
+            r.bad(format!(
+                "driver.sample_time_s must be a whole multiple of output_dt_s ({dt}), got {s}"
+            ));
+        }
+    }
+    let output = r.choice(d, "output").map(|o| match o {
+        "incremental" => OutputMode::Incremental,
+        _ => OutputMode::Absolute,
+    });
+    let no_rule = r.choice(d, "no_rule").map(|o| match o {
+        "hold" => NoRule::Hold,
+        _ => NoRule::MidRange,
+    });
+    let yaw_error_unit = r.choice(d, "yaw_error_unit").map(|o| match o {
+        "deg_per_s" => YawErrorUnit::DegPerS,
+        _ => YawErrorUnit::RadPerS,
+    });
+    let speed_error_unit = r.choice(d, "speed_error_unit").map(|o| match o {
+        "km_per_h" => SpeedErrorUnit::KmPerH,
+        "fraction" => SpeedErrorUnit::Fraction,
+        _ => SpeedErrorUnit::MPerS,
+    });
+    let reach = r.num(d, "reach_radius_m");
+    let hit = r.num(d, "hit_radius_m");
+    let limit = r.num(d, "steering_wheel_limit_deg");
+    let wrap = r.flag(d, "wrap_error2");
+    let sign = r.num(d, "error2_sign");
+    let points = r.num(d, "points");
+    let rate = r.num(d, "incremental_rate_per_s");
+    let (fis, fis_name) = loaded?;
+    Some(DriverCfg {
+        fis: std::sync::Arc::new(fis),
+        fis_name,
+        output: output?,
+        sample_time_s: sample?,
+        reach_radius_m: reach?,
+        hit_radius_m: hit?,
+        steering_wheel_limit_deg: limit?,
+        wrap_error2: wrap?,
+        error2_sign: sign?,
+        no_rule: no_rule?,
+        points: points? as usize,
+        speed_control,
+        yaw_control,
+        yaw_error_unit: yaw_error_unit?,
+        speed_error_unit: speed_error_unit?,
+        incremental_rate_per_s: rate?,
+    })
+}

@@ -1,0 +1,212 @@
+//! The scenario schema and the validation that reads it: every problem at once, and every
+//! numeric key's bounds honoured at, just inside and just outside the boundary.
+
+use handsim_core::presets;
+use handsim_core::scenario::schema::{schema, IfAbsent, Key, Ty};
+use handsim_core::scenario::{apply_set, Scenario};
+use serde_json::{json, Value};
+
+fn preset(name: &str) -> Value {
+    serde_json::from_str(presets::get("scenarios", name).unwrap()).unwrap()
+}
+
+fn problems(v: Value) -> Vec<String> {
+    match Scenario::from_value(v) {
+        Ok(_) => vec![],
+        Err(e) => e.0.lines().map(str::to_string).collect(),
+    }
+}
+
+fn set(v: &mut Value, key: &str, value: Value) {
+    apply_set(v, &format!("{key}={value}")).unwrap();
+}
+
+#[test]
+fn a_negative_mass_and_a_zero_speed_are_both_named() {
+    let mut s = preset("fs-table-5-1-45kmh-2dof");
+    set(&mut s, "vehicle.mass_kg", json!(-3));
+    set(&mut s, "speed_kmh", json!(0));
+    let p = problems(s);
+    assert!(
+        p.contains(&"vehicle.mass_kg must be > 0, got -3".to_string()),
+        "{p:?}"
+    );
+    assert!(
+        p.contains(&"speed_kmh must be in [1, 400], got 0".to_string()),
+        "{p:?}"
+    );
+    assert_eq!(p.len(), 2, "{p:?}");
+}
+
+#[test]
+fn unknown_keys_wrong_types_and_bad_options_are_all_reported() {
+    let mut s = preset("fs-table-5-1-45kmh-4dof");
+    set(&mut s, "vehicle.mass", json!(300));
+    set(&mut s, "vehicle.izz_kgm2", json!("big"));
+    set(&mut s, "driver.no_rule", json!("never"));
+    set(&mut s, "limits.max_roll_deg", json!(100));
+    let p = problems(s);
+    let want = [
+        "vehicle.mass is not a known key",
+        "vehicle.izz_kgm2 must be a number, got \"big\"",
+        "driver.no_rule must be \"mid_range\" or \"hold\", got \"never\"",
+        "limits.max_roll_deg must be in [0.1, 90], got 100",
+    ];
+    for w in want {
+        assert!(p.iter().any(|m| m.starts_with(w)), "{w}: {p:?}");
+    }
+    assert_eq!(p.len(), want.len(), "{p:?}");
+}
+
+#[test]
+fn a_key_of_another_manoeuvre_is_refused_by_name() {
+    let mut s = preset("carsimed-constant-steer-40kmh");
+    set(&mut s, "manoeuvre.period_s", json!(2));
+    assert_eq!(
+        problems(s),
+        ["manoeuvre.period_s does not apply to manoeuvre.kind \"constant_steer\""]
+    );
+}
+
+/// Whether a key's `when` conditions hold in `s`.
+fn applies(k: &Key, s: &Value) -> bool {
+    k.when.iter().all(|(p, vs)| {
+        let v = p.split('.').try_fold(s, |o, part| o.get(part));
+        v.and_then(Value::as_str).is_some_and(|v| vs.contains(&v))
+    })
+}
+
+/// A scenario in which `k` is read: the Formula Student 4DOF path, with `k`'s conditions set
+/// and every required key they bring filled with its suggested value.
+fn base_for(k: &Key) -> Value {
+    let mut s = preset("fs-table-5-1-45kmh-4dof");
+    // the vehicle preset replaced by its object (a --set inside it resolves it)
+    apply_set(&mut s, "vehicle.name=\"Formula Student\"").unwrap();
+    for (p, vs) in k.when {
+        match (*p, vs[0]) {
+            ("manoeuvre.kind", "path") => {}
+            ("manoeuvre.kind", kind) => s["manoeuvre"] = json!({ "kind": kind }),
+            ("vehicle.tyre.kind", "magic_formula") => {
+                s["vehicle"]["tyre"] = json!({"kind": "magic_formula", "magic_formula": {}})
+            }
+            ("vehicle.tyre.kind", kind) => s["vehicle"]["tyre"] = json!({ "kind": kind }),
+            (p, v) => set(&mut s, p, json!(v)),
+        }
+    }
+    if s["manoeuvre"]["kind"] != "path" {
+        s.as_object_mut().unwrap().remove("driver");
+    }
+    for r in &schema().keys {
+        let missing = r
+            .path
+            .split('.')
+            .try_fold(&s, |o, part| o.get(part))
+            .is_none();
+        let needed = r.default == IfAbsent::Required || r.path == k.path;
+        if let Some(v) = r.suggested.filter(|_| needed && missing && applies(r, &s)) {
+            set(&mut s, r.path, json!(v));
+        }
+    }
+    s
+}
+
+#[test]
+fn every_numeric_key_is_checked_at_its_bounds() {
+    let mut checked = 0;
+    for k in &schema().keys {
+        if !matches!(k.ty, Ty::Number | Ty::Integer) || k.path.contains('[') {
+            continue;
+        }
+        let base = base_for(k);
+        assert!(
+            problems(base.clone()).is_empty(),
+            "{}: base scenario has problems {:?}",
+            k.path,
+            problems(base.clone())
+        );
+        let range = k.range_text();
+        let refused = |x: f64| {
+            // the value as `--set` reads it back (serde_json's float parsing may move an ulp)
+            let x: f64 = serde_json::from_str(&json!(x).to_string()).unwrap();
+            let mut s = base.clone();
+            set(&mut s, k.path, json!(x));
+            let msg = format!("{} must be {range}, got {x}", k.path);
+            problems(s).contains(&msg)
+        };
+        let step = |b: f64| {
+            if k.ty == Ty::Integer {
+                1.0
+            } else {
+                b.abs().max(1.0) * 1e-6
+            }
+        };
+        if let Some(lo) = k.min {
+            assert_eq!(
+                refused(lo),
+                k.min_exclusive,
+                "{} at its minimum {lo}",
+                k.path
+            );
+            assert!(!refused(lo + step(lo)), "{} just above {lo}", k.path);
+            assert!(refused(lo - step(lo)), "{} just below {lo}", k.path);
+            checked += 1;
+        }
+        if let Some(hi) = k.max {
+            assert!(!refused(hi), "{} at its maximum {hi}", k.path);
+            assert!(!refused(hi - step(hi)), "{} just below {hi}", k.path);
+            assert!(refused(hi + step(hi)), "{} just above {hi}", k.path);
+            checked += 1;
+        }
+    }
+    assert!(checked > 80, "only {checked} bounds checked");
+}
+
+#[test]
+fn every_default_lies_in_its_range_and_every_option_default_is_an_option() {
+    for k in &schema().keys {
+        match k.default {
+            IfAbsent::Number(d) if k.ty == Ty::NumberChoice => assert!(
+                k.options.iter().any(|(o, _)| o.parse::<f64>() == Ok(d)),
+                "{}",
+                k.path
+            ),
+            IfAbsent::Number(d) => assert!(k.in_range(d), "{}: {d}", k.path),
+            IfAbsent::Text(t) if k.ty == Ty::Choice => {
+                assert!(k.options.iter().any(|(o, _)| *o == t), "{}: {t}", k.path)
+            }
+            _ => {}
+        }
+        if let Some(s) = k.suggested {
+            assert!(k.in_range(s), "{}: suggested {s}", k.path);
+        }
+    }
+}
+
+#[test]
+fn the_schema_json_has_the_contract_fields_for_every_key() {
+    let v: Value = serde_json::from_str(&schema().to_json()).unwrap();
+    let o = v.as_object().unwrap();
+    assert_eq!(o.len(), schema().keys.len());
+    for (path, k) in o {
+        for field in ["type", "unit", "default", "description"] {
+            assert!(k.get(field).is_some(), "{path} lacks {field}");
+        }
+        let t = k["type"].as_str().unwrap();
+        if t == "choice" || t == "preset" {
+            assert!(
+                !k["options"].as_array().unwrap().is_empty(),
+                "{path} has no options"
+            );
+        }
+    }
+    assert_eq!(o["vehicle.mass_kg"]["unit"], "kg");
+    assert_eq!(o["speed_kmh"]["min"], 1.0);
+    assert_eq!(o["speed_kmh"]["max"], 400.0);
+    let tyres: Vec<&str> = o["vehicle.tyre.table"]["options"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x["value"].as_str().unwrap())
+        .collect();
+    assert_eq!(tyres, presets::names("tyres"));
+}

@@ -14,6 +14,7 @@
 // `x <= 0.0` would let through.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 pub mod bench;
+pub mod channels;
 pub mod driver;
 pub mod fuzzy;
 pub mod math;

@@ -21,6 +21,7 @@ const USAGE: &str = "usage:
   handsim fis surface SYSTEM.fis --x IN1 --y IN2 [--fix IN=VALUE]... [--grid N] [--points N]
   handsim presets                                 (lists the presets by kind)
   handsim schema                                  (the scenario format as JSON)
+  handsim channels                                (the output channels as JSON)
   handsim report [OUT.md]                         (regenerates docs/reproduction.md)
 A preset name (e.g. fs-table-5-1-45kmh-2dof) may stand for SCENARIO.json.";
 
@@ -69,6 +70,10 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
         }
         Some("schema") => {
             println!("{}", handsim_core::scenario::schema::schema().to_json());
+            Ok(())
+        }
+        Some("channels") => {
+            println!("{}", handsim_core::channels::to_json());
             Ok(())
         }
         Some("presets") => {

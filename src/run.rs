@@ -4,14 +4,15 @@
 //! evaluated inside the right-hand side (with step boundaries at their corners); the driver runs
 //! every `driver.sample_time_s` and its outputs are held in between (zero-order hold).
 
-use crate::driver::targets::{pilot_inputs_at, point_segment_distance_sq};
+use crate::channels::{self, Sample};
+use crate::driver::targets::{pilot_inputs_at, point_segment_distance_sq, PilotInputs};
 use crate::driver::{Controls, Feedback, FuzzyPilot};
 use crate::math as m;
 use crate::model::*;
 use crate::results::{Columns, SolverSummary, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
 use crate::solver::{Integrator, Method, Moving};
-use crate::tyre::{Axle, G_MPS2};
+use crate::tyre::G_MPS2;
 use crate::vehicle::Vehicle;
 
 pub struct RunOutput {
@@ -30,6 +31,14 @@ pub enum Keep {
     /// of 2-5 MB allocated per run of a 150 s sweep)
     Summary,
 }
+
+/// The driver's geometry recorded before its first sample.
+const NO_GEOMETRY: PilotInputs = PilotInputs {
+    error1_deg: 0.0,
+    error2_deg: 0.0,
+    distance_m: 0.0,
+    x1_body_m: 0.0,
+};
 
 /// Runs a scenario; `clock_ms` returns a monotonic time in ms (for the run-time figure only).
 pub fn run(sc: &Scenario, clock_ms: &dyn Fn() -> f64) -> RunOutput {
@@ -68,87 +77,24 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         .as_ref()
         .is_some_and(|d| d.speed_control || d.yaw_control);
 
-    let mut names: Vec<&'static str> = vec![
+    let chans = channels::for_run(sc.model, path, yaw_ctl);
+    // what the summary reads of the last row recorded
+    let end_chans = [
         "t_s",
-        "x_m",
-        "y_m",
-        "yaw_deg",
         "yaw_rate_degps",
-        "yaw_acc_degps2",
-        "lat_vel_mps",
         "lat_acc_mps2",
-        "speed_kmh",
         "steer_deg",
-        "swa_deg",
-        "sideslip_deg",
-        "yaw_gain_per_s",
-        "sideslip_gain",
-        "curvature_gain_per_m",
-        "aligning_moment_nm",
-    ];
-    if four {
-        names.extend([
-            "roll_deg",
-            "roll_rate_degps",
-            "roll_acc_degps2",
-            "roll_gain_deg_per_mps2",
-            "long_acc_mps2",
-            "fz_fl_n",
-            "fz_fr_n",
-            "fz_rl_n",
-            "fz_rr_n",
-            "slip_fl_deg",
-            "slip_fr_deg",
-            "slip_rl_deg",
-            "slip_rr_deg",
-            "fy_fl_n",
-            "fy_fr_n",
-            "fy_rl_n",
-            "fy_rr_n",
-            "cs_fl_n_per_rad",
-            "cs_fr_n_per_rad",
-            "cs_rl_n_per_rad",
-            "cs_rr_n_per_rad",
-            "brake_fl_mpa",
-            "brake_fr_mpa",
-            "brake_rl_mpa",
-            "brake_rr_mpa",
-            "brake_force_fl_n",
-            "brake_force_fr_n",
-            "brake_force_rl_n",
-            "brake_force_rr_n",
-            "throttle",
-            "drive_force_n",
-        ]);
-    } else {
-        names.extend([
-            "slip_front_deg",
-            "slip_rear_deg",
-            "fy_front_n",
-            "fy_rear_n",
-            "cs_front_n_per_rad",
-            "cs_rear_n_per_rad",
-        ]);
-    }
-    if path {
-        names.extend([
-            "error1_deg",
-            "error2_deg",
-            "distance_to_target_m",
-            "target_index",
-            "no_rule_fired",
-        ]);
-    }
-    if yaw_ctl {
-        names.push("yaw_rate_ref_degps");
-    }
+        "speed_kmh",
+    ]
+    .map(|n| channels::by_name(n).expect("an end-value channel"));
     let n_steps = (sc.duration_s / sc.output_dt_s).round() as usize;
     let mut rec = match keep {
-        Keep::Channels => Columns::new(names, n_steps + 1).recorder(),
+        Keep::Channels => {
+            Columns::new(chans.iter().map(|c| c.name).collect(), n_steps + 1).recorder()
+        }
         Keep::Summary => Columns::discarding_recorder(),
     };
-    // what the summary reads of the last row recorded (the same expressions as its channels
-    // t_s, yaw_rate_degps, lat_acc_mps2, steer_deg, speed_kmh), and the number of rows
+    // the end values of the last row recorded, and the number of rows
     let mut last_row: [f64; 5];
     let mut rows = 0usize;
 
@@ -333,99 +279,21 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         }
         prev_pos = pos;
         let beta = m::atan2(x[IV], x[IU]);
-        let delta = u_now.steer_rad;
-        let gain = |num: f64| if delta.abs() > 1e-9 { num / delta } else { 0.0 };
-        last_row = [
-            t,
-            x[IR].to_degrees(),
-            aux.lat_acc_mps2,
-            delta.to_degrees(),
-            x[IU] * 3.6,
-        ];
+        let sample = Sample {
+            t_s: t,
+            x: &x,
+            dx: &dx,
+            aux: &aux,
+            inputs: &u_now,
+            controls: &controls,
+            vehicle: v,
+            geometry: geom.as_ref().unwrap_or(&NO_GEOMETRY),
+            target_index: k_target,
+            x_ref: &x_ref,
+        };
+        last_row = end_chans.map(|c| c.value(&sample));
         rows += 1;
-        rec.push_row_with(|row| {
-            let speed = m::hypot(x[IU], x[IV]);
-            row.extend_from_slice(&[
-                t,
-                x[IX],
-                x[IY],
-                x[IPSI].to_degrees(),
-                x[IR].to_degrees(),
-                dx[IR].to_degrees(),
-                x[IV],
-                aux.lat_acc_mps2,
-                x[IU] * 3.6,
-                delta.to_degrees(),
-                delta.to_degrees() * v.steering_ratio,
-                beta.to_degrees(),
-                gain(x[IR]),
-                gain(beta),
-                gain(if speed > 0.0 { x[IR] / speed } else { 0.0 }),
-                aux.aligning_moment_nm,
-            ]);
-            let cs = |i: usize| {
-                let axle = if i < 2 { Axle::Front } else { Axle::Rear };
-                if aux.slip_rad[i].abs() > 1e-6 {
-                    aux.fy_n[i] / aux.slip_rad[i]
-                } else {
-                    v.tyre
-                        .wheel_cornering_stiffness_n_per_rad(axle, aux.fz_n[i])
-                }
-            };
-            if four {
-                let fb: [f64; 4] = std::array::from_fn(|i| u_now.brake_n[i]);
-                row.extend_from_slice(&[
-                    x[IPHI].to_degrees(),
-                    x[IP].to_degrees(),
-                    dx[IP].to_degrees(),
-                    if aux.lat_acc_mps2.abs() > 1e-6 {
-                        x[IPHI].to_degrees() / aux.lat_acc_mps2
-                    } else {
-                        0.0
-                    },
-                    dx[IU] - x[IR] * x[IV],
-                ]);
-                row.extend_from_slice(&aux.fz_n);
-                row.extend(aux.slip_rad.iter().map(|s| s.to_degrees()));
-                row.extend_from_slice(&aux.fy_n);
-                row.extend((0..4).map(cs));
-                row.extend_from_slice(
-                    &controls
-                        .brake_mpa
-                        .map(|p| p.clamp(0.0, v.max_brake_pressure_pa / 1e6)),
-                );
-                row.extend_from_slice(&fb);
-                row.push(controls.throttle);
-                row.push(u_now.drive_n[RL] + u_now.drive_n[RR]);
-            } else {
-                row.extend_from_slice(&[
-                    aux.slip_rad[FL].to_degrees(),
-                    aux.slip_rad[RL].to_degrees(),
-                    2.0 * aux.fy_n[FL],
-                    2.0 * aux.fy_n[RL],
-                    2.0 * cs(FL),
-                    2.0 * cs(RL),
-                ]);
-            }
-            if path {
-                let g = geom.unwrap_or(crate::driver::targets::PilotInputs {
-                    error1_deg: 0.0,
-                    error2_deg: 0.0,
-                    distance_m: 0.0,
-                    x1_body_m: 0.0,
-                });
-                row.extend_from_slice(&[
-                    g.error1_deg,
-                    g.error2_deg,
-                    g.distance_m,
-                    k_target as f64,
-                    if controls.no_rule_fired { 1.0 } else { 0.0 },
-                ]);
-            }
-            if yaw_ctl {
-                row.push(x_ref[IR].to_degrees());
-            }
-        });
+        rec.push_row_with(|row| row.extend(chans.iter().map(|c| c.value(&sample))));
         max_ay = max_ay.max(aux.lat_acc_mps2.abs());
         max_roll = max_roll.max(x[IPHI].abs().to_degrees());
         max_beta = max_beta.max(beta.abs().to_degrees());

@@ -86,6 +86,13 @@ pub fn scenario_schema() -> String {
     crate::scenario::schema::schema().to_json()
 }
 
+/// The output channels (`handsim channels`): name, unit, label, models and when each is
+/// recorded, as JSON text.
+#[wasm_bindgen]
+pub fn channel_table() -> String {
+    crate::channels::to_json()
+}
+
 /// The text of a preset (kind: "scenarios", "vehicles", "tyres", "fis"), or undefined.
 #[wasm_bindgen]
 pub fn preset(kind: &str, name: &str) -> Option<String> {

@@ -1,0 +1,409 @@
+//! The output channels: one table of name, unit, label, the models that have it, when a run
+//! records it, and how its value is computed from one output sample. The CSV header, the rows,
+//! the summary's end values, `handsim channels`, the wasm binding and the page's plot pickers
+//! all come from this table.
+
+use crate::driver::targets::PilotInputs;
+use crate::driver::Controls;
+use crate::math as m;
+use crate::model::{Aux, Inputs, ModelKind, State, FL, IP, IPHI, IPSI, IR, IU, IV, IX, IY, RL, RR};
+use crate::tyre::Axle;
+use crate::vehicle::Vehicle;
+use std::sync::OnceLock;
+
+/// Everything a channel may read at one output sample.
+pub struct Sample<'a> {
+    pub t_s: f64,
+    pub x: &'a State,
+    pub dx: &'a State,
+    pub aux: &'a Aux,
+    /// the inputs the model sees at this sample
+    pub inputs: &'a Inputs,
+    pub controls: &'a Controls,
+    pub vehicle: &'a Vehicle,
+    /// the driver's geometry of its last sample (path runs; zeros before the first)
+    pub geometry: &'a PilotInputs,
+    /// index into the path of the current target
+    pub target_index: usize,
+    /// the yaw controller's reference car
+    pub x_ref: &'a State,
+}
+
+impl Sample<'_> {
+    /// body sideslip, rad
+    fn sideslip_rad(&self) -> f64 {
+        m::atan2(self.x[IV], self.x[IU])
+    }
+    /// `num` per radian of road-wheel steer (0 without steer)
+    fn per_steer(&self, num: f64) -> f64 {
+        let delta = self.inputs.steer_rad;
+        if delta.abs() > 1e-9 {
+            num / delta
+        } else {
+            0.0
+        }
+    }
+    /// secant cornering stiffness Fy/α of wheel i (the tyre's own at zero slip)
+    fn cornering_stiffness(&self, i: usize) -> f64 {
+        let a = self.aux;
+        if a.slip_rad[i].abs() > 1e-6 {
+            a.fy_n[i] / a.slip_rad[i]
+        } else {
+            let axle = if i < 2 { Axle::Front } else { Axle::Rear };
+            self.vehicle
+                .tyre
+                .wheel_cornering_stiffness_n_per_rad(axle, a.fz_n[i])
+        }
+    }
+}
+
+/// Which runs record a channel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum When {
+    Always,
+    /// runs with a path driver
+    Path,
+    /// runs with the yaw-rate controller
+    YawControl,
+}
+
+/// One output channel.
+pub struct Channel {
+    /// the CSV header name (SI or the unit in the name)
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub label: &'static str,
+    pub models: &'static [ModelKind],
+    pub when: When,
+    /// the wheel (0 FL, 1 FR, 2 RL, 3 RR) of a per-wheel channel, else 0
+    wheel: usize,
+    value: fn(&Sample, usize) -> f64,
+}
+
+impl Channel {
+    pub fn value(&self, s: &Sample) -> f64 {
+        (self.value)(s, self.wheel)
+    }
+}
+
+const BOTH: &[ModelKind] = &[ModelKind::TwoDof, ModelKind::FourDof];
+const TWO: &[ModelKind] = &[ModelKind::TwoDof];
+const FOUR: &[ModelKind] = &[ModelKind::FourDof];
+
+fn ch(
+    name: &'static str,
+    unit: &'static str,
+    label: &'static str,
+    models: &'static [ModelKind],
+    value: fn(&Sample, usize) -> f64,
+) -> Channel {
+    Channel {
+        name,
+        unit,
+        label,
+        models,
+        when: When::Always,
+        wheel: 0,
+        value,
+    }
+}
+
+/// Four channels, one per wheel: `names` and `labels` in the order FL, FR, RL, RR.
+fn per_wheel(
+    names: [&'static str; 4],
+    unit: &'static str,
+    labels: [&'static str; 4],
+    value: fn(&Sample, usize) -> f64,
+) -> impl Iterator<Item = Channel> {
+    (0..4).map(move |i| Channel {
+        wheel: i,
+        ..ch(names[i], unit, labels[i], FOUR, value)
+    })
+}
+
+macro_rules! wheels {
+    ($pre:literal, $post:literal) => {
+        [
+            concat!($pre, "fl", $post),
+            concat!($pre, "fr", $post),
+            concat!($pre, "rl", $post),
+            concat!($pre, "rr", $post),
+        ]
+    };
+}
+macro_rules! wheel_labels {
+    ($pre:literal) => {
+        [
+            concat!($pre, " FL"),
+            concat!($pre, " FR"),
+            concat!($pre, " RL"),
+            concat!($pre, " RR"),
+        ]
+    };
+}
+
+fn table() -> Vec<Channel> {
+    let mut t = vec![
+        ch("t_s", "s", "Time", BOTH, |s, _| s.t_s),
+        ch("x_m", "m", "X", BOTH, |s, _| s.x[IX]),
+        ch("y_m", "m", "Y", BOTH, |s, _| s.x[IY]),
+        ch("yaw_deg", "deg", "Yaw angle", BOTH, |s, _| {
+            s.x[IPSI].to_degrees()
+        }),
+        ch("yaw_rate_degps", "deg/s", "Yaw rate", BOTH, |s, _| {
+            s.x[IR].to_degrees()
+        }),
+        ch(
+            "yaw_acc_degps2",
+            "deg/s²",
+            "Yaw acceleration",
+            BOTH,
+            |s, _| s.dx[IR].to_degrees(),
+        ),
+        ch("lat_vel_mps", "m/s", "Lateral velocity", BOTH, |s, _| {
+            s.x[IV]
+        }),
+        ch(
+            "lat_acc_mps2",
+            "m/s²",
+            "Lateral acceleration",
+            BOTH,
+            |s, _| s.aux.lat_acc_mps2,
+        ),
+        ch("speed_kmh", "km/h", "Speed", BOTH, |s, _| s.x[IU] * 3.6),
+        ch("steer_deg", "deg", "Road-wheel steer", BOTH, |s, _| {
+            s.inputs.steer_rad.to_degrees()
+        }),
+        ch("swa_deg", "deg", "Steering-wheel angle", BOTH, |s, _| {
+            s.inputs.steer_rad.to_degrees() * s.vehicle.steering_ratio
+        }),
+        ch("sideslip_deg", "deg", "Sideslip", BOTH, |s, _| {
+            s.sideslip_rad().to_degrees()
+        }),
+        ch("yaw_gain_per_s", "1/s", "Yaw gain r/δ", BOTH, |s, _| {
+            s.per_steer(s.x[IR])
+        }),
+        ch("sideslip_gain", "-", "Sideslip gain β/δ", BOTH, |s, _| {
+            s.per_steer(s.sideslip_rad())
+        }),
+        ch(
+            "curvature_gain_per_m",
+            "1/m per rad",
+            "Curvature gain",
+            BOTH,
+            |s, _| {
+                let speed = m::hypot(s.x[IU], s.x[IV]);
+                s.per_steer(if speed > 0.0 { s.x[IR] / speed } else { 0.0 })
+            },
+        ),
+        ch(
+            "aligning_moment_nm",
+            "N m",
+            "Aligning moment, all tyres",
+            BOTH,
+            |s, _| s.aux.aligning_moment_nm,
+        ),
+        // the 4DOF model
+        ch("roll_deg", "deg", "Roll angle", FOUR, |s, _| {
+            s.x[IPHI].to_degrees()
+        }),
+        ch("roll_rate_degps", "deg/s", "Roll rate", FOUR, |s, _| {
+            s.x[IP].to_degrees()
+        }),
+        ch(
+            "roll_acc_degps2",
+            "deg/s²",
+            "Roll acceleration",
+            FOUR,
+            |s, _| s.dx[IP].to_degrees(),
+        ),
+        ch(
+            "roll_gain_deg_per_mps2",
+            "deg per m/s²",
+            "Roll gain",
+            FOUR,
+            |s, _| {
+                let ay = s.aux.lat_acc_mps2;
+                if ay.abs() > 1e-6 {
+                    s.x[IPHI].to_degrees() / ay
+                } else {
+                    0.0
+                }
+            },
+        ),
+        ch(
+            "long_acc_mps2",
+            "m/s²",
+            "Longitudinal acceleration",
+            FOUR,
+            |s, _| s.dx[IU] - s.x[IR] * s.x[IV],
+        ),
+    ];
+    t.extend(per_wheel(
+        wheels!("fz_", "_n"),
+        "N",
+        wheel_labels!("Vertical load"),
+        |s, i| s.aux.fz_n[i],
+    ));
+    t.extend(per_wheel(
+        wheels!("slip_", "_deg"),
+        "deg",
+        wheel_labels!("Slip angle"),
+        |s, i| s.aux.slip_rad[i].to_degrees(),
+    ));
+    t.extend(per_wheel(
+        wheels!("fy_", "_n"),
+        "N",
+        wheel_labels!("Lateral force"),
+        |s, i| s.aux.fy_n[i],
+    ));
+    t.extend(per_wheel(
+        wheels!("cs_", "_n_per_rad"),
+        "N/rad",
+        wheel_labels!("Cornering stiffness"),
+        |s, i| s.cornering_stiffness(i),
+    ));
+    t.extend(per_wheel(
+        wheels!("brake_", "_mpa"),
+        "MPa",
+        wheel_labels!("Brake pressure"),
+        |s, i| s.controls.brake_mpa[i].clamp(0.0, s.vehicle.max_brake_pressure_pa / 1e6),
+    ));
+    t.extend(per_wheel(
+        wheels!("brake_force_", "_n"),
+        "N",
+        wheel_labels!("Brake force"),
+        |s, i| s.inputs.brake_n[i],
+    ));
+    t.extend([
+        ch("throttle", "0-1", "Throttle", FOUR, |s, _| {
+            s.controls.throttle
+        }),
+        ch("drive_force_n", "N", "Drive force", FOUR, |s, _| {
+            s.inputs.drive_n[RL] + s.inputs.drive_n[RR]
+        }),
+        // the 2DOF model: axle values (both tyres)
+        ch("slip_front_deg", "deg", "Slip angle front", TWO, |s, _| {
+            s.aux.slip_rad[FL].to_degrees()
+        }),
+        ch("slip_rear_deg", "deg", "Slip angle rear", TWO, |s, _| {
+            s.aux.slip_rad[RL].to_degrees()
+        }),
+        ch(
+            "fy_front_n",
+            "N",
+            "Lateral force front axle",
+            TWO,
+            |s, _| 2.0 * s.aux.fy_n[FL],
+        ),
+        ch("fy_rear_n", "N", "Lateral force rear axle", TWO, |s, _| {
+            2.0 * s.aux.fy_n[RL]
+        }),
+        ch(
+            "cs_front_n_per_rad",
+            "N/rad",
+            "Cornering stiffness front axle",
+            TWO,
+            |s, _| 2.0 * s.cornering_stiffness(FL),
+        ),
+        ch(
+            "cs_rear_n_per_rad",
+            "N/rad",
+            "Cornering stiffness rear axle",
+            TWO,
+            |s, _| 2.0 * s.cornering_stiffness(RL),
+        ),
+    ]);
+    let path = [
+        ch("error1_deg", "deg", "Error1", BOTH, |s, _| {
+            s.geometry.error1_deg
+        }),
+        ch("error2_deg", "deg", "Error2", BOTH, |s, _| {
+            s.geometry.error2_deg
+        }),
+        ch(
+            "distance_to_target_m",
+            "m",
+            "Distance to target",
+            BOTH,
+            |s, _| s.geometry.distance_m,
+        ),
+        ch("target_index", "-", "Current target", BOTH, |s, _| {
+            s.target_index as f64
+        }),
+        ch("no_rule_fired", "0/1", "No rule fired", BOTH, |s, _| {
+            if s.controls.no_rule_fired {
+                1.0
+            } else {
+                0.0
+            }
+        }),
+    ];
+    t.extend(path.into_iter().map(|c| Channel {
+        when: When::Path,
+        ..c
+    }));
+    t.push(Channel {
+        when: When::YawControl,
+        ..ch(
+            "yaw_rate_ref_degps",
+            "deg/s",
+            "Reference yaw rate",
+            FOUR,
+            |s, _| s.x_ref[IR].to_degrees(),
+        )
+    });
+    t
+}
+
+/// Every channel, in CSV order.
+pub fn all() -> &'static [Channel] {
+    static T: OnceLock<Vec<Channel>> = OnceLock::new();
+    T.get_or_init(table)
+}
+
+/// The channel called `name`.
+pub fn by_name(name: &str) -> Option<&'static Channel> {
+    all().iter().find(|c| c.name == name)
+}
+
+/// The channels a run records, in CSV order.
+pub fn for_run(model: ModelKind, path: bool, yaw_control: bool) -> Vec<&'static Channel> {
+    all()
+        .iter()
+        .filter(|c| c.models.contains(&model))
+        .filter(|c| match c.when {
+            When::Always => true,
+            When::Path => path,
+            When::YawControl => yaw_control,
+        })
+        .collect()
+}
+
+fn model_name(m: ModelKind) -> &'static str {
+    match m {
+        ModelKind::TwoDof => "2dof",
+        ModelKind::FourDof => "4dof",
+    }
+}
+
+/// The table as JSON (`handsim channels`): a list of `{name, unit, label, models, when}`.
+pub fn to_json() -> String {
+    let list: Vec<serde_json::Value> = all()
+        .iter()
+        .map(|c| {
+            serde_json::json!({
+                "name": c.name,
+                "unit": c.unit,
+                "label": c.label,
+                "models": c.models.iter().map(|m| model_name(*m)).collect::<Vec<_>>(),
+                "when": match c.when {
+                    When::Always => "always",
+                    When::Path => "path",
+                    When::YawControl => "yaw_control",
+                },
+            })
+        })
+        .collect();
+    serde_json::Value::Array(list).to_string()
+}

@@ -25,6 +25,7 @@ pub mod results;
 pub mod run;
 pub mod scenario;
 pub mod solver;
+pub mod sweep;
 pub mod tyre;
 pub mod vehicle;
 #[cfg(target_arch = "wasm32")]

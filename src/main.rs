@@ -7,7 +7,7 @@
 
 use handsim_core::fuzzy::{fis::problems_to_string, Engine, Fis};
 use handsim_core::results::format_float;
-use handsim_core::run::Keep;
+use handsim_core::run::{run_keeping, Keep};
 use handsim_core::scenario::ScenarioError;
 use std::io::{Read, Write};
 use std::process::ExitCode;
@@ -243,10 +243,8 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
                         break;
                     }
                     let value = start + i as f64 * stepv;
-                    let mut s = sets.clone();
-                    s.push(format!("{key}={value}"));
-                    let row = handsim_core::run_json_keeping(text, &s, &clk, Keep::Summary)
-                        .map(|o| sweep_row(value, &o))
+                    let row = handsim_core::sweep::point(text, sets, key, value)
+                        .map(|sc| sweep_row(value, &run_keeping(&sc, &clk, Keep::Summary)))
                         .map_err(Fail::from);
                     if tx.send((i, row)).is_err() {
                         break;

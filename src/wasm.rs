@@ -37,6 +37,18 @@ pub fn run_summary(scenario_json: &str) -> Result<JsValue, JsValue> {
     run_to_js(scenario_json, Keep::Summary)
 }
 
+/// The summary of one sweep point (`sweep::point`: the scenario with `key` set to `value`,
+/// and a path's time limit scaled with 1/speed in a speed sweep), as `handsim sweep` runs it.
+#[wasm_bindgen]
+pub fn sweep_point_summary(scenario_json: &str, key: &str, value: f64) -> Result<JsValue, JsValue> {
+    let sc = crate::sweep::point(scenario_json, &[], key, value)
+        .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;
+    let out = crate::run::run_keeping(&sc, &now_ms, Keep::Summary);
+    let summary =
+        serde_json::to_string(&out.summary).map_err(|e| JsValue::from_str(&e.to_string()))?;
+    js_sys::JSON::parse(&summary)
+}
+
 fn run_to_js(scenario_json: &str, keep: Keep) -> Result<JsValue, JsValue> {
     let out = crate::run_json_keeping(scenario_json, &[], &now_ms, keep)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;

@@ -1,7 +1,6 @@
 // The simulation worker: a thin layer over the wasm core. One message in per request
 // ({id, type, ...}), one message out ({id, ok, ...}); result columns are transferred.
 import init, * as core from '../handsim.js';
-import { setPath } from './params.js';
 
 let ready = null;
 let wasmMemory = null; // the core's linear memory (for the memory figure of the benchmark)
@@ -31,20 +30,13 @@ const handlers = {
   },
   async sweep(msg) {
     // one summary per value; progress after each run
-    const base = JSON.parse(msg.scenario);
     const rows = [];
     for (let i = 0; i < msg.values.length; i++) {
-      const s = structuredClone(base);
-      setPath(s, msg.key, msg.values[i]);
-      // a slower car needs longer for the same path: scale the time limit with 1/speed
-      if (msg.key === 'speed_kmh' && base.manoeuvre?.kind === 'path' && msg.values[i] > 0) {
-        s.duration_s = Math.min(3600, Math.max(base.duration_s, (base.duration_s * base.speed_kmh) / msg.values[i]));
-      }
       let summary = null;
       let err = null;
       try {
-        // the summary only: the run's columns stay in wasm
-        summary = core.run_summary(JSON.stringify(s)).summary;
+        // the core sets the key (and a path's time limit for a speed sweep), as handsim sweep
+        summary = core.sweep_point_summary(msg.scenario, msg.key, msg.values[i]);
       } catch (e) {
         err = String(e.message ?? e);
       }

@@ -2,9 +2,9 @@
 // animation, the plots, runs overlay, share links, export, sweeps, the fuzzy panel and lessons.
 // The page computes no physics: every number comes from the worker.
 import { SimBridge } from './bridge.js';
-import { PlotPanel, RUN_COLORS, CHANNELS } from './plots.js';
+import { PlotPanel, RUN_COLORS, CHANNELS, setChannelTable } from './plots.js';
 import { Track } from './track.js';
-import { renderParams, getPath } from './params.js';
+import { renderParams, getPath, setSchema, schemaKey } from './params.js';
 import { decodeHash, shareUrl } from './share.js';
 import { FuzzyPanel } from './fuzzy-panel.js';
 import { LESSONS } from './lessons.js';
@@ -141,7 +141,7 @@ function flatten(o, prefix = '', out = {}) {
   return out;
 }
 
-/** Labels say what differs from the first run shown, e.g. "speed_kmh 45 → 50". */
+/** Labels say what differs from the first run shown, in the schema's words: "Speed 45 → 50 km/h". */
 function relabel() {
   const base = flatten(app.runs[0]?.scenario);
   app.runs.forEach((r, k) => {
@@ -156,7 +156,10 @@ function relabel() {
     for (const key of keys) {
       if (key === 'name' || key.startsWith('notes') || key.startsWith('vehicle.notes')) continue;
       if (base[key] !== f[key]) {
-        diffs.push(key === 'manoeuvre.points_m' ? 'targets moved' : `${key.replace(/^vehicle\./, '')} ${short(base[key])} → ${short(f[key])}`);
+        const k = schemaKey(key);
+        const name = k ? k.label : key.replace(/^vehicle\./, '');
+        const unit = k?.unit && k.unit !== '-' ? ` ${k.unit}` : '';
+        diffs.push(key === 'manoeuvre.points_m' ? 'targets moved' : `${name} ${short(base[key])} → ${short(f[key])}${unit}`);
       }
     }
     r.label = `run ${r.n}: ${diffs.length ? diffs.slice(0, 3).join(', ') + (diffs.length > 3 ? ', …' : '') : 'same as run ' + app.runs[0].n}`;
@@ -506,7 +509,10 @@ async function boot() {
   setStatus('loading', 'running');
   try {
     await bridge.ready;
-    app.presets = (await bridge.request('presets', {})).presets;
+    const core = await bridge.request('presets', {});
+    app.presets = core.presets;
+    setSchema(core.schema);
+    setChannelTable(core.channels);
   } catch (e) {
     setStatus(`the simulation core failed to load: ${e.message}`, 'error');
     showError(`The simulation core failed to load: ${e.message}`);

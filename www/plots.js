@@ -4,25 +4,11 @@ import { XYPlot } from './xyplot.js';
 
 export const RUN_COLORS = ['#1f6feb', '#d9480f', '#2f9e44', '#9c36b5', '#e8590c'];
 
-// label and unit of each channel (units on axes)
-export const CHANNELS = {
-  yaw_rate_degps: 'Yaw rate (deg/s)', yaw_deg: 'Yaw angle (deg)', yaw_acc_degps2: 'Yaw acceleration (deg/s²)',
-  lat_vel_mps: 'Lateral velocity (m/s)', lat_acc_mps2: 'Lateral acceleration (m/s²)', long_acc_mps2: 'Longitudinal acceleration (m/s²)',
-  speed_kmh: 'Speed (km/h)', steer_deg: 'Road-wheel steer (deg)', swa_deg: 'Steering-wheel angle (deg)', sideslip_deg: 'Sideslip (deg)',
-  yaw_gain_per_s: 'Yaw gain r/δ (1/s)', sideslip_gain: 'Sideslip gain β/δ (-)', curvature_gain_per_m: 'Curvature gain (1/m per rad)',
-  roll_deg: 'Roll angle (deg)', roll_rate_degps: 'Roll rate (deg/s)', roll_acc_degps2: 'Roll acceleration (deg/s²)', roll_gain_deg_per_mps2: 'Roll gain (deg per m/s²)',
-  fz_fl_n: 'Vertical load FL (N)', fz_fr_n: 'Vertical load FR (N)', fz_rl_n: 'Vertical load RL (N)', fz_rr_n: 'Vertical load RR (N)',
-  slip_front_deg: 'Slip angle front (deg)', slip_rear_deg: 'Slip angle rear (deg)', fy_front_n: 'Lateral force front axle (N)', fy_rear_n: 'Lateral force rear axle (N)',
-  cs_front_n_per_rad: 'Cornering stiffness front axle (N/rad)', cs_rear_n_per_rad: 'Cornering stiffness rear axle (N/rad)',
-  slip_fl_deg: 'Slip FL (deg)', slip_fr_deg: 'Slip FR (deg)', slip_rl_deg: 'Slip RL (deg)', slip_rr_deg: 'Slip RR (deg)',
-  fy_fl_n: 'Lateral force FL (N)', fy_fr_n: 'Lateral force FR (N)', fy_rl_n: 'Lateral force RL (N)', fy_rr_n: 'Lateral force RR (N)',
-  cs_fl_n_per_rad: 'Cornering stiffness FL (N/rad)', cs_fr_n_per_rad: 'Cornering stiffness FR (N/rad)', cs_rl_n_per_rad: 'Cornering stiffness RL (N/rad)', cs_rr_n_per_rad: 'Cornering stiffness RR (N/rad)',
-  brake_fl_mpa: 'Brake pressure FL (MPa)', brake_fr_mpa: 'Brake pressure FR (MPa)', brake_rl_mpa: 'Brake pressure RL (MPa)', brake_rr_mpa: 'Brake pressure RR (MPa)',
-  brake_force_fl_n: 'Brake force FL (N)', brake_force_fr_n: 'Brake force FR (N)', brake_force_rl_n: 'Brake force RL (N)', brake_force_rr_n: 'Brake force RR (N)',
-  throttle: 'Throttle (0-1)', drive_force_n: 'Drive force (N)', error1_deg: 'Error1 (deg)', error2_deg: 'Error2 (deg)',
-  distance_to_target_m: 'Distance to target (m)', target_index: 'Current target', no_rule_fired: 'No rule fired (0/1)', yaw_rate_ref_degps: 'Reference yaw rate (deg/s)',
-  x_m: 'X (m)', y_m: 'Y (m)', aligning_moment_nm: 'Aligning moment, all tyres (N m)',
-};
+// label and unit of each channel, from the core's channel table (`setChannelTable` at boot)
+export const CHANNELS = {};
+export function setChannelTable(list) {
+  for (const c of list) CHANNELS[c.name] = c.unit && c.unit !== '-' ? `${c.label} (${c.unit})` : c.label;
+}
 export const DEFAULT_PLOTS = ['yaw_rate_degps', 'lat_acc_mps2', 'swa_deg', 'sideslip_deg'];
 
 export class PlotPanel {
@@ -142,7 +128,7 @@ export class PlotPanel {
       height: Math.max(120, (rect.height || 200) - 4),
       series,
       legend: { show: false },
-      cursor: { sync: { key: this.sync.key }, drag: { x: true, y: false } },
+      cursor: { y: false, sync: { key: this.sync.key }, drag: { x: true, y: false } },
       scales: { x: { time: false } },
       axes: [{ label: 'time (s)', size: 36 }, { label: CHANNELS[ch] ?? ch, size: 56 }],
       hooks: {

@@ -52,7 +52,8 @@ const handlers = {
       out[k] = {};
       for (const n of core.preset_names(k)) out[k][n] = core.preset(k, n);
     }
-    return [{ presets: out }, []];
+    // and what the core knows of its formats: the page renders its forms and plots from them
+    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()) }, []];
   },
   // benchmark: ns per 4DOF right-hand-side evaluation, timed in the core
   async benchRhs(msg) {

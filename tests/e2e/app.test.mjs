@@ -306,3 +306,55 @@ test('share button makes a (compressed #z=) link that reproduces the scenario', 
   assert.match(await page.textContent('[data-testid=status]'), /Mass/);
   assert.deepEqual(errors, []);
 });
+
+test("the page's sweep rows equal handsim sweep's (the time-limit rule lives in the core)", async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  const preset = 'fs-table-5-1-45kmh-2dof';
+  const cli = execFileSync(BIN, ['sweep', preset, '--vary', 'speed_kmh=10:60:10'], { encoding: 'utf8' }).trim().split('\n');
+  const head = cli[0].split(',');
+  const rows = await page.evaluate(async (name) => {
+    const { bridge, app } = window.handsim;
+    const values = [10, 20, 30, 40, 50, 60];
+    return (await bridge.request('sweep', { scenario: app.presets.scenarios[name], key: 'speed_kmh', values })).rows;
+  }, preset);
+  assert.equal(rows.length, cli.length - 1);
+  rows.forEach((r, i) => {
+    const want = Object.fromEntries(cli[i + 1].split(',').map((v, k) => [head[k], v]));
+    assert.equal(r.error, null);
+    assert.equal(String(r.summary.completed), want.completed, `${r.value} km/h completed`);
+    assert.equal(r.summary.targets_reached, Number(want.targets_reached));
+    for (const k of ['time_s', 'distance_m', 'max_lat_acc_mps2', 'max_sideslip_deg']) {
+      assert.ok(Math.abs(r.summary[k] - Number(want[k])) <= 1e-9 * Math.max(1, Math.abs(r.summary[k])), `${r.value} km/h ${k}: page ${r.summary[k]}, CLI ${want[k]}`);
+    }
+    assert.equal(r.summary.end_reason, want.end_reason);
+  });
+  // the slowest point got the scaled time limit and finished the path
+  assert.equal(rows[0].summary.end_reason, 'path_completed');
+  assert.deepEqual(errors, []);
+});
+
+test('the forms come from the core schema: labels, units, ranges and a message naming the field', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  const schema = JSON.parse(execFileSync(BIN, ['schema'], { encoding: 'utf8' }));
+  const shown = await page.evaluate(() =>
+    [...document.querySelectorAll('#params [data-key]')].map((el) => ({ key: el.dataset.key, label: document.querySelector(`label[for="${el.id}"]`).textContent, unit: el.nextElementSibling.textContent })),
+  );
+  assert.ok(shown.length > 15, `${shown.length} fields`);
+  for (const f of shown) {
+    assert.ok(schema[f.key], `${f.key} is a schema key`);
+    assert.equal(f.label, schema[f.key].label, f.key);
+    assert.equal(f.unit, schema[f.key].unit === '-' ? '' : schema[f.key].unit, f.key);
+  }
+  // the mass has no upper bound in the core, so none in the page
+  await page.fill('#p-vehicle-mass_kg', '250000');
+  await page.dispatchEvent('#p-vehicle-mass_kg', 'change');
+  assert.equal(await page.getAttribute('#p-vehicle-mass_kg', 'aria-invalid'), 'false');
+  // a comma decimal is refused with a message, not read as another number
+  await page.fill('#p-speed_kmh', '0,9');
+  await page.dispatchEvent('#p-speed_kmh', 'change');
+  assert.equal(await page.getAttribute('#p-speed_kmh', 'aria-invalid'), 'true');
+  assert.match(await page.textContent('#p-speed_kmh ~ .field-error'), /^Speed uses a comma: write 0\.9$/);
+  assert.deepEqual(errors, []);
+});

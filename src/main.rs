@@ -22,6 +22,7 @@ const USAGE: &str = "usage:
   handsim presets                                 (lists the presets by kind)
   handsim schema                                  (the scenario format as JSON)
   handsim channels                                (the output channels as JSON)
+  handsim docs [OUT.md]                           (regenerates docs/scenario.md)
   handsim report [OUT.md]                         (regenerates docs/reproduction.md)
 A preset name (e.g. fs-table-5-1-45kmh-2dof) may stand for SCENARIO.json.";
 
@@ -70,6 +71,16 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
         }
         Some("schema") => {
             println!("{}", handsim_core::scenario::schema::schema().to_json());
+            Ok(())
+        }
+        Some("docs") => {
+            let path = args
+                .get(1)
+                .cloned()
+                .unwrap_or_else(|| "docs/scenario.md".into());
+            let md = handsim_core::scenario::doc::scenario_markdown();
+            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
+            println!("wrote {path}");
             Ok(())
         }
         Some("channels") => {

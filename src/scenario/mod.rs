@@ -6,6 +6,7 @@
 //! The full format (every key, unit, default and range) is documented in docs/scenario.md,
 //! which `handsim docs` writes from the schema.
 
+pub mod doc;
 mod driver;
 mod manoeuvre;
 mod reader;

@@ -1,0 +1,13 @@
+//! docs/scenario.md is the schema's and the channel table's own words: it must equal what
+//! `handsim docs` writes from them.
+
+#[test]
+fn docs_scenario_md_equals_what_the_schema_writes() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/scenario.md");
+    let file = std::fs::read_to_string(path).unwrap();
+    let want = handsim_core::scenario::doc::scenario_markdown();
+    assert!(
+        file == want,
+        "docs/scenario.md differs from the schema: run `handsim docs` (cargo run --release -- docs)"
+    );
+}

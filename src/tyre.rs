@@ -37,7 +37,7 @@ pub struct TyreTableFile {
     /// +1 if a positive slip gives a positive force in the printed table, -1 if negative
     #[serde(default = "one")]
     pub force_sign: f64,
-    /// values[i][j]: at load[i] and slip_deg[j]
+    /// `values[i][j]`: at `load[i]` and `slip_deg[j]`
     pub values: Vec<Vec<f64>>,
     /// optional self-aligning moment, N m, on the same grid (Dunlop D8, appendix A1); its sign is
     /// flipped with the force's (`force_sign`), so that it keeps opposing the slip

@@ -70,7 +70,7 @@ fn default_text(k: &Key) -> String {
         IfAbsent::RequiredFor4dof(_) => "required for 4dof".into(),
         IfAbsent::Number(v) => format!("{v}"),
         IfAbsent::Boolean(b) => format!("{b}"),
-        IfAbsent::Text(t) if t.is_empty() => "\"\"".into(),
+        IfAbsent::Text("") => "\"\"".into(),
         IfAbsent::Text(t) => format!("`\"{t}\"`"),
         IfAbsent::Derived(how) => format!("from {how}"),
         IfAbsent::Unset => String::new(),

@@ -1,7 +1,8 @@
 //! The loops the benchmarks time, shared by `examples/bench_runs.rs` (native) and the wasm
 //! binding (`bench_rhs_4dof`, timed in the worker by tests/e2e/bench.mjs), so that both print
 //! the same measurement.
-use crate::model::*;
+use crate::models::VehicleModel;
+use crate::models::*;
 use crate::scenario::Scenario;
 
 /// `n` evaluations of the 4DOF right-hand side of the Formula Student car on its Avon table at
@@ -16,7 +17,7 @@ pub fn rhs_4dof(n: usize) -> f64 {
         ..Default::default()
     };
     let mut aux = Aux::default();
-    let model = Model::new(ModelKind::FourDof, &sc.vehicle);
+    let model = crate::models::roll_4dof::Roll4dof::new(&sc.vehicle);
     let mut s = 0.0;
     for i in 0..n {
         let mut xx = x;

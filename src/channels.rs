@@ -6,7 +6,9 @@
 use crate::driver::targets::PilotInputs;
 use crate::driver::Controls;
 use crate::math as m;
-use crate::model::{Aux, Inputs, ModelKind, State, FL, IP, IPHI, IPSI, IR, IU, IV, IX, IY, RL, RR};
+use crate::models::{
+    Aux, Capabilities, Inputs, State, FL, IP, IPHI, IPSI, IR, IU, IV, IX, IY, MODELS, RL, RR,
+};
 use crate::tyre::Axle;
 use crate::vehicle::Vehicle;
 use std::sync::OnceLock;
@@ -25,8 +27,8 @@ pub struct Sample<'a> {
     pub geometry: &'a PilotInputs,
     /// index into the path of the current target
     pub target_index: usize,
-    /// the yaw controller's reference car
-    pub x_ref: &'a State,
+    /// the yaw controller's reference car, if the driver has one
+    pub x_ref: Option<&'a State>,
 }
 
 impl Sample<'_> {
@@ -67,13 +69,39 @@ pub enum When {
     YawControl,
 }
 
+/// What a model must do for a channel to exist.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Needs {
+    Any,
+    /// a rolling body
+    Roll,
+    /// the speed as a state
+    Speed,
+    /// per-wheel loads, forces, brakes and drive
+    Wheels,
+    /// one tyre value per axle (a model without wheels)
+    Axles,
+}
+
+impl Needs {
+    pub fn met_by(self, c: Capabilities) -> bool {
+        match self {
+            Needs::Any => true,
+            Needs::Roll => c.roll,
+            Needs::Speed => c.speed,
+            Needs::Wheels => c.wheels,
+            Needs::Axles => !c.wheels,
+        }
+    }
+}
+
 /// One output channel.
 pub struct Channel {
     /// the CSV header name (SI or the unit in the name)
     pub name: &'static str,
     pub unit: &'static str,
     pub label: &'static str,
-    pub models: &'static [ModelKind],
+    pub needs: Needs,
     pub when: When,
     /// the wheel (0 FL, 1 FR, 2 RL, 3 RR) of a per-wheel channel, else 0
     wheel: usize,
@@ -86,22 +114,23 @@ impl Channel {
     }
 }
 
-const BOTH: &[ModelKind] = &[ModelKind::TwoDof, ModelKind::FourDof];
-const TWO: &[ModelKind] = &[ModelKind::TwoDof];
-const FOUR: &[ModelKind] = &[ModelKind::FourDof];
+const ANY: Needs = Needs::Any;
+const ROLL: Needs = Needs::Roll;
+const WHEELS: Needs = Needs::Wheels;
+const AXLES: Needs = Needs::Axles;
 
 fn ch(
     name: &'static str,
     unit: &'static str,
     label: &'static str,
-    models: &'static [ModelKind],
+    needs: Needs,
     value: fn(&Sample, usize) -> f64,
 ) -> Channel {
     Channel {
         name,
         unit,
         label,
-        models,
+        needs,
         when: When::Always,
         wheel: 0,
         value,
@@ -117,7 +146,7 @@ fn per_wheel(
 ) -> impl Iterator<Item = Channel> {
     (0..4).map(move |i| Channel {
         wheel: i,
-        ..ch(names[i], unit, labels[i], FOUR, value)
+        ..ch(names[i], unit, labels[i], WHEELS, value)
     })
 }
 
@@ -144,53 +173,53 @@ macro_rules! wheel_labels {
 
 fn table() -> Vec<Channel> {
     let mut t = vec![
-        ch("t_s", "s", "Time", BOTH, |s, _| s.t_s),
-        ch("x_m", "m", "X", BOTH, |s, _| s.x[IX]),
-        ch("y_m", "m", "Y", BOTH, |s, _| s.x[IY]),
-        ch("yaw_deg", "deg", "Yaw angle", BOTH, |s, _| {
+        ch("t_s", "s", "Time", ANY, |s, _| s.t_s),
+        ch("x_m", "m", "X", ANY, |s, _| s.x[IX]),
+        ch("y_m", "m", "Y", ANY, |s, _| s.x[IY]),
+        ch("yaw_deg", "deg", "Yaw angle", ANY, |s, _| {
             s.x[IPSI].to_degrees()
         }),
-        ch("yaw_rate_degps", "deg/s", "Yaw rate", BOTH, |s, _| {
+        ch("yaw_rate_degps", "deg/s", "Yaw rate", ANY, |s, _| {
             s.x[IR].to_degrees()
         }),
         ch(
             "yaw_acc_degps2",
             "deg/s²",
             "Yaw acceleration",
-            BOTH,
+            ANY,
             |s, _| s.dx[IR].to_degrees(),
         ),
-        ch("lat_vel_mps", "m/s", "Lateral velocity", BOTH, |s, _| {
+        ch("lat_vel_mps", "m/s", "Lateral velocity", ANY, |s, _| {
             s.x[IV]
         }),
         ch(
             "lat_acc_mps2",
             "m/s²",
             "Lateral acceleration",
-            BOTH,
+            ANY,
             |s, _| s.aux.lat_acc_mps2,
         ),
-        ch("speed_kmh", "km/h", "Speed", BOTH, |s, _| s.x[IU] * 3.6),
-        ch("steer_deg", "deg", "Road-wheel steer", BOTH, |s, _| {
+        ch("speed_kmh", "km/h", "Speed", ANY, |s, _| s.x[IU] * 3.6),
+        ch("steer_deg", "deg", "Road-wheel steer", ANY, |s, _| {
             s.inputs.steer_rad.to_degrees()
         }),
-        ch("swa_deg", "deg", "Steering-wheel angle", BOTH, |s, _| {
+        ch("swa_deg", "deg", "Steering-wheel angle", ANY, |s, _| {
             s.inputs.steer_rad.to_degrees() * s.vehicle.steering_ratio
         }),
-        ch("sideslip_deg", "deg", "Sideslip", BOTH, |s, _| {
+        ch("sideslip_deg", "deg", "Sideslip", ANY, |s, _| {
             s.sideslip_rad().to_degrees()
         }),
-        ch("yaw_gain_per_s", "1/s", "Yaw gain r/δ", BOTH, |s, _| {
+        ch("yaw_gain_per_s", "1/s", "Yaw gain r/δ", ANY, |s, _| {
             s.per_steer(s.x[IR])
         }),
-        ch("sideslip_gain", "-", "Sideslip gain β/δ", BOTH, |s, _| {
+        ch("sideslip_gain", "-", "Sideslip gain β/δ", ANY, |s, _| {
             s.per_steer(s.sideslip_rad())
         }),
         ch(
             "curvature_gain_per_m",
             "1/m per rad",
             "Curvature gain",
-            BOTH,
+            ANY,
             |s, _| {
                 let speed = m::hypot(s.x[IU], s.x[IV]);
                 s.per_steer(if speed > 0.0 { s.x[IR] / speed } else { 0.0 })
@@ -200,28 +229,28 @@ fn table() -> Vec<Channel> {
             "aligning_moment_nm",
             "N m",
             "Aligning moment, all tyres",
-            BOTH,
+            ANY,
             |s, _| s.aux.aligning_moment_nm,
         ),
         // the 4DOF model
-        ch("roll_deg", "deg", "Roll angle", FOUR, |s, _| {
+        ch("roll_deg", "deg", "Roll angle", ROLL, |s, _| {
             s.x[IPHI].to_degrees()
         }),
-        ch("roll_rate_degps", "deg/s", "Roll rate", FOUR, |s, _| {
+        ch("roll_rate_degps", "deg/s", "Roll rate", ROLL, |s, _| {
             s.x[IP].to_degrees()
         }),
         ch(
             "roll_acc_degps2",
             "deg/s²",
             "Roll acceleration",
-            FOUR,
+            ROLL,
             |s, _| s.dx[IP].to_degrees(),
         ),
         ch(
             "roll_gain_deg_per_mps2",
             "deg per m/s²",
             "Roll gain",
-            FOUR,
+            ROLL,
             |s, _| {
                 let ay = s.aux.lat_acc_mps2;
                 if ay.abs() > 1e-6 {
@@ -235,7 +264,7 @@ fn table() -> Vec<Channel> {
             "long_acc_mps2",
             "m/s²",
             "Longitudinal acceleration",
-            FOUR,
+            Needs::Speed,
             |s, _| s.dx[IU] - s.x[IR] * s.x[IV],
         ),
     ];
@@ -276,62 +305,70 @@ fn table() -> Vec<Channel> {
         |s, i| s.inputs.brake_n[i],
     ));
     t.extend([
-        ch("throttle", "0-1", "Throttle", FOUR, |s, _| {
+        ch("throttle", "0-1", "Throttle", WHEELS, |s, _| {
             s.controls.throttle
         }),
-        ch("drive_force_n", "N", "Drive force", FOUR, |s, _| {
+        ch("drive_force_n", "N", "Drive force", WHEELS, |s, _| {
             s.inputs.drive_n[RL] + s.inputs.drive_n[RR]
         }),
         // the 2DOF model: axle values (both tyres)
-        ch("slip_front_deg", "deg", "Slip angle front", TWO, |s, _| {
-            s.aux.slip_rad[FL].to_degrees()
-        }),
-        ch("slip_rear_deg", "deg", "Slip angle rear", TWO, |s, _| {
+        ch(
+            "slip_front_deg",
+            "deg",
+            "Slip angle front",
+            AXLES,
+            |s, _| s.aux.slip_rad[FL].to_degrees(),
+        ),
+        ch("slip_rear_deg", "deg", "Slip angle rear", AXLES, |s, _| {
             s.aux.slip_rad[RL].to_degrees()
         }),
         ch(
             "fy_front_n",
             "N",
             "Lateral force front axle",
-            TWO,
+            AXLES,
             |s, _| 2.0 * s.aux.fy_n[FL],
         ),
-        ch("fy_rear_n", "N", "Lateral force rear axle", TWO, |s, _| {
-            2.0 * s.aux.fy_n[RL]
-        }),
+        ch(
+            "fy_rear_n",
+            "N",
+            "Lateral force rear axle",
+            AXLES,
+            |s, _| 2.0 * s.aux.fy_n[RL],
+        ),
         ch(
             "cs_front_n_per_rad",
             "N/rad",
             "Cornering stiffness front axle",
-            TWO,
+            AXLES,
             |s, _| 2.0 * s.cornering_stiffness(FL),
         ),
         ch(
             "cs_rear_n_per_rad",
             "N/rad",
             "Cornering stiffness rear axle",
-            TWO,
+            AXLES,
             |s, _| 2.0 * s.cornering_stiffness(RL),
         ),
     ]);
     let path = [
-        ch("error1_deg", "deg", "Error1", BOTH, |s, _| {
+        ch("error1_deg", "deg", "Error1", ANY, |s, _| {
             s.geometry.error1_deg
         }),
-        ch("error2_deg", "deg", "Error2", BOTH, |s, _| {
+        ch("error2_deg", "deg", "Error2", ANY, |s, _| {
             s.geometry.error2_deg
         }),
         ch(
             "distance_to_target_m",
             "m",
             "Distance to target",
-            BOTH,
+            ANY,
             |s, _| s.geometry.distance_m,
         ),
-        ch("target_index", "-", "Current target", BOTH, |s, _| {
+        ch("target_index", "-", "Current target", ANY, |s, _| {
             s.target_index as f64
         }),
-        ch("no_rule_fired", "0/1", "No rule fired", BOTH, |s, _| {
+        ch("no_rule_fired", "0/1", "No rule fired", ANY, |s, _| {
             if s.controls.no_rule_fired {
                 1.0
             } else {
@@ -349,8 +386,8 @@ fn table() -> Vec<Channel> {
             "yaw_rate_ref_degps",
             "deg/s",
             "Reference yaw rate",
-            FOUR,
-            |s, _| s.x_ref[IR].to_degrees(),
+            ANY,
+            |s, _| s.x_ref.map_or(0.0, |r| r[IR].to_degrees()),
         )
     });
     t
@@ -367,11 +404,12 @@ pub fn by_name(name: &str) -> Option<&'static Channel> {
     all().iter().find(|c| c.name == name)
 }
 
-/// The channels a run records, in CSV order.
-pub fn for_run(model: ModelKind, path: bool, yaw_control: bool) -> Vec<&'static Channel> {
+/// The channels a run records, in CSV order: those its model can give, the driver's on a
+/// path, the reference car's with yaw control.
+pub fn for_run(caps: Capabilities, path: bool, yaw_control: bool) -> Vec<&'static Channel> {
     all()
         .iter()
-        .filter(|c| c.models.contains(&model))
+        .filter(|c| c.needs.met_by(caps))
         .filter(|c| match c.when {
             When::Always => true,
             When::Path => path,
@@ -380,11 +418,13 @@ pub fn for_run(model: ModelKind, path: bool, yaw_control: bool) -> Vec<&'static 
         .collect()
 }
 
-fn model_name(m: ModelKind) -> &'static str {
-    match m {
-        ModelKind::TwoDof => "2dof",
-        ModelKind::FourDof => "4dof",
-    }
+/// The names of the models that have channel `c`.
+pub fn models_of(c: &Channel) -> Vec<&'static str> {
+    MODELS
+        .iter()
+        .filter(|m| c.needs.met_by(m.caps))
+        .map(|m| m.name)
+        .collect()
 }
 
 /// The table as JSON (`handsim channels`): a list of `{name, unit, label, models, when}`.
@@ -396,7 +436,7 @@ pub fn to_json() -> String {
                 "name": c.name,
                 "unit": c.unit,
                 "label": c.label,
-                "models": c.models.iter().map(|m| model_name(*m)).collect::<Vec<_>>(),
+                "models": models_of(c),
                 "when": match c.when {
                     When::Always => "always",
                     When::Path => "path",

@@ -18,7 +18,7 @@ pub mod channels;
 pub mod driver;
 pub mod fuzzy;
 pub mod math;
-pub mod model;
+pub mod models;
 pub mod presets;
 pub mod report;
 pub mod results;

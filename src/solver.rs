@@ -7,7 +7,7 @@
 //! whole integration and stores every step in Vec-backed outputs.
 
 use crate::math as m;
-use crate::model::{state_by_element, State, IPSI, IR, IU, IV, IX, IY, NX};
+use crate::models::{State, IPSI, IR, IU, IV, IX, IY, NX};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Method {
@@ -376,31 +376,30 @@ impl Integrator {
                     "step size underflow at t = {t:.4} s (the model may be diverging)"
                 ));
             }
-            // the derivatives read back one element at a time (see `state_by_element`)
-            let k2 = state_by_element(&f(t + C2 * h, &comb(y, h, &[(A21, &k1)])));
-            let k3 = state_by_element(&f(t + C3 * h, &comb(y, h, &[(A31, &k1), (A32, &k2)])));
-            let k4 = state_by_element(&f(
+            let k2 = f(t + C2 * h, &comb(y, h, &[(A21, &k1)]));
+            let k3 = f(t + C3 * h, &comb(y, h, &[(A31, &k1), (A32, &k2)]));
+            let k4 = f(
                 t + C4 * h,
                 &comb(y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
-            ));
-            let k5 = state_by_element(&f(
+            );
+            let k5 = f(
                 t + C5 * h,
                 &comb(y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
-            ));
-            let k6 = state_by_element(&f(
+            );
+            let k6 = f(
                 t + h,
                 &comb(
                     y,
                     h,
                     &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
                 ),
-            ));
+            );
             let y1 = comb(
                 y,
                 h,
                 &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
             );
-            let k7 = state_by_element(&f(t + h, &y1));
+            let k7 = f(t + h, &y1);
             self.stats.rhs_evals += 6;
             let mut err = 0.0;
             for &i in idx {

@@ -3,7 +3,7 @@
 //! fields.
 
 use handsim_core::channels;
-use handsim_core::model::ModelKind;
+use handsim_core::models::by_name;
 use handsim_core::presets;
 
 fn run(name: &str) -> handsim_core::run::RunOutput {
@@ -13,29 +13,14 @@ fn run(name: &str) -> handsim_core::run::RunOutput {
 #[test]
 fn each_run_records_the_tables_channels_for_its_model_and_driver() {
     for (preset, model, path, yaw) in [
-        ("fs-table-5-1-45kmh-2dof", ModelKind::TwoDof, true, false),
-        ("fs-table-5-1-45kmh-4dof", ModelKind::FourDof, true, false),
-        (
-            "yaw-slalom-30kmh-with-yaw-control",
-            ModelKind::FourDof,
-            true,
-            true,
-        ),
-        (
-            "carsimed-constant-steer-40kmh",
-            ModelKind::FourDof,
-            false,
-            false,
-        ),
-        (
-            "handsim-default-constant-steer",
-            ModelKind::TwoDof,
-            false,
-            false,
-        ),
+        ("fs-table-5-1-45kmh-2dof", "2dof", true, false),
+        ("fs-table-5-1-45kmh-4dof", "4dof", true, false),
+        ("yaw-slalom-30kmh-with-yaw-control", "4dof", true, true),
+        ("carsimed-constant-steer-40kmh", "4dof", false, false),
+        ("handsim-default-constant-steer", "2dof", false, false),
     ] {
         let out = run(preset);
-        let want: Vec<&str> = channels::for_run(model, path, yaw)
+        let want: Vec<&str> = channels::for_run(by_name(model).unwrap().caps, path, yaw)
             .iter()
             .map(|c| c.name)
             .collect();

@@ -1,6 +1,6 @@
 //! The dynamics against results we did not write: the linear bicycle's closed-form steady
 //! state and the eigenvalues of its system matrix (nalgebra), symmetry, limits and load sums.
-use handsim_core::model::*;
+use handsim_core::models::*;
 use handsim_core::run::run;
 use handsim_core::scenario::Scenario;
 use nalgebra::{Matrix2, Vector2};
@@ -228,8 +228,8 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
             ..Default::default()
         };
         let (mut a4, mut a2) = (Aux::default(), Aux::default());
-        let d4 = derivatives(ModelKind::FourDof, &sc4.vehicle, &x, &u, Some(&mut a4));
-        let d2 = derivatives(ModelKind::TwoDof, &sc4.vehicle, &x, &u, Some(&mut a2));
+        let d4 = derivatives("4dof", &sc4.vehicle, &x, &u, Some(&mut a4));
+        let d2 = derivatives("2dof", &sc4.vehicle, &x, &u, Some(&mut a2));
         for i in [IX, IY, IPSI, IV, IR] {
             assert!(
                 (d4[i] - d2[i]).abs() <= 1e-12 * (1.0 + d2[i].abs()),
@@ -285,7 +285,7 @@ fn load_transfer_loop_is_at_its_fixed_point() {
                 ..Default::default()
             };
             let mut aux = Aux::default();
-            derivatives(ModelKind::FourDof, v, &x, &u, Some(&mut aux));
+            derivatives("4dof", v, &x, &u, Some(&mut aux));
             let ay = aux.lat_acc_mps2;
             let loads = load_transfer(v, &x).at(ay);
             let (s, c) = u.steer_rad.sin_cos();
@@ -398,7 +398,7 @@ fn two_dof_moves_only_the_planar_states() {
                 drive_n: [r(0.0, 500.0), 0.0, 0.0, 0.0],
                 ..Default::default()
             };
-            let dx = derivatives(ModelKind::TwoDof, v, &x, &u, None);
+            let dx = derivatives("2dof", v, &x, &u, None);
             for i in [IU, IPHI, IP] {
                 assert_eq!(
                     dx[i].to_bits(),
@@ -427,8 +427,8 @@ fn rhs_is_pure() {
     let mut a1 = Aux::default();
     let mut a2 = Aux::default();
     assert_eq!(
-        derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, Some(&mut a1)),
-        derivatives(ModelKind::FourDof, &sc.vehicle, &x, &u, Some(&mut a2))
+        derivatives("4dof", &sc.vehicle, &x, &u, Some(&mut a1)),
+        derivatives("4dof", &sc.vehicle, &x, &u, Some(&mut a2))
     );
 }
 

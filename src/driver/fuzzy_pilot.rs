@@ -4,24 +4,19 @@
 //! present, Throttle (0-1) and the brake pressures Pbif, Pbir, Pbof, Pbor (MPa; inner/outer,
 //! front/rear, relative to the turn).
 
+use super::reference_car::ReferenceCar;
 use super::targets::PilotInputs;
+use super::{Controls, Driver, Observation};
 use crate::fuzzy::{Engine, Fis};
-use crate::scenario::{DriverCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit};
-
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Controls {
-    /// steering-wheel angle, deg
-    pub swa_deg: f64,
-    pub throttle: f64,
-    /// line pressure per wheel FL, FR, RL, RR, MPa
-    pub brake_mpa: [f64; 4],
-    pub no_rule_fired: bool,
-    pub input_out_of_range: bool,
-}
+use crate::models::{State, IR, IU};
+use crate::scenario::{DriverCfg, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit};
+use crate::vehicle::Vehicle;
 
 pub struct FuzzyPilot {
     engine: Engine,
-    cfg: DriverCfg,
+    cfg: FuzzyPilotCfg,
+    steering_wheel_limit_deg: f64,
+    sample_time_s: f64,
     i_e1: usize,
     i_e2: usize,
     i_dist: usize,
@@ -47,7 +42,7 @@ pub struct Feedback {
 }
 
 impl FuzzyPilot {
-    pub fn new(cfg: &DriverCfg) -> Result<FuzzyPilot, String> {
+    pub fn new(common: &DriverCfg, cfg: &FuzzyPilotCfg) -> Result<FuzzyPilot, String> {
         let fis = Fis::clone(&cfg.fis);
         let idx = |n: &str| fis.input_index(n);
         let out = |n: &str| fis.output_index(n);
@@ -69,6 +64,8 @@ impl FuzzyPilot {
             y: vec![0.0; fis.outputs.len()],
             engine: Engine::new(fis, cfg.points)?,
             cfg: cfg.clone(),
+            steering_wheel_limit_deg: common.steering_wheel_limit_deg,
+            sample_time_s: common.sample_time_s,
             last: Controls::default(),
         };
         Ok(p)
@@ -127,13 +124,13 @@ impl FuzzyPilot {
         c.no_rule_fired = steer_no_rule;
         // Distance beyond its range (12 m) is the intended 'not all' region, not a problem
         c.input_out_of_range = st.out_of_range & !(1u64 << self.i_dist) != 0;
-        let lim = self.cfg.steering_wheel_limit_deg;
+        let lim = self.steering_wheel_limit_deg;
         if !(steer_no_rule && self.cfg.no_rule == NoRule::Hold) {
             let out = self.y[self.o_steer];
             c.swa_deg = match self.cfg.output {
                 OutputMode::Absolute => out,
                 OutputMode::Incremental => {
-                    c.swa_deg + out * self.cfg.incremental_rate_per_s * self.cfg.sample_time_s
+                    c.swa_deg + out * self.cfg.incremental_rate_per_s * self.sample_time_s
                 }
             };
         }
@@ -159,5 +156,51 @@ impl FuzzyPilot {
         };
         self.last = c;
         c
+    }
+}
+
+/// The Fuzzy Pilot as a path driver: the pilot, and with yaw control its reference car.
+pub struct FuzzyPilotDriver {
+    pilot: FuzzyPilot,
+    reference: Option<ReferenceCar>,
+}
+
+impl FuzzyPilotDriver {
+    /// `vehicle` is the car as given (the reference is a 2DOF copy of it), starting at
+    /// `speed_mps`; the reference steps at `dt_s`.
+    pub fn new(
+        common: &DriverCfg,
+        cfg: &FuzzyPilotCfg,
+        vehicle: &Vehicle,
+        speed_mps: f64,
+        dt_s: f64,
+    ) -> FuzzyPilotDriver {
+        FuzzyPilotDriver {
+            pilot: FuzzyPilot::new(common, cfg).expect("driver validated in scenario"),
+            reference: cfg
+                .yaw_control
+                .then(|| ReferenceCar::new(vehicle, speed_mps, dt_s)),
+        }
+    }
+}
+
+impl Driver for FuzzyPilotDriver {
+    fn decide(&mut self, obs: &Observation) -> Controls {
+        let x = obs.state;
+        let fb = Feedback {
+            speed_mps: x[IU],
+            target_speed_mps: obs.target_speed_mps,
+            yaw_rate_radps: x[IR],
+            yaw_rate_ref_radps: self.reference.as_ref().map_or(0.0, |r| r.state()[IR]),
+        };
+        self.pilot.step(obs.target, &fb)
+    }
+    fn advance(&mut self, t0_s: f64, t1_s: f64, steer_rad: f64) {
+        if let Some(r) = self.reference.as_mut() {
+            r.advance(t0_s, t1_s, steer_rad);
+        }
+    }
+    fn reference(&self) -> Option<&State> {
+        self.reference.as_ref().map(|r| r.state())
     }
 }

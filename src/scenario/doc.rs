@@ -3,7 +3,6 @@
 
 use super::schema::{schema, IfAbsent, Key, Ty};
 use crate::channels;
-use crate::model::ModelKind;
 
 const INTRO: &str = "# The scenario file
 
@@ -136,14 +135,7 @@ pub fn scenario_markdown() -> String {
     out.push_str(TYRE_TABLES);
     out.push_str("\n## Output channels\nCSV header names; one row per output step. `handsim channels` prints this table as JSON.\n\n| channel | unit | label | models | recorded |\n|---|---|---|---|---|\n");
     for c in channels::all() {
-        let models: Vec<&str> = c
-            .models
-            .iter()
-            .map(|m| match m {
-                ModelKind::TwoDof => "2dof",
-                ModelKind::FourDof => "4dof",
-            })
-            .collect();
+        let models = channels::models_of(c);
         let when = match c.when {
             channels::When::Always => "always",
             channels::When::Path => "path runs",

@@ -26,19 +26,48 @@ pub enum SpeedErrorUnit {
     Fraction,
 }
 
+/// What every path driver has: its sample, the target radii, the steering limit and the path
+/// geometry it is given (Error1, Error2, Distance of ch. 5.3.2).
 #[derive(Clone, Debug)]
 pub struct DriverCfg {
-    /// shared: a run's pilot keeps a copy of this config and builds its engine from the
-    /// system, which then is copied once per run (for the engine), not twice
-    pub fis: std::sync::Arc<Fis>,
-    pub fis_name: String,
-    pub output: OutputMode,
+    pub kind: DriverKind,
     pub sample_time_s: f64,
     pub reach_radius_m: f64,
     pub hit_radius_m: f64,
     pub steering_wheel_limit_deg: f64,
     pub wrap_error2: bool,
     pub error2_sign: f64,
+}
+
+/// The steering law and its own parameters (`driver.kind`).
+#[derive(Clone, Debug)]
+pub enum DriverKind {
+    FuzzyPilot(FuzzyPilotCfg),
+}
+
+impl DriverCfg {
+    /// Whether the driver brakes single wheels toward a reference yaw rate (ch. 7.3.2).
+    pub fn yaw_control(&self) -> bool {
+        match &self.kind {
+            DriverKind::FuzzyPilot(f) => f.yaw_control,
+        }
+    }
+    /// Whether the driver sets throttle and brakes at all.
+    pub fn uses_brakes(&self) -> bool {
+        match &self.kind {
+            DriverKind::FuzzyPilot(f) => f.speed_control || f.yaw_control,
+        }
+    }
+}
+
+/// The Fuzzy Pilot's system and readings.
+#[derive(Clone, Debug)]
+pub struct FuzzyPilotCfg {
+    /// shared: a run's pilot keeps a copy of this config and builds its engine from the
+    /// system, which then is copied once per run (for the engine), not twice
+    pub fis: std::sync::Arc<Fis>,
+    pub fis_name: String,
+    pub output: OutputMode,
     pub no_rule: NoRule,
     pub points: usize,
     pub speed_control: bool,
@@ -77,7 +106,56 @@ fn load_fis(r: &mut Reader, spec: &str) -> Option<(Fis, String)> {
 /// The driver of a path run; `output_dt_s` is the scenario's output step (the sample time is
 /// a whole multiple of it).
 pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option<DriverCfg> {
-    r.unknown_keys(d, |_| Ok(()));
+    let kind = r.choice(d, "kind");
+    r.unknown_keys(d, |k| {
+        let applies = k
+            .when
+            .iter()
+            .all(|(p, vs)| *p != "driver.kind" || kind.is_some_and(|kind| vs.contains(&kind)));
+        if applies {
+            Ok(())
+        } else {
+            Err(format!(
+                "does not apply to driver.kind \"{}\"",
+                kind.unwrap_or("")
+            ))
+        }
+    });
+    let sample = match (r.num(d, "sample_time_s"), d.has("sample_time_s")) {
+        (Some(s), _) => Some(s),
+        (None, false) => output_dt_s,
+        (None, true) => None,
+    };
+    if let (Some(s), Some(dt)) = (sample, output_dt_s) {
+        let ratio = s / dt;
+        if (ratio - ratio.round()).abs() > 1e-9 || ratio.round() < 1.0 {
+            r.bad(format!(
+                "driver.sample_time_s must be a whole multiple of output_dt_s ({dt}), got {s}"
+            ));
+        }
+    }
+    let reach = r.num(d, "reach_radius_m");
+    let hit = r.num(d, "hit_radius_m");
+    let limit = r.num(d, "steering_wheel_limit_deg");
+    let wrap = r.flag(d, "wrap_error2");
+    let sign = r.num(d, "error2_sign");
+    let kind = match kind? {
+        "fuzzy_pilot" => DriverKind::FuzzyPilot(fuzzy_pilot(r, d)?),
+        k => unreachable!("driver.kind {k} is in the schema but not parsed"),
+    };
+    Some(DriverCfg {
+        kind,
+        sample_time_s: sample?,
+        reach_radius_m: reach?,
+        hit_radius_m: hit?,
+        steering_wheel_limit_deg: limit?,
+        wrap_error2: wrap?,
+        error2_sign: sign?,
+    })
+}
+
+/// The Fuzzy Pilot's keys.
+fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
     let four = r.four;
     let default_fis = if four { "yaw-control" } else { "path-2dof" };
     let spec = r.text(d, "fis").unwrap_or_else(|| default_fis.to_string());
@@ -124,19 +202,6 @@ pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option
         }
         None => (false, false),
     };
-    let sample = match (r.num(d, "sample_time_s"), d.has("sample_time_s")) {
-        (Some(s), _) => Some(s),
-        (None, false) => output_dt_s,
-        (None, true) => None,
-    };
-    if let (Some(s), Some(dt)) = (sample, output_dt_s) {
-        let ratio = s / dt;
-        if (ratio - ratio.round()).abs() > 1e-9 || ratio.round() < 1.0 {
-            r.bad(format!(
-                "driver.sample_time_s must be a whole multiple of output_dt_s ({dt}), got {s}"
-            ));
-        }
-    }
     let output = r.choice(d, "output").map(|o| match o {
         "incremental" => OutputMode::Incremental,
         _ => OutputMode::Absolute,
@@ -154,24 +219,13 @@ pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option
         "fraction" => SpeedErrorUnit::Fraction,
         _ => SpeedErrorUnit::MPerS,
     });
-    let reach = r.num(d, "reach_radius_m");
-    let hit = r.num(d, "hit_radius_m");
-    let limit = r.num(d, "steering_wheel_limit_deg");
-    let wrap = r.flag(d, "wrap_error2");
-    let sign = r.num(d, "error2_sign");
     let points = r.num(d, "points");
     let rate = r.num(d, "incremental_rate_per_s");
     let (fis, fis_name) = loaded?;
-    Some(DriverCfg {
+    Some(FuzzyPilotCfg {
         fis: std::sync::Arc::new(fis),
         fis_name,
         output: output?,
-        sample_time_s: sample?,
-        reach_radius_m: reach?,
-        hit_radius_m: hit?,
-        steering_wheel_limit_deg: limit?,
-        wrap_error2: wrap?,
-        error2_sign: sign?,
         no_rule: no_rule?,
         points: points? as usize,
         speed_control,

@@ -13,7 +13,9 @@ mod reader;
 pub mod schema;
 mod vehicle;
 
-pub use driver::{DriverCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit};
+pub use driver::{
+    DriverCfg, DriverKind, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit,
+};
 pub use manoeuvre::Manoeuvre;
 
 use crate::presets;
@@ -50,7 +52,7 @@ pub struct Limits {
 #[derive(Clone, Debug)]
 pub struct Scenario {
     pub name: String,
-    pub model: crate::model::ModelKind,
+    pub model: &'static crate::models::ModelSpec,
     pub speed_mps: f64,
     pub duration_s: f64,
     pub output_dt_s: f64,
@@ -191,7 +193,12 @@ impl Scenario {
             schema: "",
             map,
         };
-        let four = map.get("model").and_then(Value::as_str) == Some("4dof");
+        // the keys a rolling model needs are required when the model is one
+        let four = map
+            .get("model")
+            .and_then(Value::as_str)
+            .and_then(crate::models::by_name)
+            .is_some_and(|m| m.caps.roll);
         let mut r = Reader {
             problems: Vec::new(),
             four,
@@ -204,91 +211,6 @@ impl Scenario {
                     r.bad("scenario: invalid");
                 }
                 Err(ScenarioError(r.problems.join("\n")))
-            }
-        }
-    }
-
-    /// Open-loop road-wheel steer angle at time t, rad.
-    pub fn open_loop_steer_rad(&self, t: f64) -> f64 {
-        match self.manoeuvre {
-            Manoeuvre::ConstantSteer { steer_rad } => steer_rad,
-            Manoeuvre::StepSteer {
-                steer_rad,
-                step_time_s,
-            } => {
-                if t >= step_time_s {
-                    steer_rad
-                } else {
-                    0.0
-                }
-            }
-            Manoeuvre::SineSteer {
-                amplitude_rad,
-                period_s,
-                cycles,
-            } => {
-                if cycles.is_some_and(|c| t > c * period_s) {
-                    0.0
-                } else {
-                    amplitude_rad * crate::math::sin(2.0 * std::f64::consts::PI * t / period_s)
-                }
-            }
-            Manoeuvre::RampSteer {
-                rate_radps,
-                max_rad,
-            } => (rate_radps * t).clamp(-max_rad, max_rad),
-            Manoeuvre::Table => {
-                let tab = &self.steer_table;
-                if t <= tab[0].0 {
-                    return tab[0].1;
-                }
-                for w in tab.windows(2) {
-                    if t <= w[1].0 {
-                        return w[0].1 + (w[1].1 - w[0].1) * (t - w[0].0) / (w[1].0 - w[0].0);
-                    }
-                }
-                tab[tab.len() - 1].1
-            }
-            Manoeuvre::Path => 0.0,
-        }
-    }
-
-    /// Times at which the open-loop input has a corner (the loop puts a step boundary there).
-    pub fn input_breaks_s(&self) -> Vec<f64> {
-        match self.manoeuvre {
-            Manoeuvre::StepSteer { step_time_s, .. } => vec![step_time_s],
-            Manoeuvre::SineSteer {
-                period_s,
-                cycles: Some(c),
-                ..
-            } => vec![c * period_s],
-            Manoeuvre::RampSteer {
-                rate_radps,
-                max_rad,
-            } if rate_radps != 0.0 => vec![(max_rad / rate_radps).abs()],
-            Manoeuvre::Table => self.steer_table.iter().map(|p| p.0).collect(),
-            _ => vec![],
-        }
-        .into_iter()
-        .chain(
-            self.wheel_pulses
-                .iter()
-                .flat_map(|p| [p.start_s, p.start_s + p.duration_s]),
-        )
-        .chain(self.speed_schedule.iter().map(|p| p.0))
-        .collect()
-    }
-
-    /// Throttle (0-1) and brake line pressure (Pa) of the speed schedule at time t.
-    pub fn scheduled_throttle_brake(&self, t: f64) -> (f64, f64) {
-        let s = &self.speed_schedule;
-        match s.iter().position(|p| p.0 > t) {
-            None => s.last().map_or((0.0, 0.0), |p| (p.1, p.2)),
-            Some(0) => (s[0].1, s[0].2),
-            Some(k) => {
-                let (a, b) = (s[k - 1], s[k]);
-                let w = (t - a.0) / (b.0 - a.0);
-                (a.1 + w * (b.1 - a.1), a.2 + w * (b.2 - a.2))
             }
         }
     }
@@ -309,10 +231,7 @@ fn build(r: &mut Reader, top: &Obj) -> Option<Scenario> {
     let empty = Map::new();
     r.unknown_keys(top, |_| Ok(()));
     let name = r.text(top, "name");
-    let model = r.choice(top, "model").map(|m| match m {
-        "4dof" => crate::model::ModelKind::FourDof,
-        _ => crate::model::ModelKind::TwoDof,
-    });
+    let model = r.choice(top, "model").and_then(crate::models::by_name);
     let four = r.four;
     let speed_kmh = r.num(top, "speed_kmh");
     let duration_s = r.num(top, "duration_s");

@@ -177,7 +177,15 @@ impl Key {
 
 const FOUR: &[(&str, &[&str])] = &[("model", &["4dof"])];
 const PATH: &[(&str, &[&str])] = &[("manoeuvre.kind", &["path"])];
-const PATH_4: &[(&str, &[&str])] = &[("manoeuvre.kind", &["path"]), ("model", &["4dof"])];
+const FUZZY: &[(&str, &[&str])] = &[
+    ("manoeuvre.kind", &["path"]),
+    ("driver.kind", &["fuzzy_pilot"]),
+];
+const FUZZY_4: &[(&str, &[&str])] = &[
+    ("manoeuvre.kind", &["path"]),
+    ("driver.kind", &["fuzzy_pilot"]),
+    ("model", &["4dof"]),
+];
 const LINEAR: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["linear"])];
 const TABLE: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["table"])];
 const MAGIC: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["magic_formula"])];
@@ -193,7 +201,7 @@ fn keys() -> Vec<Key> {
         Key::new("name", Text, "Name", "shown in the page and the summary").default(IfAbsent::Text("")),
         Key::new("notes", Notes, "Notes", "free text for people (any JSON); not used by the run"),
         Key::new("model", Choice, "Model", "the vehicle model: 2DOF bicycle (lateral velocity and yaw rate at constant speed) or 4DOF (speed, lateral velocity, yaw rate and roll)")
-            .required().options(&[("2dof", "2DOF bicycle"), ("4dof", "4DOF with roll")]),
+            .required().options(crate::models::options()),
         Key::new("speed_kmh", Number, "Speed", "initial speed; constant in the 2DOF model and without speed control")
             .unit("km/h").required().within(1.0, 400.0).suggest(45.0),
         Key::new("duration_s", Number, "Time limit", "the run ends here at the latest")
@@ -585,25 +593,27 @@ fn keys() -> Vec<Key> {
             .options(&[("constant", "constant"), ("ch4.3", "ch. 4.3 code (roll-dependent ratios)")]),
     ]));
     all.extend(g("Driver", vec![
-        Key::new("driver.fis", Preset("fis"), "Fuzzy system", "a preset under presets/fis/ or the .fis text; needs inputs Error1, Error2, Distance and output SteerAngle").default(IfAbsent::Derived("path-2dof (D1) for 2dof, yaw-control (D2) for 4dof")).when(PATH),
+        Key::new("driver.kind", Choice, "Driver", "the steering law that drives the path").default(IfAbsent::Text("fuzzy_pilot")).when(PATH)
+            .options(crate::driver::KINDS),
+        Key::new("driver.fis", Preset("fis"), "Fuzzy system", "a preset under presets/fis/ or the .fis text; needs inputs Error1, Error2, Distance and output SteerAngle").default(IfAbsent::Derived("path-2dof (D1) for 2dof, yaw-control (D2) for 4dof")).when(FUZZY),
         Key::new("driver.error2_sign", NumberChoice, "Error2 sign", "−1: positive Error2 = the path turns left after the target (reproduces ch. 5); +1: eq. 5.7 as printed").def(-1.0).when(PATH)
             .options(&[("-1", "−1: positive = path turns left after target"), ("1", "+1: as eq. 5.7 printed")]),
         Key::new("driver.wrap_error2", Boolean, "Wrap Error2", "wrap Error2 to (−180, 180]").default(IfAbsent::Boolean(true)).when(PATH),
-        Key::new("driver.output", Choice, "Fuzzy output", "the system's output is the steering-wheel angle, or its rate (deg/s × incremental_rate_per_s)").default(IfAbsent::Text("absolute")).when(PATH)
+        Key::new("driver.output", Choice, "Fuzzy output", "the system's output is the steering-wheel angle, or its rate (deg/s × incremental_rate_per_s)").default(IfAbsent::Text("absolute")).when(FUZZY)
             .options(&[("absolute", "absolute steering-wheel angle"), ("incremental", "increment per second")]),
-        Key::new("driver.incremental_rate_per_s", Number, "Incremental rate", "scale of the incremental output").unit("1/s").def(1.0).above(0.0).when(PATH),
+        Key::new("driver.incremental_rate_per_s", Number, "Incremental rate", "scale of the incremental output").unit("1/s").def(1.0).above(0.0).when(FUZZY),
         Key::new("driver.sample_time_s", Number, "Controller sample time", "the driver's sample (zero-order hold); a whole multiple of output_dt_s").unit("s").default(IfAbsent::Derived("output_dt_s")).within(1e-4, 1.0).when(PATH),
         Key::new("driver.reach_radius_m", Number, "Reach radius", "a target is reached within this distance (it is also passed once it is behind the car)").unit("m").def(0.5).above(0.0).when(PATH),
         Key::new("driver.hit_radius_m", Number, "Hit radius", "a target counts as hit in the summary within this distance").unit("m").def(1.0).above(0.0).when(PATH),
         Key::new("driver.steering_wheel_limit_deg", Number, "Steering-wheel limit", "clamp of the steering-wheel angle").unit("deg").def(90.0).within(1.0, 1080.0).when(PATH),
-        Key::new("driver.no_rule", Choice, "When no rule fires", "MATLAB's middle of the output range, or hold the last angle").default(IfAbsent::Text("mid_range")).when(PATH)
+        Key::new("driver.no_rule", Choice, "When no rule fires", "MATLAB's middle of the output range, or hold the last angle").default(IfAbsent::Text("mid_range")).when(FUZZY)
             .options(&[("mid_range", "middle of the output range"), ("hold", "hold the last angle")]),
-        Key::new("driver.points", Integer, "Output samples", "samples of the fuzzy output sets (MATLAB's default 101)").def(101.0).within(2.0, 100000.0).when(PATH),
-        Key::new("driver.speed_control", Boolean, "Speed control (4DOF)", "fuzzy throttle and brakes hold speed_kmh (ch. 7.3.1); needs a system with input SpeedError and output Throttle").default(IfAbsent::Derived("on for 4dof with a system that has SpeedError and Throttle")).when(PATH_4),
-        Key::new("driver.yaw_control", Boolean, "Yaw-rate control by braking (4DOF)", "fuzzy single-wheel braking toward the yaw rate of a 2DOF neutral-steer reference car (ch. 7.3.2); needs a system with input YawError").default(IfAbsent::Boolean(false)).when(PATH_4),
-        Key::new("driver.yaw_error_unit", Choice, "YawError unit", "the unit of the yaw-rate error fed to the system; D2's break points (±0.02-0.1) make sense in rad/s").default(IfAbsent::Text("rad_per_s")).when(PATH_4)
+        Key::new("driver.points", Integer, "Output samples", "samples of the fuzzy output sets (MATLAB's default 101)").def(101.0).within(2.0, 100000.0).when(FUZZY),
+        Key::new("driver.speed_control", Boolean, "Speed control (4DOF)", "fuzzy throttle and brakes hold speed_kmh (ch. 7.3.1); needs a system with input SpeedError and output Throttle").default(IfAbsent::Derived("on for 4dof with a system that has SpeedError and Throttle")).when(FUZZY_4),
+        Key::new("driver.yaw_control", Boolean, "Yaw-rate control by braking (4DOF)", "fuzzy single-wheel braking toward the yaw rate of a 2DOF neutral-steer reference car (ch. 7.3.2); needs a system with input YawError").default(IfAbsent::Boolean(false)).when(FUZZY_4),
+        Key::new("driver.yaw_error_unit", Choice, "YawError unit", "the unit of the yaw-rate error fed to the system; D2's break points (±0.02-0.1) make sense in rad/s").default(IfAbsent::Text("rad_per_s")).when(FUZZY_4)
             .options(&[("rad_per_s", "rad/s"), ("deg_per_s", "deg/s")]),
-        Key::new("driver.speed_error_unit", Choice, "SpeedError unit", "SpeedError = U − U_target in this unit").default(IfAbsent::Text("m_per_s")).when(PATH_4)
+        Key::new("driver.speed_error_unit", Choice, "SpeedError unit", "SpeedError = U − U_target in this unit").default(IfAbsent::Text("m_per_s")).when(FUZZY_4)
             .options(&[("m_per_s", "m/s"), ("km_per_h", "km/h"), ("fraction", "fraction of the target")]),
     ]));
     all.extend(g("Solver", vec![

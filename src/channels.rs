@@ -171,8 +171,9 @@ macro_rules! wheel_labels {
     };
 }
 
-fn table() -> Vec<Channel> {
-    let mut t = vec![
+/// Every model's channels: time, the body's motion and the steer.
+fn body_channels() -> Vec<Channel> {
+    vec![
         ch("t_s", "s", "Time", ANY, |s, _| s.t_s),
         ch("x_m", "m", "X", ANY, |s, _| s.x[IX]),
         ch("y_m", "m", "Y", ANY, |s, _| s.x[IY]),
@@ -232,7 +233,12 @@ fn table() -> Vec<Channel> {
             ANY,
             |s, _| s.aux.aligning_moment_nm,
         ),
-        // the 4DOF model
+    ]
+}
+
+/// A rolling body's channels, and the longitudinal acceleration of a model with speed.
+fn roll_channels() -> Vec<Channel> {
+    vec![
         ch("roll_deg", "deg", "Roll angle", ROLL, |s, _| {
             s.x[IPHI].to_degrees()
         }),
@@ -267,7 +273,12 @@ fn table() -> Vec<Channel> {
             Needs::Speed,
             |s, _| s.dx[IU] - s.x[IR] * s.x[IV],
         ),
-    ];
+    ]
+}
+
+/// Per-wheel channels: loads, slips, forces, stiffnesses, brakes and drive.
+fn wheel_channels() -> Vec<Channel> {
+    let mut t = Vec::new();
     t.extend(per_wheel(
         wheels!("fz_", "_n"),
         "N",
@@ -311,7 +322,13 @@ fn table() -> Vec<Channel> {
         ch("drive_force_n", "N", "Drive force", WHEELS, |s, _| {
             s.inputs.drive_n[RL] + s.inputs.drive_n[RR]
         }),
-        // the 2DOF model: axle values (both tyres)
+    ]);
+    t
+}
+
+/// A model without wheels: one value per axle (both tyres).
+fn axle_channels() -> Vec<Channel> {
+    vec![
         ch(
             "slip_front_deg",
             "deg",
@@ -350,7 +367,12 @@ fn table() -> Vec<Channel> {
             AXLES,
             |s, _| 2.0 * s.cornering_stiffness(RL),
         ),
-    ]);
+    ]
+}
+
+/// The driver's channels on a path, and the yaw controller's reference.
+fn driver_channels() -> Vec<Channel> {
+    let mut t = Vec::new();
     let path = [
         ch("error1_deg", "deg", "Error1", ANY, |s, _| {
             s.geometry.error1_deg
@@ -391,6 +413,19 @@ fn table() -> Vec<Channel> {
         )
     });
     t
+}
+
+fn table() -> Vec<Channel> {
+    [
+        body_channels(),
+        roll_channels(),
+        wheel_channels(),
+        axle_channels(),
+        driver_channels(),
+    ]
+    .into_iter()
+    .flatten()
+    .collect()
 }
 
 /// Every channel, in CSV order.

@@ -13,9 +13,9 @@ use crate::driver::targets::PilotInputs;
 use crate::driver::{Controls, Driver, Observation};
 use crate::math as m;
 use crate::models::{Aux, BodyState, State, IPHI, IPSI, IU, NX};
-use crate::results::{Columns, Recorder, SolverSummary, Summary};
+use crate::results::{Columns, Recorder, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
-use crate::solver::{Integrator, Method, Moving};
+use crate::solver::{Integrator, Moving};
 use path::PathProgress;
 pub use summary::loss_of_control;
 
@@ -101,12 +101,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
     };
     let mut x: State = [0.0; NX];
     x[IU] = sc.speed_mps;
-    let mut integ = Integrator::new(sc.solver, sc.max_step_s);
-    if !caps.roll {
-        // a car that does not roll leaves roll and roll rate where they are
-        integ.set_moving(Moving::Planar);
-    }
-    integ.start(0.0, x);
+    let mut integ = start_integrator(sc, caps, x);
     let mut progress = PathProgress::new(sc);
     let mut tally = Tally {
         end_reason: "time_limit",
@@ -180,28 +175,17 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         tally_sample(&mut tally, &aux, &x, beta, &controls, sc);
 
         // ---- end conditions at this sample
-        if let Some(why) = loss_of_control(sc, &x, beta, progress.target.saturating_sub(1)) {
-            tally.lost = Some(why);
-            tally.end_reason = "lost_control";
-            break;
-        }
-        if progress.completed {
-            tally.end_reason = "path_completed";
-            break;
-        }
-        if step >= n_steps {
+        if ends_here(sc, &x, beta, &progress, step >= n_steps, &mut tally) {
             break;
         }
         // ---- integrate to the next sample
         let t1 = (step + 1) as f64 * sc.output_dt_s;
-        let ctl_stop = if driver.is_some() {
-            ((step / steps_per_sample + 1) * steps_per_sample) as f64 * sc.output_dt_s
-        } else {
-            f64::INFINITY
-        };
+        let next_sample = (step / steps_per_sample + 1) * steps_per_sample;
         let stops = Stops {
             t1,
-            controller_s: ctl_stop,
+            controller_s: driver
+                .as_ref()
+                .map_or(f64::INFINITY, |_| next_sample as f64 * sc.output_dt_s),
             end_s: n_steps as f64 * sc.output_dt_s,
             breaks: &breaks,
             budget: 20_000 + 1_000 * step as u64,
@@ -231,28 +215,43 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         step += 1;
     }
     let columns = rec.finish();
-    let solver = SolverSummary {
-        method: match sc.solver {
-            Method::Dopri5 { rel_tol, abs_tol } => {
-                format!("dopri5 rel_tol={rel_tol:e} abs_tol={abs_tol:e}")
-            }
-            Method::Rk4 { step_s } => format!("rk4 step_s={step_s}"),
-        },
-        steps: integ.stats.steps,
-        rejected_steps: integ.stats.rejected,
-        rhs_evaluations: integ.stats.rhs_evals,
-        run_time_ms: 0.0,
-    };
-    let mut summary = summary::summarise(
-        sc,
-        v,
-        &tally,
-        &progress.misses_m(),
-        progress.distance_m,
-        solver,
-    );
+    let solver = summary::solver_summary(sc, &integ.stats);
+    let mut summary = summary::summarise(sc, v, &tally, &progress, solver);
     summary.solver.run_time_ms = clock_ms() - t_start;
     RunOutput { columns, summary }
+}
+
+/// Whether the run ends at this sample (control lost, the path done, or `last`), with the
+/// reason in `tally`.
+fn ends_here(
+    sc: &Scenario,
+    x: &State,
+    beta: f64,
+    progress: &PathProgress,
+    last: bool,
+    tally: &mut Tally,
+) -> bool {
+    if let Some(why) = loss_of_control(sc, x, beta, progress.target.saturating_sub(1)) {
+        tally.lost = Some(why);
+        tally.end_reason = "lost_control";
+        return true;
+    }
+    if progress.completed {
+        tally.end_reason = "path_completed";
+        return true;
+    }
+    last
+}
+
+/// The integrator of a run, started at state `x`.
+fn start_integrator(sc: &Scenario, caps: crate::models::Capabilities, x: State) -> Integrator {
+    let mut integ = Integrator::new(sc.solver, sc.max_step_s);
+    if !caps.roll {
+        // a car that does not roll leaves roll and roll rate where they are
+        integ.set_moving(Moving::Planar);
+    }
+    integ.start(0.0, x);
+    integ
 }
 
 /// What the driver decides from at one output sample.

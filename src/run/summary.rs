@@ -1,10 +1,12 @@
 //! The end of a run: when control is lost, and the summary's figures and warnings.
 
+use super::path::PathProgress;
 use super::Tally;
 use crate::driver::targets::point_segment_distance_sq;
 use crate::models::{State, IPHI, IR, IU, IX, IY};
 use crate::results::{SolverSummary, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
+use crate::solver::Method;
 use crate::tyre::G_MPS2;
 use crate::vehicle::Vehicle;
 
@@ -64,6 +66,22 @@ pub fn loss_of_control(sc: &Scenario, x: &State, beta: f64, near: usize) -> Opti
     None
 }
 
+/// The solver's part of the summary (its run time is filled in last).
+pub fn solver_summary(sc: &Scenario, stats: &crate::solver::Stats) -> SolverSummary {
+    SolverSummary {
+        method: match sc.solver {
+            Method::Dopri5 { rel_tol, abs_tol } => {
+                format!("dopri5 rel_tol={rel_tol:e} abs_tol={abs_tol:e}")
+            }
+            Method::Rk4 { step_s } => format!("rk4 step_s={step_s}"),
+        },
+        steps: stats.steps,
+        rejected_steps: stats.rejected,
+        rhs_evaluations: stats.rhs_evals,
+        run_time_ms: 0.0,
+    }
+}
+
 /// The run's warnings, in the order a reader needs them.
 fn warnings(
     sc: &Scenario,
@@ -113,16 +131,16 @@ fn warnings(
     w
 }
 
-/// The summary of a finished run: `v` is the vehicle as the model used it, `miss` the closest
-/// approach to each target.
+/// The summary of a finished run: `v` is the vehicle as the model used it.
 pub fn summarise(
     sc: &Scenario,
     v: &Vehicle,
     tally: &Tally,
-    miss: &[f64],
-    distance_m: f64,
+    progress: &PathProgress,
     solver: SolverSummary,
 ) -> Summary {
+    let miss = &progress.misses_m();
+    let distance_m = progress.distance_m;
     let path = sc.manoeuvre == Manoeuvre::Path;
     let rows = tally.rows;
     let [t_end, r_end_degps, ay_end, steer_end_deg, speed_end_kmh] = tally.end_values;

@@ -192,12 +192,28 @@ const MAGIC: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["magic_formula"])];
 const DOPRI: &[(&str, &[&str])] = &[("solver.method", &["dopri5", "ode45"])];
 
 fn keys() -> Vec<Key> {
+    let groups: [(&str, fn() -> Vec<Key>); 10] = [
+        ("Run", run_keys),
+        ("Wheel pulses", wheel_pulses_keys),
+        ("Manoeuvre", manoeuvre_keys),
+        ("Vehicle", vehicle_keys),
+        ("Vehicle", vehicle_drive_keys),
+        ("Tyre", tyre_keys),
+        ("Suspension", suspension_keys),
+        ("Driver", driver_keys),
+        ("Solver", solver_keys),
+        ("Limits", limits_keys),
+    ];
+    groups
+        .into_iter()
+        .flat_map(|(group, keys)| keys().into_iter().map(move |k| Key { group, ..k }))
+        .collect()
+}
+
+/// The keys of the form group "Run".
+fn run_keys() -> Vec<Key> {
     use Ty::*;
-    let g = |group: &'static str, ks: Vec<Key>| -> Vec<Key> {
-        ks.into_iter().map(|k| Key { group, ..k }).collect()
-    };
-    let mut all = Vec::new();
-    all.extend(g("Run", vec![
+    vec![
         Key::new("name", Text, "Name", "shown in the page and the summary").default(IfAbsent::Text("")),
         Key::new("notes", Notes, "Notes", "free text for people (any JSON); not used by the run"),
         Key::new("model", Choice, "Model", "the vehicle model: 2DOF bicycle (lateral velocity and yaw rate at constant speed) or 4DOF (speed, lateral velocity, yaw rate and roll)")
@@ -218,63 +234,70 @@ fn keys() -> Vec<Key> {
         Key::new("speed_schedule[].t_s", Number, "Time", "time of the point; increasing from point to point").unit("s").at_least(0.0),
         Key::new("speed_schedule[].throttle", Number, "Throttle", "throttle position").within(0.0, 1.0),
         Key::new("speed_schedule[].brake_mpa", Number, "Brake pressure", "brake line pressure, at most vehicle.max_brake_pressure_mpa").unit("MPa").at_least(0.0),
-    ]));
-    all.extend(g(
-        "Wheel pulses",
-        vec![
-            Key::new("wheel_pulses[].wheel", Choice, "Wheel", "the wheel")
-                .required()
-                .options(&[
-                    ("fl", "front left"),
-                    ("fr", "front right"),
-                    ("rl", "rear left"),
-                    ("rr", "rear right"),
-                ]),
-            Key::new(
-                "wheel_pulses[].kind",
-                Choice,
-                "Kind",
-                "a brake pulse (pressure through the brake model) or a drive pulse (a force)",
-            )
+    ]
+}
+
+/// The keys of the form group "Wheel pulses".
+fn wheel_pulses_keys() -> Vec<Key> {
+    use Ty::*;
+    vec![
+        Key::new("wheel_pulses[].wheel", Choice, "Wheel", "the wheel")
             .required()
-            .options(&[("brake", "brake"), ("drive", "drive")]),
-            Key::new(
-                "wheel_pulses[].start_s",
-                Number,
-                "Start",
-                "when the pulse starts",
-            )
-            .unit("s")
-            .required()
-            .at_least(0.0),
-            Key::new(
-                "wheel_pulses[].duration_s",
-                Number,
-                "Duration",
-                "how long it lasts",
-            )
-            .unit("s")
-            .required()
-            .above(0.0),
-            Key::new(
-                "wheel_pulses[].pressure_mpa",
-                Number,
-                "Pressure",
-                "brake line pressure; required for a brake pulse",
-            )
-            .unit("MPa")
-            .within(0.0, 100.0),
-            Key::new(
-                "wheel_pulses[].force_n",
-                Number,
-                "Force",
-                "drive force at the wheel; required for a drive pulse",
-            )
-            .unit("N")
-            .within(0.0, 1e5),
-        ],
-    ));
-    all.extend(g("Manoeuvre", vec![
+            .options(&[
+                ("fl", "front left"),
+                ("fr", "front right"),
+                ("rl", "rear left"),
+                ("rr", "rear right"),
+            ]),
+        Key::new(
+            "wheel_pulses[].kind",
+            Choice,
+            "Kind",
+            "a brake pulse (pressure through the brake model) or a drive pulse (a force)",
+        )
+        .required()
+        .options(&[("brake", "brake"), ("drive", "drive")]),
+        Key::new(
+            "wheel_pulses[].start_s",
+            Number,
+            "Start",
+            "when the pulse starts",
+        )
+        .unit("s")
+        .required()
+        .at_least(0.0),
+        Key::new(
+            "wheel_pulses[].duration_s",
+            Number,
+            "Duration",
+            "how long it lasts",
+        )
+        .unit("s")
+        .required()
+        .above(0.0),
+        Key::new(
+            "wheel_pulses[].pressure_mpa",
+            Number,
+            "Pressure",
+            "brake line pressure; required for a brake pulse",
+        )
+        .unit("MPa")
+        .within(0.0, 100.0),
+        Key::new(
+            "wheel_pulses[].force_n",
+            Number,
+            "Force",
+            "drive force at the wheel; required for a drive pulse",
+        )
+        .unit("N")
+        .within(0.0, 1e5),
+    ]
+}
+
+/// The keys of the form group "Manoeuvre".
+fn manoeuvre_keys() -> Vec<Key> {
+    use Ty::*;
+    vec![
         Key::new("manoeuvre.kind", Choice, "Kind", "the open-loop steer input, or a path of target points driven by the driver").required()
             .options(&[("path", "Drive through targets"), ("constant_steer", "Constant steer"), ("step_steer", "Step steer"), ("sine_steer", "Sine steer"), ("ramp_steer", "Ramp steer"), ("steer_table", "Steer table")]),
         Key::new("manoeuvre.steer_deg", Number, "Road-wheel steer", "road-wheel steer angle").unit("deg").required().within(-45.0, 45.0).suggest(2.0)
@@ -297,256 +320,271 @@ fn keys() -> Vec<Key> {
         Key::new("manoeuvre.points[].steer_deg", Number, "Steer", "road-wheel steer at that time").unit("deg").within(-45.0, 45.0),
         Key::new("manoeuvre.points_m", List, "Path points", "[[x, y], ...]: the first is the start (heading +x), the rest are the targets").required().when(PATH),
         Key::new("manoeuvre.points_m[]", Number, "Coordinate", "x or y of a path point; no point repeats the one before it").unit("m").within(-1e5, 1e5),
-    ]));
-    all.extend(g(
-        "Vehicle",
-        vec![
-            Key::new("vehicle.name", Text, "Name", "shown in the page").default(IfAbsent::Text("")),
-            Key::new(
-                "vehicle.notes",
-                Notes,
-                "Notes",
-                "free text for people (any JSON); not used by the run",
-            ),
-            Key::new("vehicle.mass_kg", Number, "Mass", "total mass")
-                .unit("kg")
-                .required()
-                .above(0.0)
-                .suggest(1200.0),
-            Key::new(
-                "vehicle.izz_kgm2",
-                Number,
-                "Yaw inertia Izz",
-                "yaw moment of inertia",
-            )
-            .unit("kg m²")
-            .required()
-            .above(0.0)
-            .suggest(1500.0),
-            Key::new(
-                "vehicle.ixx_kgm2",
-                Number,
-                "Roll inertia Ixx",
-                "roll moment of inertia of the sprung mass",
-            )
-            .unit("kg m²")
-            .default(IfAbsent::RequiredFor4dof(1.0))
-            .above(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.a_m",
-                Number,
-                "CG to front axle a",
-                "distance from the centre of gravity to the front axle; a + b > 0",
-            )
-            .unit("m")
-            .required()
-            .at_least(0.0)
-            .suggest(1.2),
-            Key::new(
-                "vehicle.b_m",
-                Number,
-                "CG to rear axle b",
-                "distance from the centre of gravity to the rear axle; a + b > 0",
-            )
-            .unit("m")
-            .required()
-            .at_least(0.0)
-            .suggest(1.4),
-            Key::new(
-                "vehicle.track_front_m",
-                Number,
-                "Track front",
-                "front track width",
-            )
-            .unit("m")
-            .default(IfAbsent::RequiredFor4dof(1.0))
-            .above(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.track_rear_m",
-                Number,
-                "Track rear",
-                "rear track width",
-            )
-            .unit("m")
-            .default(IfAbsent::RequiredFor4dof(1.0))
-            .above(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.cg_height_m",
-                Number,
-                "CG height",
-                "height of the centre of gravity; > 0 for the 4dof model",
-            )
-            .unit("m")
-            .default(IfAbsent::RequiredFor4dof(0.0))
-            .at_least(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.roll_centre_front_m",
-                Number,
-                "Roll centre front",
-                "front roll-centre height (ch. 4.3 code)",
-            )
-            .unit("m")
-            .def(0.0)
-            .at_least(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.roll_centre_rear_m",
-                Number,
-                "Roll centre rear",
-                "rear roll-centre height",
-            )
-            .unit("m")
-            .def(0.0)
-            .at_least(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.unsprung_mass_front_kg",
-                Number,
-                "Unsprung mass front",
-                "front unsprung mass; front + rear < mass",
-            )
+    ]
+}
+
+/// The keys of the form group "Vehicle".
+fn vehicle_keys() -> Vec<Key> {
+    use Ty::*;
+    vec![
+        Key::new("vehicle.name", Text, "Name", "shown in the page").default(IfAbsent::Text("")),
+        Key::new(
+            "vehicle.notes",
+            Notes,
+            "Notes",
+            "free text for people (any JSON); not used by the run",
+        ),
+        Key::new("vehicle.mass_kg", Number, "Mass", "total mass")
             .unit("kg")
-            .def(0.0)
-            .at_least(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.unsprung_mass_rear_kg",
-                Number,
-                "Unsprung mass rear",
-                "rear unsprung mass",
-            )
-            .unit("kg")
-            .def(0.0)
-            .at_least(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.unsprung_cg_height_m",
-                Number,
-                "Unsprung CG height",
-                "h_u of eqs 6.1-6.4",
-            )
-            .unit("m")
-            .def(0.0)
-            .at_least(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.steering_ratio",
-                Number,
-                "Steering ratio",
-                "road-wheel angle = steering-wheel angle / ratio",
-            )
-            .def(16.0)
-            .above(0.0),
-            Key::new("vehicle.tyre", Object, "Tyre", "the tyre model, per axle").required(),
-            Key::new(
-                "vehicle.suspension",
-                Object,
-                "Suspension",
-                "roll stiffness and damping per axle (needed by the 4dof model)",
-            ),
-            Key::new(
-                "vehicle.wheel_radius_m",
-                Number,
-                "Wheel radius",
-                "rolling radius (thesis 1060)",
-            )
-            .unit("m")
-            .def(0.29)
+            .required()
             .above(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.brake_gain_nm_per_mpa",
-                Number,
-                "Brake gain",
-                "brake torque per line pressure, each wheel (eq. 3.4)",
-            )
-            .unit("N m/MPa")
-            .def(20.0)
-            .at_least(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.brake_balance_front",
-                Number,
-                "Brake balance front",
-                "share of a common pressure's torque on the front axle",
-            )
-            .def(0.5)
-            .within(0.0, 1.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.max_brake_pressure_mpa",
-                Number,
-                "Max brake pressure",
-                "brake pressure limit (ch. 7)",
-            )
-            .unit("MPa")
-            .def(13.0)
-            .above(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.drive",
-                Choice,
-                "Drive model",
-                "how the rear-wheel drive force is made",
-            )
-            .default(IfAbsent::Text("traction_limit"))
-            .when(FOUR)
-            .options(&[
-                ("traction_limit", "throttle × traction limit (7.1, 7.2)"),
-                ("gain", "drive_gain × throttle / r (3.6, 3.7)"),
-            ]),
-            Key::new(
-                "vehicle.drive_gain_nm",
-                Number,
-                "Drive gain",
-                "drive torque at full throttle; required when vehicle.drive is \"gain\"",
-            )
-            .unit("N m")
-            .above(0.0)
-            .suggest(300.0)
-            .when(&[("model", &["4dof"]), ("vehicle.drive", &["gain"])]),
-            Key::new(
-                "vehicle.road_friction",
-                Number,
-                "Road friction μ",
-                "μ in eq. 7.1 and the friction ellipse",
-            )
-            .def(1.0)
-            .above(0.0),
-            Key::new(
-                "vehicle.rolling_resistance_coeff",
-                Number,
-                "Rolling resistance",
-                "f_r (eq. 7.1 and the 4DOF resistance)",
-            )
-            .def(0.0)
-            .within(0.0, 0.5)
-            .when(FOUR),
-            Key::new(
-                "vehicle.drag_area_m2",
-                Number,
-                "Drag area CdA",
-                "aerodynamic drag 0.6 CdA U²",
-            )
-            .unit("m²")
-            .def(0.0)
-            .at_least(0.0)
-            .when(FOUR),
-            Key::new(
-                "vehicle.friction_ellipse",
-                Boolean,
-                "Friction ellipse",
-                "limit |Fy| by √((μ Fz)² − Fx²)",
-            )
-            .default(IfAbsent::Boolean(false))
-            .when(FOUR),
-        ],
-    ));
-    all.extend(g("Tyre", vec![
+            .suggest(1200.0),
+        Key::new(
+            "vehicle.izz_kgm2",
+            Number,
+            "Yaw inertia Izz",
+            "yaw moment of inertia",
+        )
+        .unit("kg m²")
+        .required()
+        .above(0.0)
+        .suggest(1500.0),
+        Key::new(
+            "vehicle.ixx_kgm2",
+            Number,
+            "Roll inertia Ixx",
+            "roll moment of inertia of the sprung mass",
+        )
+        .unit("kg m²")
+        .default(IfAbsent::RequiredFor4dof(1.0))
+        .above(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.a_m",
+            Number,
+            "CG to front axle a",
+            "distance from the centre of gravity to the front axle; a + b > 0",
+        )
+        .unit("m")
+        .required()
+        .at_least(0.0)
+        .suggest(1.2),
+        Key::new(
+            "vehicle.b_m",
+            Number,
+            "CG to rear axle b",
+            "distance from the centre of gravity to the rear axle; a + b > 0",
+        )
+        .unit("m")
+        .required()
+        .at_least(0.0)
+        .suggest(1.4),
+        Key::new(
+            "vehicle.track_front_m",
+            Number,
+            "Track front",
+            "front track width",
+        )
+        .unit("m")
+        .default(IfAbsent::RequiredFor4dof(1.0))
+        .above(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.track_rear_m",
+            Number,
+            "Track rear",
+            "rear track width",
+        )
+        .unit("m")
+        .default(IfAbsent::RequiredFor4dof(1.0))
+        .above(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.cg_height_m",
+            Number,
+            "CG height",
+            "height of the centre of gravity; > 0 for the 4dof model",
+        )
+        .unit("m")
+        .default(IfAbsent::RequiredFor4dof(0.0))
+        .at_least(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.roll_centre_front_m",
+            Number,
+            "Roll centre front",
+            "front roll-centre height (ch. 4.3 code)",
+        )
+        .unit("m")
+        .def(0.0)
+        .at_least(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.roll_centre_rear_m",
+            Number,
+            "Roll centre rear",
+            "rear roll-centre height",
+        )
+        .unit("m")
+        .def(0.0)
+        .at_least(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.unsprung_mass_front_kg",
+            Number,
+            "Unsprung mass front",
+            "front unsprung mass; front + rear < mass",
+        )
+        .unit("kg")
+        .def(0.0)
+        .at_least(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.unsprung_mass_rear_kg",
+            Number,
+            "Unsprung mass rear",
+            "rear unsprung mass",
+        )
+        .unit("kg")
+        .def(0.0)
+        .at_least(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.unsprung_cg_height_m",
+            Number,
+            "Unsprung CG height",
+            "h_u of eqs 6.1-6.4",
+        )
+        .unit("m")
+        .def(0.0)
+        .at_least(0.0)
+        .when(FOUR),
+    ]
+}
+
+/// The keys of the form group "Vehicle": steering, the tyre and suspension objects, brakes,
+/// drive and resistance.
+fn vehicle_drive_keys() -> Vec<Key> {
+    use Ty::*;
+    vec![
+        Key::new(
+            "vehicle.steering_ratio",
+            Number,
+            "Steering ratio",
+            "road-wheel angle = steering-wheel angle / ratio",
+        )
+        .def(16.0)
+        .above(0.0),
+        Key::new("vehicle.tyre", Object, "Tyre", "the tyre model, per axle").required(),
+        Key::new(
+            "vehicle.suspension",
+            Object,
+            "Suspension",
+            "roll stiffness and damping per axle (needed by the 4dof model)",
+        ),
+        Key::new(
+            "vehicle.wheel_radius_m",
+            Number,
+            "Wheel radius",
+            "rolling radius (thesis 1060)",
+        )
+        .unit("m")
+        .def(0.29)
+        .above(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.brake_gain_nm_per_mpa",
+            Number,
+            "Brake gain",
+            "brake torque per line pressure, each wheel (eq. 3.4)",
+        )
+        .unit("N m/MPa")
+        .def(20.0)
+        .at_least(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.brake_balance_front",
+            Number,
+            "Brake balance front",
+            "share of a common pressure's torque on the front axle",
+        )
+        .def(0.5)
+        .within(0.0, 1.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.max_brake_pressure_mpa",
+            Number,
+            "Max brake pressure",
+            "brake pressure limit (ch. 7)",
+        )
+        .unit("MPa")
+        .def(13.0)
+        .above(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.drive",
+            Choice,
+            "Drive model",
+            "how the rear-wheel drive force is made",
+        )
+        .default(IfAbsent::Text("traction_limit"))
+        .when(FOUR)
+        .options(&[
+            ("traction_limit", "throttle × traction limit (7.1, 7.2)"),
+            ("gain", "drive_gain × throttle / r (3.6, 3.7)"),
+        ]),
+        Key::new(
+            "vehicle.drive_gain_nm",
+            Number,
+            "Drive gain",
+            "drive torque at full throttle; required when vehicle.drive is \"gain\"",
+        )
+        .unit("N m")
+        .above(0.0)
+        .suggest(300.0)
+        .when(&[("model", &["4dof"]), ("vehicle.drive", &["gain"])]),
+        Key::new(
+            "vehicle.road_friction",
+            Number,
+            "Road friction μ",
+            "μ in eq. 7.1 and the friction ellipse",
+        )
+        .def(1.0)
+        .above(0.0),
+        Key::new(
+            "vehicle.rolling_resistance_coeff",
+            Number,
+            "Rolling resistance",
+            "f_r (eq. 7.1 and the 4DOF resistance)",
+        )
+        .def(0.0)
+        .within(0.0, 0.5)
+        .when(FOUR),
+        Key::new(
+            "vehicle.drag_area_m2",
+            Number,
+            "Drag area CdA",
+            "aerodynamic drag 0.6 CdA U²",
+        )
+        .unit("m²")
+        .def(0.0)
+        .at_least(0.0)
+        .when(FOUR),
+        Key::new(
+            "vehicle.friction_ellipse",
+            Boolean,
+            "Friction ellipse",
+            "limit |Fy| by √((μ Fz)² − Fx²)",
+        )
+        .default(IfAbsent::Boolean(false))
+        .when(FOUR),
+    ]
+}
+
+/// The keys of the form group "Tyre".
+fn tyre_keys() -> Vec<Key> {
+    use Ty::*;
+    vec![
         Key::new("vehicle.tyre.kind", Choice, "Tyre model", "linear cornering stiffness, an interpolated table (interp2, appendix A) or the Magic Formula").required()
             .options(&[("linear", "Linear (cornering stiffness)"), ("table", "Table (interp2)"), ("magic_formula", "Magic Formula")]),
         Key::new("vehicle.tyre.cornering_stiffness_front_n_per_rad", Number, "Cornering stiffness front axle", "per axle (both tyres together)").unit("N/rad").required().above(0.0).suggest(60000.0).when(LINEAR),
@@ -565,10 +603,15 @@ fn keys() -> Vec<Key> {
         Key::new("vehicle.tyre.magic_formula.fz_nominal_n", Number, "Nominal load Fz0", "the load at which μ holds").unit("N").required().above(0.0).suggest(3000.0).when(MAGIC),
         Key::new("vehicle.tyre.camber_stiffness_front_n_per_rad", Number, "Camber force coef. front", "HANDSIM's Camber Force Coef., per axle: camber thrust = coefficient × camber").unit("N/rad").def(0.0).within(0.0, 1e7).when(FOUR),
         Key::new("vehicle.tyre.camber_stiffness_rear_n_per_rad", Number, "Camber force coef. rear", "the same for the rear axle").unit("N/rad").def(0.0).within(0.0, 1e7).when(FOUR),
-    ]));
+    ]
+}
+
+/// The keys of the form group "Suspension".
+fn suspension_keys() -> Vec<Key> {
+    use Ty::*;
     let roll_steer = "HANDSIM's Roll Steer Coef.: road-wheel steer per radian of roll (positive = to the left; a left turn rolls the body positive), so a negative front or a positive rear value is roll understeer";
     let camber = "HANDSIM's Wheel Camber w/ roll: camber per radian of roll (positive = top of the wheel leaning left; a wheel leaning with the body has −1)";
-    all.extend(g("Suspension", vec![
+    vec![
         Key::new("vehicle.suspension.spring_rate_front_n_per_m", Number, "Spring rate front", "roll stiffness = roll coefficient × spring rate + anti-roll bar").unit("N/m").def(0.0).at_least(0.0).when(FOUR),
         Key::new("vehicle.suspension.spring_rate_rear_n_per_m", Number, "Spring rate rear", "the same for the rear axle").unit("N/m").def(0.0).at_least(0.0).when(FOUR),
         Key::new("vehicle.suspension.damper_rate_front_ns_per_m", Number, "Damper rate front", "roll damping = roll coefficient × damper rate").unit("N s/m").def(0.0).at_least(0.0).when(FOUR),
@@ -591,8 +634,13 @@ fn keys() -> Vec<Key> {
         Key::new("vehicle.suspension.camber_with_roll_rear", Number, "Camber with roll rear", camber).unit("rad/rad").def(0.0).within(-2.0, 2.0).when(FOUR),
         Key::new("vehicle.suspension.rear_roll_law", Choice, "Rear roll law", "\"ch4.3\": the rear roll stiffness and damping follow the roll-angle-dependent motion ratios of the ch. 4.3 code (seed 927-931); both vanish at zero roll").default(IfAbsent::Text("constant")).when(FOUR)
             .options(&[("constant", "constant"), ("ch4.3", "ch. 4.3 code (roll-dependent ratios)")]),
-    ]));
-    all.extend(g("Driver", vec![
+    ]
+}
+
+/// The keys of the form group "Driver".
+fn driver_keys() -> Vec<Key> {
+    use Ty::*;
+    vec![
         Key::new("driver.kind", Choice, "Driver", "the steering law that drives the path").default(IfAbsent::Text("fuzzy_pilot")).when(PATH)
             .options(crate::driver::KINDS),
         Key::new("driver.fis", Preset("fis"), "Fuzzy system", "a preset under presets/fis/ or the .fis text; needs inputs Error1, Error2, Distance and output SteerAngle").default(IfAbsent::Derived("path-2dof (D1) for 2dof, yaw-control (D2) for 4dof")).when(FUZZY),
@@ -615,57 +663,63 @@ fn keys() -> Vec<Key> {
             .options(&[("rad_per_s", "rad/s"), ("deg_per_s", "deg/s")]),
         Key::new("driver.speed_error_unit", Choice, "SpeedError unit", "SpeedError = U − U_target in this unit").default(IfAbsent::Text("m_per_s")).when(FUZZY_4)
             .options(&[("m_per_s", "m/s"), ("km_per_h", "km/h"), ("fraction", "fraction of the target")]),
-    ]));
-    all.extend(g("Solver", vec![
+    ]
+}
+
+/// The keys of the form group "Solver".
+fn solver_keys() -> Vec<Key> {
+    use Ty::*;
+    vec![
         Key::new("solver.method", Choice, "Method", "Dormand-Prince 5(4) with error control (ode45's method; \"fast\" and \"accurate\" set its tolerances to 1e-3/1e-6 and 1e-9/1e-12), or fixed-step RK4").default(IfAbsent::Text("dopri5"))
             .options(&[("dopri5", "Dormand-Prince 5(4)"), ("ode45", "the same as dopri5"), ("fast", "dopri5 at 1e-3 / 1e-6"), ("accurate", "dopri5 at 1e-9 / 1e-12"), ("rk4", "RK4, fixed step")]),
         Key::new("solver.rel_tol", Number, "Relative tolerance", "dopri5's relative error tolerance").def(1e-6).within(1e-13, 1e-1).when(DOPRI),
         Key::new("solver.abs_tol", Number, "Absolute tolerance", "dopri5's absolute error tolerance").def(1e-9).within(1e-15, 1e-1).when(DOPRI),
         Key::new("solver.step_s", Number, "RK4 step", "the fixed step of RK4").unit("s").def(0.001).within(1e-5, 0.1).when(&[("solver.method", &["rk4"])]),
         Key::new("solver.max_step_s", Number, "Largest step", "the largest step dopri5 may take").unit("s").def(0.1).within(1e-5, 10.0),
-    ]));
-    all.extend(g(
-        "Limits",
-        vec![
-            Key::new(
-                "limits.max_sideslip_deg",
-                Number,
-                "Sideslip limit",
-                "loss of control beyond this body sideslip",
-            )
-            .unit("deg")
-            .def(30.0)
-            .within(1.0, 180.0),
-            Key::new(
-                "limits.max_yaw_rate_degps",
-                Number,
-                "Yaw-rate limit",
-                "loss of control beyond this yaw rate",
-            )
-            .unit("deg/s")
-            .def(180.0)
-            .above(0.0),
-            Key::new(
-                "limits.max_roll_deg",
-                Number,
-                "Roll limit",
-                "loss of control beyond this roll angle",
-            )
-            .unit("deg")
-            .def(15.0)
-            .within(0.1, 90.0),
-            Key::new(
-                "limits.max_path_deviation_m",
-                Number,
-                "Path deviation limit",
-                "loss of control beyond this distance from every segment of the target polyline",
-            )
-            .unit("m")
-            .def(50.0)
-            .above(0.0),
-        ],
-    ));
-    all
+    ]
+}
+
+/// The keys of the form group "Limits".
+fn limits_keys() -> Vec<Key> {
+    use Ty::*;
+    vec![
+        Key::new(
+            "limits.max_sideslip_deg",
+            Number,
+            "Sideslip limit",
+            "loss of control beyond this body sideslip",
+        )
+        .unit("deg")
+        .def(30.0)
+        .within(1.0, 180.0),
+        Key::new(
+            "limits.max_yaw_rate_degps",
+            Number,
+            "Yaw-rate limit",
+            "loss of control beyond this yaw rate",
+        )
+        .unit("deg/s")
+        .def(180.0)
+        .above(0.0),
+        Key::new(
+            "limits.max_roll_deg",
+            Number,
+            "Roll limit",
+            "loss of control beyond this roll angle",
+        )
+        .unit("deg")
+        .def(15.0)
+        .within(0.1, 90.0),
+        Key::new(
+            "limits.max_path_deviation_m",
+            Number,
+            "Path deviation limit",
+            "loss of control beyond this distance from every segment of the target polyline",
+        )
+        .unit("m")
+        .def(50.0)
+        .above(0.0),
+    ]
 }
 
 /// The schema, built once.

@@ -191,8 +191,11 @@ const TABLE: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["table"])];
 const MAGIC: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["magic_formula"])];
 const DOPRI: &[(&str, &[&str])] = &[("solver.method", &["dopri5", "ode45"])];
 
+/// A form group's name and the function that lists its keys.
+type Group = (&'static str, fn() -> Vec<Key>);
+
 fn keys() -> Vec<Key> {
-    let groups: [(&str, fn() -> Vec<Key>); 10] = [
+    let groups: [Group; 10] = [
         ("Run", run_keys),
         ("Wheel pulses", wheel_pulses_keys),
         ("Manoeuvre", manoeuvre_keys),

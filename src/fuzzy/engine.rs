@@ -495,12 +495,7 @@ impl Engine {
             } else {
                 let ix = &self.ante_padded[r * arity..(r + 1) * arity];
                 if and_prod {
-                    // (D1's three inputs and D2's six unrolled: the same products in order)
-                    match arity {
-                        3 => product_of::<3>(ix, mu),
-                        6 => product_of::<6>(ix, mu),
-                        _ => ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize]),
-                    }
+                    ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
                 } else {
                     ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
                 }
@@ -848,13 +843,6 @@ impl TermIndex {
     }
 }
 
-/// The product of `mu` at the `N` indices `ix` (`ix.len()` == N), left to right from 1.
-#[inline(always)]
-fn product_of<const N: usize>(ix: &[u32], mu: &[f64]) -> f64 {
-    let ix: &[u32; N] = ix.try_into().expect("a rule has `arity` entries");
-    ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
-}
-
 /// max(a, b) for an `a` that is never NaN, written so that it compiles to the vector max
 /// instruction (f64::max's NaN handling keeps loops scalar); a NaN `b` is dropped, as by f64::max.
 #[inline(always)]
@@ -909,25 +897,9 @@ fn for_each_bit(mask: &[u64], mut f: impl FnMut(usize)) {
 /// Defuzzifies a sampled set as MATLAB's defuzz.m / fuzzy.c; None when the set's area is zero.
 pub fn defuzz(method: Defuzz, x: &[f64], mu: &[f64]) -> Option<f64> {
     if matches!(method, Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum) {
-        // MATLAB: sum(x .* mu) / sum(mu) (not trapz). Both sums in four interleaved partial
-        // sums: a single running sum waits on each addition's latency (the sums are the
-        // evaluation's critical path: six outputs of D2 at every controller step); the
-        // rounding differs from one running sum by a few ulp of the result
-        let (mut total, mut num) = ([0.0f64; 4], [0.0f64; 4]);
-        let (xc, mc) = (x.chunks_exact(4), mu.chunks_exact(4));
-        let (xr, mr) = (xc.remainder(), mc.remainder());
-        for (a, b) in xc.zip(mc) {
-            for l in 0..4 {
-                total[l] += b[l];
-                num[l] += a[l] * b[l];
-            }
-        }
-        for (l, (a, b)) in xr.iter().zip(mr).enumerate() {
-            total[l] += b;
-            num[l] += a * b;
-        }
-        let total = (total[0] + total[1]) + (total[2] + total[3]);
-        let num = (num[0] + num[1]) + (num[2] + num[3]);
+        // MATLAB: sum(x .* mu) / sum(mu) (not trapz)
+        let total: f64 = mu.iter().sum();
+        let num: f64 = x.iter().zip(mu).map(|(a, b)| a * b).sum();
         return (total > 0.0).then(|| num / total);
     }
     let total: f64 = mu.iter().sum();

@@ -7,7 +7,7 @@
 //! whole integration and stores every step in Vec-backed outputs.
 
 use crate::math as m;
-use crate::models::{State, IPSI, IR, IU, IV, IX, IY, NX};
+use crate::models::{State, NX};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Method {
@@ -60,38 +60,17 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
+/// y + h * sum(c * k) over the `terms` (c, k), state by state.
 #[inline]
 fn comb(y: &State, h: f64, terms: &[(f64, &State)]) -> State {
-    comb_on(&ALL, y, h, terms)
-}
-
-/// `comb` on the states `idx` (the others as in `y`).
-#[inline(always)]
-fn comb_on<const N: usize>(idx: &[usize; N], y: &State, h: f64, terms: &[(f64, &State)]) -> State {
     let mut out = *y;
     for &(c, k) in terms {
-        for &i in idx {
+        for i in 0..NX {
             out[i] += h * c * k[i];
         }
     }
     out
 }
-
-/// The states a model moves. The others have a derivative of exactly 0, so every step leaves
-/// them as they are (y + h * 0 = y) and adds exactly 0 to the error norm: the steps need not
-/// compute them, and the results are the same bits as integrating all.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Moving {
-    #[default]
-    All,
-    /// X, Y, yaw, U, V and r: the 2DOF car, which does not roll. (Its speed U is constant
-    /// too, but it is carried: six contiguous states pair up into 2-wide vector operations,
-    /// five do not. −1.6 % instructions per FS 45 km/h 2DOF run; without U, −1.0 %.)
-    Planar,
-}
-
-const ALL: [usize; NX] = [0, 1, 2, 3, 4, 5, 6, 7];
-const PLANAR: [usize; 6] = [IX, IY, IPSI, IU, IV, IR];
 
 /// Dense output of the last accepted step (4th-order continuous extension of dopri5).
 #[derive(Clone, Copy, Debug)]
@@ -128,7 +107,6 @@ pub struct Integrator {
     k1: Option<State>,
     pub h_max: f64,
     /// the states the dopri5 steps integrate
-    moving: Moving,
     // the state `advance_to` integrates (set by `start`): time, state, last accepted step
     t: f64,
     y: State,
@@ -153,17 +131,10 @@ impl Integrator {
             after_change: false,
             k1: None,
             h_max,
-            moving: Moving::All,
             t: 0.0,
             y: [0.0; NX],
             dense: None,
         }
-    }
-
-    /// Integrate only the states `moving` names: the caller's right-hand side must give
-    /// exactly 0 for the others (see `Moving`).
-    pub fn set_moving(&mut self, moving: Moving) {
-        self.moving = moving;
     }
 
     /// Forget the FSAL derivative (call when the inputs change discontinuously).
@@ -303,27 +274,6 @@ impl Integrator {
         span: f64,
         dense_after: f64,
     ) -> Result<(f64, State), String> {
-        match self.moving {
-            Moving::All => self.dopri5_step_on(&ALL, f, t, y, t_stop, span, dense_after),
-            Moving::Planar => self.dopri5_step_on(&PLANAR, f, t, y, t_stop, span, dense_after),
-        }
-    }
-
-    /// `dopri5_step` computing the states `idx` (in increasing order, so that the error norm
-    /// adds the same terms in the same order as on all states).
-    #[allow(clippy::too_many_arguments)]
-    #[inline(always)]
-    fn dopri5_step_on<const N: usize, F: FnMut(f64, &State) -> State>(
-        &mut self,
-        idx: &[usize; N],
-        f: &mut F,
-        t: f64,
-        y: &State,
-        t_stop: f64,
-        span: f64,
-        dense_after: f64,
-    ) -> Result<(f64, State), String> {
-        let comb = |y: &State, h: f64, terms: &[(f64, &State)]| comb_on(idx, y, h, terms);
         let Method::Dopri5 {
             rel_tol: rtol,
             abs_tol: atol,
@@ -402,13 +352,12 @@ impl Integrator {
             let k7 = f(t + h, &y1);
             self.stats.rhs_evals += 6;
             let mut err = 0.0;
-            for &i in idx {
+            for i in 0..NX {
                 let e = h
                     * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
                 let sc = atol + rtol * y[i].abs().max(y1[i].abs());
                 err += m::sq(e / sc);
             }
-            // (the mean over all NX states, the unmoved ones adding 0)
             let err = (err / NX as f64).sqrt();
             if !err.is_finite() {
                 self.stats.rejected += 1;
@@ -551,69 +500,6 @@ mod tests {
             s.steps
         );
         assert!(worst < 1e-5, "worst error {worst}");
-    }
-
-    /// On a right-hand side whose derivatives of U, phi and p are 0 (a bicycle-like car
-    /// driven by a controller's held input, with its kinematics), the steps on the planar
-    /// states give the same bits as the steps on all: every sample's state, the dense output
-    /// read between steps, and the step counts.
-    #[test]
-    fn planar_steps_are_the_steps_on_all_states() {
-        let rhs = |u: f64| {
-            move |_: f64, y: &State| {
-                let mut d = [0.0; NX];
-                let (s, c) = m::sin_cos(y[IPSI]);
-                d[IX] = y[IU] * c - y[IV] * s;
-                d[IY] = y[IU] * s + y[IV] * c;
-                d[IPSI] = y[IR];
-                let slip_f = u - (y[IV] + 1.2 * y[IR]) / y[IU];
-                let slip_r = -(y[IV] - 1.4 * y[IR]) / y[IU];
-                let (ff, fr) = (
-                    9000.0 * m::atan(8.0 * slip_f),
-                    9900.0 * m::atan(8.0 * slip_r),
-                );
-                d[IV] = (ff + fr) / 250.0 - y[IR] * y[IU];
-                d[IR] = (1.2 * ff - 1.4 * fr) / 150.0;
-                d
-            }
-        };
-        let method = Method::Dopri5 {
-            rel_tol: 1e-6,
-            abs_tol: 1e-9,
-        };
-        let run = |moving: Moving| {
-            let mut integ = Integrator::new(method, 0.1);
-            integ.set_moving(moving);
-            let mut y: State = [0.0; NX];
-            y[IU] = 15.0;
-            integ.start(0.0, y);
-            let mut seen = Vec::new();
-            let mut f = rhs(0.0);
-            for k in 0..900 {
-                let t = 0.01 * k as f64;
-                // the input changes every third sample, and jumps; the samples between are
-                // read from the dense output
-                if k % 3 == 0 {
-                    f = rhs(0.08 * (0.05 * k as f64).sin() + 0.03 * (k % 7) as f64);
-                    integ.inputs_changed();
-                    integ.offer_derivative(t, f(t, &y));
-                }
-                let t_stop = 0.01 * (3 * (k / 3 + 1)) as f64;
-                y = integ.advance_to(&mut f, t + 0.01, t_stop).unwrap();
-                seen.push(y.map(f64::to_bits));
-            }
-            (seen, integ.stats)
-        };
-        let (all, all_stats) = run(Moving::All);
-        let (planar, planar_stats) = run(Moving::Planar);
-        assert!(
-            all_stats.steps > 300 && all_stats.rejected > 0,
-            "{all_stats:?}"
-        );
-        assert_eq!(all_stats, planar_stats);
-        for (k, (a, p)) in all.iter().zip(&planar).enumerate() {
-            assert_eq!(a, p, "sample {k}");
-        }
     }
 
     #[test]

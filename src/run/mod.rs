@@ -15,7 +15,7 @@ use crate::math as m;
 use crate::models::{Aux, BodyState, State, IPHI, IPSI, IU, NX};
 use crate::results::{Columns, Recorder, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
-use crate::solver::{Integrator, Moving};
+use crate::solver::Integrator;
 use path::PathProgress;
 pub use summary::loss_of_control;
 
@@ -101,7 +101,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
     };
     let mut x: State = [0.0; NX];
     x[IU] = sc.speed_mps;
-    let mut integ = start_integrator(sc, caps, x);
+    let mut integ = start_integrator(sc, x);
     let mut progress = PathProgress::new(sc);
     let mut tally = Tally {
         end_reason: "time_limit",
@@ -244,12 +244,8 @@ fn ends_here(
 }
 
 /// The integrator of a run, started at state `x`.
-fn start_integrator(sc: &Scenario, caps: crate::models::Capabilities, x: State) -> Integrator {
+fn start_integrator(sc: &Scenario, x: State) -> Integrator {
     let mut integ = Integrator::new(sc.solver, sc.max_step_s);
-    if !caps.roll {
-        // a car that does not roll leaves roll and roll rate where they are
-        integ.set_moving(Moving::Planar);
-    }
     integ.start(0.0, x);
     integ
 }

@@ -9,49 +9,9 @@ pub struct Columns {
     pub data: Vec<Vec<f64>>,
 }
 
-/// Column buffers given back by dropped `Columns`, for the next `Columns::new` on this thread,
-/// within `SPARE_MAX_F64` values (8 MB) in all. A process that makes run after run (a benchmark,
-/// `handsim report`, the page's worker) then writes its channels into memory it already has.
-/// Freed, a run's ~1 MB of columns went back to the system (glibc trims the top of its heap) and
-/// the next run faulted it in again a page at a time: ~225 of the FS 4DOF run's 245 page faults,
-/// 2-4 % of its time in a warm process.
-const SPARE_MAX_F64: usize = 1 << 20;
-thread_local! {
-    static SPARE: std::cell::RefCell<Vec<Vec<f64>>> = const { std::cell::RefCell::new(Vec::new()) };
-}
-
-impl Drop for Columns {
-    fn drop(&mut self) {
-        // (try_with: nothing to keep while the thread itself is going away)
-        let _ = SPARE.try_with(|spare| {
-            let mut spare = spare.borrow_mut();
-            let mut held: usize = spare.iter().map(|c| c.capacity()).sum();
-            for mut c in self.data.drain(..) {
-                if held + c.capacity() <= SPARE_MAX_F64 {
-                    held += c.capacity();
-                    c.clear();
-                    spare.push(c);
-                }
-            }
-        });
-    }
-}
-
 impl Columns {
     pub fn new(names: Vec<&'static str>, capacity: usize) -> Self {
-        let data = names
-            .iter()
-            .map(|_| {
-                // a spare buffer if this thread has one (none while it is going away)
-                let mut c = SPARE
-                    .try_with(|spare| spare.borrow_mut().pop())
-                    .ok()
-                    .flatten()
-                    .unwrap_or_default();
-                c.reserve_exact(capacity);
-                c
-            })
-            .collect();
+        let data = names.iter().map(|_| Vec::with_capacity(capacity)).collect();
         Columns { names, data }
     }
     /// A `Recorder` that fills these columns row by row.
@@ -223,35 +183,6 @@ pub struct Summary {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn dropped_columns_are_reused_empty_and_within_the_bound() {
-        // on a thread of its own: the spare buffers are per thread
-        std::thread::spawn(|| {
-            let mut c = Columns::new(vec!["a", "b"], 100);
-            c.data[0].extend([1.0, 2.0]);
-            c.data[1].extend([3.0, 4.0]);
-            let kept: Vec<*const f64> = c.data.iter().map(|v| v.as_ptr()).collect();
-            drop(c);
-            let c = Columns::new(vec!["x", "y"], 50);
-            assert_eq!(c.rows(), 0);
-            assert!(c.data.iter().all(|v| v.is_empty() && v.capacity() >= 50));
-            // the same buffers (taken back last first)
-            let mut again: Vec<*const f64> = c.data.iter().map(|v| v.as_ptr()).collect();
-            again.reverse();
-            assert_eq!(again, kept);
-            drop(c);
-            // a column beyond the bound is not kept
-            drop(Columns::new(vec!["a"], SPARE_MAX_F64 + 1));
-            SPARE.with(|s| {
-                let s = s.borrow();
-                assert_eq!(s.len(), 1);
-                assert!(s.iter().map(|v| v.capacity()).sum::<usize>() <= SPARE_MAX_F64);
-            });
-        })
-        .join()
-        .unwrap();
-    }
 
     #[test]
     fn recorder_columns_hold_every_row_in_order() {

@@ -7,7 +7,7 @@
 //! passes.
 
 use super::*;
-use crate::tyre::{Axle, ForceLine, TableSlip, Tyre, TyreTable, WheelSlip};
+use crate::tyre::{Axle, ForceLine, WheelSlip};
 
 pub const SPEC: ModelSpec = ModelSpec {
     name: "4dof",
@@ -97,67 +97,26 @@ fn transfer_with_rear_roll(
     }
 }
 
-/// The slip part of each axle's tyre look-up, taken once per evaluation; the load passes ask it
-/// for each wheel's force line and moment.
-trait AxleSections {
-    fn line(&self, axle: usize, fz_n: f64) -> ForceLine;
-    fn moment(&self, axle: usize, fz_n: f64) -> f64;
-}
-
-/// Any tyre, through `Tyre::at_slip`.
-impl AxleSections for [WheelSlip<'_>; 2] {
-    #[inline(always)]
-    fn line(&self, axle: usize, fz_n: f64) -> ForceLine {
-        self[axle].force_line(fz_n)
-    }
-    #[inline(always)]
-    fn moment(&self, axle: usize, fz_n: f64) -> f64 {
-        self[axle].moment_nm(fz_n)
-    }
-}
-
-/// Table tyres directly: the same calls `WheelSlip` makes for them, without its dispatch in
-/// the loop.
-impl AxleSections for ([&TyreTable; 2], [TableSlip; 2]) {
-    #[inline(always)]
-    fn line(&self, axle: usize, fz_n: f64) -> ForceLine {
-        self.1[axle].force_line(self.0[axle], fz_n)
-    }
-    #[inline(always)]
-    fn moment(&self, axle: usize, fz_n: f64) -> f64 {
-        self.1[axle].moment_nm(self.0[axle], fz_n)
-    }
-}
-
-/// Four-degree-of-freedom model: U, V, r and roll phi, with per-wheel loads, with the vehicle's
-/// terms given (`Model` holds them).
+/// The model's right-hand side, with the vehicle's terms given.
 #[inline]
 fn roll_4dof(v: &Vehicle, k: &VehicleTerms, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
-    match &v.tyre {
-        Tyre::Table { front, rear } => roll_4dof_on(v, k, x, u, aux, |af, ar| {
-            (
-                [front, rear],
-                [
-                    front.at_slip(af.to_degrees()),
-                    rear.at_slip(ar.to_degrees()),
-                ],
-            )
-        }),
-        tyre => roll_4dof_on(v, k, x, u, aux, |af, ar| {
-            [tyre.at_slip(Axle::Front, af), tyre.at_slip(Axle::Rear, ar)]
-        }),
-    }
+    roll_4dof_on(v, k, x, u, aux, |af, ar| {
+        [
+            v.tyre.at_slip(Axle::Front, af),
+            v.tyre.at_slip(Axle::Rear, ar),
+        ]
+    })
 }
 
 /// `roll_4dof` with the tyres' slip sections made by `sections(front slip, rear slip)` (rad).
 #[inline(always)]
-fn roll_4dof_on<S: AxleSections>(
+fn roll_4dof_on<'t>(
     v: &Vehicle,
     k: &VehicleTerms,
     x: &State,
     u: &Inputs,
     aux: Option<&mut Aux>,
-    sections: impl FnOnce(f64, f64) -> S,
+    sections: impl FnOnce(f64, f64) -> [WheelSlip<'t>; 2],
 ) -> State {
     let (phi, p) = (x[IPHI], x[IP]);
     // divisions by the mass and inertias as products (as in the 2DOF model)
@@ -209,7 +168,7 @@ fn roll_4dof_on<S: AxleSections>(
             if raw[i] <= 0.0 {
                 return ForceLine::lifted(raw[i]);
             }
-            let mut l = sections.line(i / 2, raw[i]);
+            let mut l = sections[i / 2].force_line(raw[i]);
             l.force_n += camber_fy[i / 2];
             if v.friction_ellipse {
                 // |Fy| <= sqrt((mu Fz)^2 - Fx^2): the tangent of the capped force
@@ -268,8 +227,8 @@ fn roll_4dof_on<S: AxleSections>(
     let fxb = (bxs[FL] + bxs[FR]) + (bxs[RL] + bxs[RR]);
     // the tyres' self-aligning moments (C5's algnmof), summed per axle like the forces
     let mz_tyres = if v.tyre.has_aligning_moment() {
-        (sections.moment(0, fz[FL]) + sections.moment(0, fz[FR]))
-            + (sections.moment(1, fz[RL]) + sections.moment(1, fz[RR]))
+        (sections[0].moment_nm(fz[FL]) + sections[0].moment_nm(fz[FR]))
+            + (sections[1].moment_nm(fz[RL]) + sections[1].moment_nm(fz[RR]))
     } else {
         0.0
     };

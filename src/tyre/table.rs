@@ -1,13 +1,9 @@
-//! Tyre lateral force models: linear (cornering stiffness per axle), tables interpolated
-//! bilinearly like MATLAB's `interp2` (thesis 3.1-3.3, appendix A), and a Pacejka Magic Formula.
-//!
-//! Sign convention (ISO, GUIDE): a positive slip angle gives a positive (leftward) force. Tables
-//! printed with the opposite convention (Dunlop D8) are mirrored when loaded.
+//! Tyre tables (appendix A): read from their files, interpolated bilinearly like MATLAB's
+//! `interp2` with the point clamped into the table, and split into a slip part and a load part
+//! for the 4DOF model's load passes.
 
-use crate::math as m;
+use super::G_MPS2;
 use serde::{Deserialize, Serialize};
-
-pub const G_MPS2: f64 = 9.81;
 
 /// What a table's values are.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -52,8 +48,8 @@ fn one() -> f64 {
 /// indirection per look-up instead of two.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Grid {
-    data: Vec<f64>,
-    cols: usize,
+    pub(super) data: Vec<f64>,
+    pub(super) cols: usize,
 }
 
 impl Grid {
@@ -82,18 +78,18 @@ pub struct TyreTable {
     /// with `odd_part` on a slip grid symmetric about 0: the odd part (forces) or even part
     /// (cornering stiffness) of the table, precomputed once, so one look-up replaces two
     /// (interpolation commutes with the reflection on a symmetric grid)
-    sym_values: Option<Grid>,
+    pub(super) sym_values: Option<Grid>,
     /// `values` as a flat grid (the look-ups use this)
-    grid: Grid,
+    pub(super) grid: Grid,
     /// the spacing of the slip and load grids (for their brackets)
-    slip_spacing: Spacing,
-    load_spacing: Spacing,
+    pub(super) slip_spacing: Spacing,
+    pub(super) load_spacing: Spacing,
     /// the aligning-moment table (ISO sign: opposing the slip), and its odd part on a symmetric
     /// grid; None where the table has none or the vehicle does not use it
     pub moment: Option<(Grid, Option<Grid>)>,
     /// set on a table reduced to one load (`at_load`) whose load lies outside the original
     /// table: every look-up reports clamping, as the original's would
-    load_clamped: bool,
+    pub(super) load_clamped: bool,
 }
 
 fn strictly_increasing(v: &[f64]) -> bool {
@@ -316,150 +312,9 @@ impl TyreTable {
 
 /// dF/dalpha (N/rad) at zero slip of a tabulated force `f(slip_deg)`: the central difference
 /// over +-0.5 deg (a table's grid is about 1 deg).
-fn slope_at_zero_slip(f: impl Fn(f64) -> f64) -> f64 {
+pub(super) fn slope_at_zero_slip(f: impl Fn(f64) -> f64) -> f64 {
     let h = 0.5;
     (f(h) - f(-h)) / (2.0 * h) * (180.0 / std::f64::consts::PI)
-}
-
-/// A tyre table reduced to one wheel load (`TyreTable::at_load`): force and aligning moment as
-/// functions of the slip alone, for a model whose wheel loads never change (2DOF). A look-up
-/// gives the reduced table's values to rounding (the same brackets and symmetry rules,
-/// `SlipCurve::at` mirrors `TableSlip::lookup` for one load; each interval is held as its line,
-/// `lines_of`) without the general look-up's load part and its dispatch; tests:
-/// `reduced_to_one_load_matches_the_full_table`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SlipCurve {
-    /// the table's slip grid, degrees, and its spacing
-    slip_deg: Vec<f64>,
-    slip_spacing: Spacing,
-    /// the grid's first and last slip, degrees (read at every look-up)
-    slip_range_deg: (f64, f64),
-    mode: SlipMode,
-    /// the values are cornering stiffness per degree (times the slip gives the force)
-    per_deg: bool,
-    /// the values on the slip grid at the load (in `Symmetric` mode the odd (force) or even
-    /// (cornering stiffness) part, otherwise the table as printed), as the line
-    /// `[intercept, slope]` of each interval (`lines_of`)
-    force: Vec<[f64; 2]>,
-    /// the aligning moment likewise (its odd part in `Symmetric` mode); None without one
-    moment: Option<Vec<[f64; 2]>>,
-    /// the load lies outside the original table: every look-up reports clamping
-    load_clamped: bool,
-    load_n: f64,
-}
-
-/// A `SlipCurve` look-up: one tyre's force and aligning moment (0 without a moment table).
-#[derive(Clone, Copy, Debug)]
-pub struct CurvePoint {
-    pub force_n: f64,
-    pub moment_nm: f64,
-    /// the slip (or the table's load) was clamped into the table
-    pub clamped: bool,
-    /// the wheel load the curve holds, N
-    pub fz_n: f64,
-}
-
-impl SlipCurve {
-    /// The curve of `table` at wheel load `fz_n`, N.
-    pub fn new(table: &TyreTable, fz_n: f64) -> SlipCurve {
-        let t = table.at_load(fz_n);
-        let mode = if t.sym_values.is_some() {
-            SlipMode::Symmetric
-        } else if t.odd_part {
-            SlipMode::OddPart
-        } else {
-            SlipMode::AsPrinted
-        };
-        let row = |g: &Grid| lines_of(&g.data[..t.slip_deg.len()], &t.slip_deg, &t.slip_spacing);
-        SlipCurve {
-            force: row(t.sym_values.as_ref().unwrap_or(&t.grid)),
-            // on a symmetric grid the odd part of the moment exists with the force's
-            moment: t
-                .moment
-                .as_ref()
-                .map(|(mv, odd)| row(odd.as_ref().unwrap_or(mv))),
-            per_deg: t.quantity == TableQuantity::CorneringStiffnessNPerDeg,
-            slip_spacing: t.slip_spacing.clone(),
-            mode,
-            load_clamped: t.load_clamped,
-            load_n: t.load_n[0],
-            slip_range_deg: (t.slip_deg[0], t.slip_deg[t.slip_deg.len() - 1]),
-            slip_deg: t.slip_deg,
-        }
-    }
-
-    /// The wheel load the curve holds, N.
-    pub fn load_n(&self) -> f64 {
-        self.load_n
-    }
-
-    pub fn has_moment(&self) -> bool {
-        self.moment.is_some()
-    }
-
-    /// `at`, not inlined: for the general look-up path (`Tyre::at_slip`), where inlining it
-    /// would grow the 4DOF right-hand side that never takes it (the 2DOF model calls `at`).
-    #[inline(never)]
-    pub fn at_outlined(&self, slip_deg: f64) -> CurvePoint {
-        self.at(slip_deg)
-    }
-
-    /// Force and moment at slip `slip_deg`: `TableSlip`'s look-up on a table of one load,
-    /// written out (its brackets and symmetry rules; its interpolation to rounding).
-    #[inline(always)]
-    pub fn at(&self, slip_deg: f64) -> CurvePoint {
-        let g = &self.slip_deg;
-        let (lo, hi) = self.slip_range_deg;
-        let s = slip_deg.clamp(lo, hi);
-        let mut clamped = s != slip_deg || self.load_clamped;
-        // the interval's line at x: one product and one sum after the index, where the
-        // interpolation between the interval's ends waits for its fraction (x - v[j]) / width
-        // (the look-up is on the chain from one solver stage to the next: see `lines_of`)
-        let lerp = |v: &[[f64; 2]], (j, x): (usize, f64)| v[j][0] + v[j][1] * x;
-        let scaled = |v: f64, by: f64| if self.per_deg { v * by } else { v };
-        let (force_n, moment_nm) = match self.mode {
-            SlipMode::Symmetric => {
-                // looked up at |slip| and signed, so left and right mirror exactly
-                let a = s.abs();
-                let at = (segment_of_magnitude(g, &self.slip_spacing, slip_deg, a), a);
-                let signed = |v: f64| if s < 0.0 { -v } else { v };
-                let f = lerp(&self.force, at);
-                (
-                    if self.per_deg { f * s } else { signed(f) },
-                    self.moment.as_ref().map_or(0.0, |m| signed(lerp(m, at))),
-                )
-            }
-            SlipMode::OddPart => {
-                // the half difference of the look-ups at s and -s
-                let neg = (-s).clamp(lo, hi);
-                clamped |= neg != -s;
-                let (at, neg_at) = (
-                    (segment(g, &self.slip_spacing, s).0, s),
-                    (segment(g, &self.slip_spacing, neg).0, neg),
-                );
-                let f = 0.5
-                    * (scaled(lerp(&self.force, at), s) - scaled(lerp(&self.force, neg_at), -s));
-                let m = self
-                    .moment
-                    .as_ref()
-                    .map_or(0.0, |m| 0.5 * (lerp(m, at) - lerp(m, neg_at)));
-                (f, m)
-            }
-            SlipMode::AsPrinted => {
-                let at = (segment(g, &self.slip_spacing, s).0, s);
-                (
-                    scaled(lerp(&self.force, at), s),
-                    self.moment.as_ref().map_or(0.0, |m| lerp(m, at)),
-                )
-            }
-        };
-        CurvePoint {
-            force_n,
-            moment_nm,
-            clamped,
-            fz_n: self.load_n,
-        }
-    }
 }
 
 /// The linear interpolation of `values` on the sorted grid `v` as one line per interval,
@@ -469,7 +324,7 @@ impl SlipCurve {
 /// path: a 2DOF solver stage's slip -> force -> derivative -> next stage chain; there the
 /// interpolation's fraction, (x - v[j]) / width, waited for the load of v[j] after the index.
 /// Lengthening that chain by about 20 cycles slowed the FS 45 km/h 2DOF run by 5.2 %.
-fn lines_of(values: &[f64], v: &[f64], sp: &Spacing) -> Vec<[f64; 2]> {
+pub(super) fn lines_of(values: &[f64], v: &[f64], sp: &Spacing) -> Vec<[f64; 2]> {
     (0..v.len() - 1)
         .map(|j| {
             let slope = (values[j + 1] - values[j]) * sp.inv_width[j];
@@ -484,7 +339,7 @@ fn lines_of(values: &[f64], v: &[f64], sp: &Spacing) -> Vec<[f64; 2]> {
 /// uniform (tyre tables nearly always are), then corrected by walking, so any sorted grid
 /// gives the index a search would.
 #[inline(always)]
-fn segment(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64) {
+pub(super) fn segment(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64) {
     let scale = sp.scale;
     let n = v.len();
     // (x - v[0]) * scale lies in [0, n - 1]: converted through u32, which needs none of the
@@ -501,7 +356,7 @@ fn segment(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64) {
 /// chain) then need neither the clamp nor the shift by the grid's first point, while the walk
 /// still tests the guess against `a`, so the index is `segment`'s.
 #[inline(always)]
-fn segment_of_magnitude(v: &[f64], sp: &Spacing, x: f64, a: f64) -> usize {
+pub(super) fn segment_of_magnitude(v: &[f64], sp: &Spacing, x: f64, a: f64) -> usize {
     let n = v.len();
     // (x - v[0]) * scale with v[0] = -v[n-1]: |x| * scale + (n - 1) / 2; for an even n the
     // guess may be one short, and the walk below steps it on
@@ -650,7 +505,7 @@ impl ForceLine {
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum SlipMode {
+pub(super) enum SlipMode {
     Symmetric,
     OddPart,
     AsPrinted,
@@ -785,11 +640,11 @@ fn symmetric_part(rows: &[Vec<f64>], s: f64) -> Grid {
 
 /// What a bracket needs of a sorted grid besides its points.
 #[derive(Clone, Debug, PartialEq)]
-struct Spacing {
+pub(super) struct Spacing {
     /// (n - 1) / (last - first): multiplies x - first into a first guess of the bracket index
-    scale: f64,
+    pub(super) scale: f64,
     /// 1 / (v[i+1] - v[i]) of every interval
-    inv_width: Vec<f64>,
+    pub(super) inv_width: Vec<f64>,
 }
 
 impl Spacing {
@@ -823,235 +678,10 @@ fn bracket(v: &[f64], sp: &Spacing, x: f64) -> (usize, f64, bool) {
     (i, t, false)
 }
 
-/// Pacejka Magic Formula (lateral): Fy = D sin(C atan(B a - E (B a - atan(B a)))), a in rad,
-/// D = mu * Fz * (1 + load_sensitivity * (Fz - fz_nominal) / fz_nominal).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MagicFormula {
-    pub b: f64,
-    pub c: f64,
-    pub mu: f64,
-    pub e: f64,
-    #[serde(default)]
-    pub load_sensitivity: f64,
-    pub fz_nominal_n: f64,
-}
-
-impl MagicFormula {
-    pub fn lateral_force_n(&self, slip_rad: f64, fz_n: f64) -> f64 {
-        self.peak_n(fz_n) * self.shape(slip_rad)
-    }
-
-    /// sin(C atan(B a - E (B a - atan(B a)))): the part that depends on the slip only
-    pub fn shape(&self, slip_rad: f64) -> f64 {
-        let ba = self.b * slip_rad;
-        m::sin(self.c * m::atan(ba - self.e * (ba - m::atan(ba))))
-    }
-
-    /// D, the peak force, N
-    pub fn peak_n(&self, fz_n: f64) -> f64 {
-        self.mu
-            * fz_n
-            * (1.0 + self.load_sensitivity * (fz_n - self.fz_nominal_n) / self.fz_nominal_n)
-    }
-
-    /// dD/dFz
-    pub fn peak_slope(&self, fz_n: f64) -> f64 {
-        self.mu
-            * (1.0 + self.load_sensitivity * (2.0 * fz_n - self.fz_nominal_n) / self.fz_nominal_n)
-    }
-}
-
-/// The tyre model of a vehicle (the same tyre on all four wheels unless a rear table is given).
-// one Tyre per vehicle, never in a collection: its size does not matter, and boxing the tables
-// would add an indirection to every look-up in the right-hand side
-#[allow(clippy::large_enum_variant)]
-#[derive(Clone, Debug, PartialEq)]
-pub enum Tyre {
-    /// cornering stiffness per axle (both tyres together), N/rad
-    Linear {
-        front_n_per_rad: f64,
-        rear_n_per_rad: f64,
-    },
-    Table {
-        front: TyreTable,
-        rear: TyreTable,
-    },
-    Magic(MagicFormula),
-    /// tables reduced to fixed wheel loads (`Tyre::at_fixed_loads`), one curve per axle
-    FixedLoad {
-        front: SlipCurve,
-        rear: SlipCurve,
-    },
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Axle {
-    Front,
-    Rear,
-}
-
-/// A wheel's slip fixed, its load not yet (from `Tyre::at_slip`).
-#[derive(Clone, Copy, Debug)]
-pub enum WheelSlip<'a> {
-    /// linear tyre: the force does not depend on the load
-    Force(f64),
-    Table(&'a TyreTable, TableSlip),
-    /// Magic Formula shape factor (times the peak force D(Fz))
-    Shape(&'a MagicFormula, f64),
-    /// a tyre at its fixed load: force and moment there (asked at another load, the same)
-    Fixed(CurvePoint),
-}
-
-impl WheelSlip<'_> {
-    /// Self-aligning moment of one tyre at load `fz_n`, N m (tables with moments only).
-    #[inline]
-    pub fn moment_nm(&self, fz_n: f64) -> f64 {
-        match self {
-            WheelSlip::Table(t, s) => s.moment_nm(t, fz_n),
-            WheelSlip::Fixed(p) => {
-                debug_assert_eq!(fz_n, p.fz_n, "a fixed-load tyre asked at another load");
-                p.moment_nm
-            }
-            _ => 0.0,
-        }
-    }
-
-    /// Force of one tyre at load `fz_n`, and whether the point was clamped into a table.
-    #[inline]
-    pub fn force_n(&self, fz_n: f64) -> (f64, bool) {
-        match self {
-            WheelSlip::Force(f) => (*f, false),
-            WheelSlip::Table(t, s) => s.force_n(t, fz_n),
-            WheelSlip::Shape(m, k) => (m.peak_n(fz_n.max(0.0)) * k, false),
-            WheelSlip::Fixed(p) => {
-                debug_assert_eq!(fz_n, p.fz_n, "a fixed-load tyre asked at another load");
-                (p.force_n, p.clamped)
-            }
-        }
-    }
-
-    /// `force_n` with the line it lies on in the load (`ForceLine`).
-    #[inline]
-    pub fn force_line(&self, fz_n: f64) -> ForceLine {
-        match self {
-            WheelSlip::Force(f) => ForceLine {
-                force_n: *f,
-                slope: 0.0,
-                fz_n,
-                lo_n: f64::NEG_INFINITY,
-                hi_n: f64::INFINITY,
-                clamped: false,
-            },
-            WheelSlip::Table(t, s) => s.force_line(t, fz_n),
-            // exact at the fixed load only (the models that solve for loads never hold one)
-            WheelSlip::Fixed(p) => ForceLine {
-                force_n: p.force_n,
-                slope: 0.0,
-                fz_n,
-                lo_n: p.fz_n,
-                hi_n: p.fz_n,
-                clamped: p.clamped,
-            },
-            // D(Fz) is quadratic in the load: its tangent, exact at fz_n only
-            WheelSlip::Shape(m, k) => {
-                let fz = fz_n.max(0.0);
-                ForceLine {
-                    force_n: m.peak_n(fz) * k,
-                    slope: if fz_n > 0.0 {
-                        m.peak_slope(fz) * k
-                    } else {
-                        0.0
-                    },
-                    fz_n,
-                    lo_n: fz_n,
-                    hi_n: fz_n,
-                    clamped: false,
-                }
-            }
-        }
-    }
-}
-
-impl Tyre {
-    /// Lateral force of ONE tyre on `axle`, N, at slip `slip_rad` and load `fz_n`; the flag says
-    /// whether the point fell outside a table and was clamped.
-    #[inline]
-    pub fn wheel_force_n(&self, axle: Axle, slip_rad: f64, fz_n: f64) -> (f64, bool) {
-        self.at_slip(axle, slip_rad).force_n(fz_n)
-    }
-
-    /// Whether the tyres have aligning moments (a table with moments that the vehicle uses).
-    #[inline]
-    pub fn has_aligning_moment(&self) -> bool {
-        match self {
-            Tyre::Table { front, rear } => front.moment.is_some() || rear.moment.is_some(),
-            Tyre::FixedLoad { front, rear } => front.has_moment() || rear.has_moment(),
-            _ => false,
-        }
-    }
-
-    /// This tyre with its tables reduced to fixed wheel loads (front, rear; N), for a model
-    /// whose loads never change (see `TyreTable::at_load`); other kinds are returned as they are.
-    pub fn at_fixed_loads(&self, front_n: f64, rear_n: f64) -> Tyre {
-        match self {
-            Tyre::Table { front, rear } => Tyre::FixedLoad {
-                front: SlipCurve::new(front, front_n),
-                rear: SlipCurve::new(rear, rear_n),
-            },
-            other => other.clone(),
-        }
-    }
-
-    /// The slip-only part of `wheel_force_n`, for repeated look-ups at changing loads.
-    #[inline]
-    pub fn at_slip(&self, axle: Axle, slip_rad: f64) -> WheelSlip<'_> {
-        match self {
-            Tyre::Linear {
-                front_n_per_rad,
-                rear_n_per_rad,
-            } => {
-                let c = if axle == Axle::Front {
-                    *front_n_per_rad
-                } else {
-                    *rear_n_per_rad
-                };
-                WheelSlip::Force(0.5 * c * slip_rad)
-            }
-            Tyre::Table { front, rear } => {
-                let t = if axle == Axle::Front { front } else { rear };
-                WheelSlip::Table(t, t.at_slip(slip_rad.to_degrees()))
-            }
-            Tyre::Magic(m) => WheelSlip::Shape(m, m.shape(slip_rad)),
-            Tyre::FixedLoad { front, rear } => WheelSlip::Fixed(
-                (if axle == Axle::Front { front } else { rear }).at_outlined(slip_rad.to_degrees()),
-            ),
-        }
-    }
-
-    /// Cornering stiffness of one tyre (N/rad) at load `fz_n`, at zero slip.
-    pub fn wheel_cornering_stiffness_n_per_rad(&self, axle: Axle, fz_n: f64) -> f64 {
-        match self {
-            Tyre::Table { front, rear } => {
-                (if axle == Axle::Front { front } else { rear }).cornering_stiffness_n_per_rad(fz_n)
-            }
-            Tyre::FixedLoad { front, rear } => {
-                let c = if axle == Axle::Front { front } else { rear };
-                debug_assert_eq!(fz_n, c.load_n(), "a fixed-load tyre asked at another load");
-                slope_at_zero_slip(|a| c.at(a).force_n)
-            }
-            _ => {
-                let h = 1e-4;
-                (self.wheel_force_n(axle, h, fz_n).0 - self.wheel_force_n(axle, -h, fz_n).0)
-                    / (2.0 * h)
-            }
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::tyre::{MagicFormula, SlipCurve};
 
     fn table() -> TyreTable {
         let f = TyreTableFile {

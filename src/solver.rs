@@ -289,16 +289,7 @@ impl Integrator {
             }
         };
         if self.h <= 0.0 {
-            // initial step (Hairer's simple estimate)
-            let sc = |i: usize| atol + rtol * y[i].abs();
-            let d0 = (0..NX).map(|i| m::sq(y[i] / sc(i))).sum::<f64>().sqrt();
-            let d1 = (0..NX).map(|i| m::sq(k1[i] / sc(i))).sum::<f64>().sqrt();
-            self.h = if d0 < 1e-5 || d1 < 1e-5 || !d1.is_finite() {
-                1e-6
-            } else {
-                0.01 * d0 / d1
-            };
-            self.h = self.h.min(self.h_max);
+            self.h = initial_step(y, &k1, rtol, atol).min(self.h_max);
         }
         let first_after_change = std::mem::take(&mut self.after_change);
         if first_after_change && self.h_restart > 0.0 {
@@ -367,28 +358,8 @@ impl Integrator {
             }
             if err <= 1.0 {
                 let t_end = if last { t_stop } else { t + h };
-                self.dense = (t_end > dense_after).then(|| {
-                    let ydiff: State = std::array::from_fn(|i| y1[i] - y[i]);
-                    let bspl: State = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
-                    Dense {
-                        t0: t,
-                        h,
-                        r: [
-                            *y,
-                            ydiff,
-                            bspl,
-                            std::array::from_fn(|i| ydiff[i] - h * k7[i] - bspl[i]),
-                            std::array::from_fn(|i| {
-                                h * (D1 * k1[i]
-                                    + D3 * k3[i]
-                                    + D4 * k4[i]
-                                    + D5 * k5[i]
-                                    + D6 * k6[i]
-                                    + D7 * k7[i])
-                            }),
-                        ],
-                    }
-                });
+                self.dense = (t_end > dense_after)
+                    .then(|| dense(t, h, y, &y1, [&k1, &k3, &k4, &k5, &k6, &k7]));
                 self.k1 = Some(k7);
                 self.stats.steps += 1;
                 let fac_free = (0.9 * m::inv_fifth_root(err.max(1e-10))).clamp(0.2, 10.0);
@@ -421,6 +392,38 @@ impl Integrator {
                 rejected_last = true;
             }
         }
+    }
+}
+
+/// Hairer's simple estimate of a first step from (y, y' = k1).
+fn initial_step(y: &State, k1: &State, rtol: f64, atol: f64) -> f64 {
+    let sc = |i: usize| atol + rtol * y[i].abs();
+    let d0 = (0..NX).map(|i| m::sq(y[i] / sc(i))).sum::<f64>().sqrt();
+    let d1 = (0..NX).map(|i| m::sq(k1[i] / sc(i))).sum::<f64>().sqrt();
+    if d0 < 1e-5 || d1 < 1e-5 || !d1.is_finite() {
+        1e-6
+    } else {
+        0.01 * d0 / d1
+    }
+}
+
+/// The 4th-order continuous extension of the dopri5 step from (t, y) over h to y1, with its
+/// stages k1, k3, k4, k5, k6, k7.
+fn dense(t: f64, h: f64, y: &State, y1: &State, [k1, k3, k4, k5, k6, k7]: [&State; 6]) -> Dense {
+    let ydiff: State = std::array::from_fn(|i| y1[i] - y[i]);
+    let bspl: State = std::array::from_fn(|i| h * k1[i] - ydiff[i]);
+    Dense {
+        t0: t,
+        h,
+        r: [
+            *y,
+            ydiff,
+            bspl,
+            std::array::from_fn(|i| ydiff[i] - h * k7[i] - bspl[i]),
+            std::array::from_fn(|i| {
+                h * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * k7[i])
+            }),
+        ],
     }
 }
 

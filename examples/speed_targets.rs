@@ -7,7 +7,7 @@
 //! bracketed by a fixed workload that has nothing to do with the simulation (eight independent
 //! multiply-add chains over a small table, like the runs' arithmetic and look-ups), and a run
 //! counts as "uncontended" when the workload just before and just after it ran within 10 % of
-//! its fastest time in the session. The selection is made on the workload, never on the run's
+//! its fastest time in this invocation. The selection is made on the workload, never on the run's
 //! own time, so it does not pick the lucky runs.
 //!
 //! Prints figures; asserts nothing.

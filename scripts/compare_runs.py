@@ -4,8 +4,8 @@
     python3 scripts/compare_runs.py A/profile_run B/profile_run [...] --preset NAME [--pairs 150]
 
 This VM's speed swings up to 1.8x within minutes, and one binary timed against a byte-identical
-copy of itself came out 0.94-0.98x over 25-150 alternating rounds (docs/benchmarks.md, seventh
-session). So the builds are interleaved finely: each pair runs every build once, in shuffled
+copy of itself came out 0.94-0.98x over 25-150 alternating rounds. So the builds are
+interleaved finely: each pair runs every build once, in shuffled
 order, for a short invocation (the fastest of 5 runs), and the figures are the lower quantiles
 of those fastest runs, which the slow phases touch least, and the median of the per-pair ratio
 to the first build. Differences under about 2-3 % are not resolved; instruction counts

@@ -10,7 +10,7 @@
 //! imp(max_k w_k, mu) exactly, since min and prod are monotone in w), so a call costs
 //! O(rules + terms * points) and allocates nothing.
 
-use super::fis::{AggMethod, AndMethod, Defuzz, Fis, FisType, ImpMethod, OrMethod};
+use super::fis::{AggMethod, Defuzz, Fis, FisType, ImpMethod};
 
 /// What happened in one evaluation; bit j refers to output j (or input j), up to 64.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -18,119 +18,58 @@ pub struct EvalStatus {
     pub no_rule_fired: u64,
     pub out_of_range: u64,
 }
-
-const NO_SLOT: u32 = u32::MAX;
-
-/// One input's terms for the fuzzification: its range, its membership functions, where its
-/// memberships sit in `Engine::in_mu`, the rule masks (`words` u64 each) of its terms and of
-/// the rules free on it, which terms can be != 0 where (`TermIndex`), and the terms whose
-/// stored membership the last evaluation of the input set (the others hold 0, complement 1).
-struct InputTerms {
-    range: [f64; 2],
-    mfs: Vec<super::membership::MembershipFn>,
-    off: usize,
-    term_rules: Vec<u64>,
-    free_rules: Vec<u64>,
-    index: TermIndex,
-    live: u64,
-}
-
-/// One output's sampled sets and what its last evaluation left (one struct per output, so
-/// that an evaluation reaches all of it through one index).
-struct OutputSets {
-    /// sample abscissae
-    grid: Vec<f64>,
-    /// per term: membership at the grid (Mamdani)
-    samples: Vec<Vec<f64>>,
-    /// per term: the index range where the sampled set is > 0 (outside it a positive
-    /// consequent adds nothing to a max or sum aggregate)
-    support: Vec<(usize, usize)>,
-    /// per term: the centroid of the term's sampled set (None if the set is empty or the
-    /// method is not a weighted average). With the product implication it is also the
-    /// centroid of w times the set, for any w > 0: the output when that term is the only
-    /// consequent that fired, as it is for D2's four brake pressures at nearly every step
-    term_centroid: Vec<Option<f64>>,
-    /// the aggregate set, and the index range of it that may be non-zero
-    agg: Vec<f64>,
-    dirty: (usize, usize),
-    /// the aggregate the last call did not sample because one consequent fired (its slot and
-    /// strength); `last_aggregated` samples it when asked
-    single: Option<(usize, f64)>,
-    /// this output's part of `Engine::level` and of `Engine::touched`
-    level: (usize, usize),
-    touched: (usize, usize),
-    /// the middle of the range (the output when no rule fires)
-    mid: f64,
-}
-
-/// One rule as its evaluation reads it: its weight, whether it is an OR rule, its span of
-/// `Engine::ante` (OR rules; AND rules read their `arity` padded entries), and its span of
-/// `Engine::cons_sel` (its consequents on the outputs asked for).
-#[derive(Clone, Copy, Debug)]
-struct RulePlan {
-    weight: f64,
-    ante: (u32, u32),
-    sel: (u32, u32),
-    or: bool,
-}
-
-/// One consequent of a rule on an output asked for: where its slot's level and touched bit
-/// are (in `Engine::level` / `Engine::touched`), and the output.
-#[derive(Clone, Copy, Debug)]
-struct ConsRef {
-    level: u32,
-    word: u32,
-    bit: u32,
-    out: u32,
-}
+use super::aggregation::OutputSets;
+use super::defuzz::defuzz;
+use super::fuzzify::{InputTerms, TermIndex};
+use super::rules::{clear_words, for_each_bit, max_num, ConsRef, RulePlan, NO_SLOT};
 
 pub struct Engine {
-    fis: Fis,
-    points: usize,
+    pub(super) fis: Fis,
+    pub(super) points: usize,
     /// per output: its sampled sets and the state of its last evaluation
-    outs: Vec<OutputSets>,
+    pub(super) outs: Vec<OutputSets>,
     // the rules compiled to flat arrays (built once): antecedent entries (index into `in_mu`;
     // a negated antecedent indexes the complement 1 - mu, stored after the memberships), each
     // rule's span of them in its `RulePlan`
-    ante: Vec<u32>,
+    pub(super) ante: Vec<u32>,
     /// the same, every rule padded to `arity` entries with the index of a constant 1
     /// (1 * mu == mu and min(1, mu) == mu exactly, for mu in [0, 1])
-    ante_padded: Vec<u32>,
-    arity: usize,
+    pub(super) ante_padded: Vec<u32>,
+    pub(super) arity: usize,
     /// per rule: what its evaluation needs, in one place
-    plans: Vec<RulePlan>,
-    n_in_terms: usize,
+    pub(super) plans: Vec<RulePlan>,
+    pub(super) n_in_terms: usize,
     /// [rule * outputs + j]: the slot of the rule's consequent on output j (slot k is term k,
     /// slot terms + k its negation), NO_SLOT if none; and the consequents on the outputs
     /// `relevant` was built for (`cons_sel[plans[r].sel]`), where `fire_rules` raises their levels
-    cons_slot: Vec<u32>,
-    cons_sel: Vec<ConsRef>,
+    pub(super) cons_slot: Vec<u32>,
+    pub(super) cons_sel: Vec<ConsRef>,
     // rule sets as bit masks of `words` u64 each: per input term, the rules that name it
     // (not negated); per input, the rules that do not name it or name it negated. A rule can
     // fire only if, on every input, it is in the mask of a term with membership != 0 or in
     // the free mask (AND rules: a factor 0 makes the product and the minimum exactly 0)
-    words: usize,
-    active: Vec<u64>,
+    pub(super) words: usize,
+    pub(super) active: Vec<u64>,
     /// scratch: the rules that can fire on one input
-    can: Vec<u64>,
+    pub(super) can: Vec<u64>,
     /// per output: the rules with a consequent there
-    out_rules: Vec<u64>,
+    pub(super) out_rules: Vec<u64>,
     /// per input: what its fuzzification needs (one struct per input, reached through one
     /// index)
-    inputs: Vec<InputTerms>,
+    pub(super) inputs: Vec<InputTerms>,
     // scratch, reused every call
-    in_mu: Vec<f64>,
-    firing: Vec<f64>,
+    pub(super) in_mu: Vec<f64>,
+    pub(super) firing: Vec<f64>,
     /// per output (its part is `OutputSets::level` / `touched`): the largest firing strength
     /// of each consequent slot, and which slots the current call has set, as bits
-    level: Vec<f64>,
-    touched: Vec<u64>,
-    grouped: bool,
+    pub(super) level: Vec<f64>,
+    pub(super) touched: Vec<u64>,
+    pub(super) grouped: bool,
     /// the outputs `relevant` was built for, the rules with a consequent on one of them and
     /// the inputs those rules name (the others need not be evaluated for these outputs)
-    relevant_for: Option<u64>,
-    relevant: Vec<u64>,
-    relevant_inputs: u64,
+    pub(super) relevant_for: Option<u64>,
+    pub(super) relevant: Vec<u64>,
+    pub(super) relevant_inputs: u64,
 }
 
 impl Engine {
@@ -382,142 +321,6 @@ impl Engine {
         (&o.grid, &o.agg)
     }
 
-    /// The rules that can contribute to the outputs in `wanted`, and the inputs they name.
-    fn select_rules(&mut self, wanted: u64) {
-        if self.relevant_for == Some(wanted) {
-            return;
-        }
-        let (words, n_out) = (self.words, self.fis.outputs.len());
-        all_rules(&mut self.relevant, self.fis.rules.len());
-        if n_out < 64 && wanted & ((1u64 << n_out) - 1) != (1u64 << n_out) - 1 {
-            for w in 0..words {
-                self.relevant[w] = (0..n_out)
-                    .filter(|j| wanted & (1 << j) != 0)
-                    .fold(0, |m, j| m | self.out_rules[j * words + w]);
-            }
-        }
-        self.relevant_inputs = 0;
-        for (r, rule) in self.fis.rules.iter().enumerate() {
-            if self.relevant[r / 64] & (1 << (r % 64)) != 0 {
-                for (i, &a) in rule.antecedent.iter().enumerate() {
-                    if a != 0 {
-                        self.relevant_inputs |= 1 << i;
-                    }
-                }
-            }
-        }
-        self.cons_sel.clear();
-        let n_out = self.outs.len();
-        for r in 0..self.plans.len() {
-            let start = self.cons_sel.len() as u32;
-            for (j, &slot) in self.cons_slot[r * n_out..(r + 1) * n_out]
-                .iter()
-                .enumerate()
-            {
-                if slot != NO_SLOT && wanted & (1 << j) != 0 {
-                    let slot = slot as usize;
-                    self.cons_sel.push(ConsRef {
-                        level: (self.outs[j].level.0 + slot) as u32,
-                        word: (self.outs[j].touched.0 + slot / 64) as u32,
-                        bit: (slot % 64) as u32,
-                        out: j as u32,
-                    });
-                }
-            }
-            self.plans[r].sel = (start, self.cons_sel.len() as u32);
-        }
-        self.relevant_for = Some(wanted);
-    }
-
-    /// Firing strengths of the rules that can contribute to the outputs in `wanted` (the
-    /// others 0); returns the inputs out of their range and (Mamdani, max aggregation) the
-    /// outputs with a strength > 0, as bits. With max aggregation each rule's strength also
-    /// raises the level of its consequent's slot on every output asked for to the largest
-    /// strength there (the levels are 0 between calls: `eval_outputs` resets the slots a call
-    /// sets; strengths are >= 0, so the max keeps exactly the fired ones, and a NaN strength
-    /// is dropped by f64::max); `touched` marks the slots set.
-    fn fire_rules(&mut self, x: &[f64], wanted: u64) -> (u64, u64) {
-        self.select_rules(wanted);
-        let mut oor = 0u64;
-        let n = self.n_in_terms;
-        let words = self.words;
-        // only the rules the last call evaluated can have a strength != 0
-        let firing = &mut self.firing;
-        for_each_bit(&self.active, |r| firing[r] = 0.0);
-        // per input: the memberships, and the rules that can fire on it (those that name a
-        // term with membership != 0, or are free on the input); only they are evaluated, the
-        // others are exactly 0 (an AND rule with a zero membership: the product and the
-        // minimum are 0)
-        copy_words(&mut self.active, &self.relevant);
-        let (mu_pos, mu_neg) = self.in_mu.split_at_mut(n);
-        for (i, (inp, &xi)) in self.inputs.iter_mut().zip(x).enumerate() {
-            if xi < inp.range[0] || xi > inp.range[1] {
-                oor |= 1 << i;
-            }
-            // an input no selected rule names: every selected rule is free on it
-            if self.relevant_inputs & (1 << i) == 0 {
-                continue;
-            }
-            let nt = inp.mfs.len();
-            let mu = (
-                &mut mu_pos[inp.off..inp.off + nt],
-                &mut mu_neg[inp.off..inp.off + nt],
-            );
-            // the mask loops unrolled for the usual sizes (up to 128 rules)
-            match words {
-                1 => fuzzify_input::<1>(inp, xi, mu, &mut self.can, &mut self.active),
-                2 => fuzzify_input::<2>(inp, xi, mu, &mut self.can, &mut self.active),
-                _ => fuzzify_input::<0>(inp, xi, mu, &mut self.can, &mut self.active),
-            }
-        }
-        let and_prod = self.fis.and_method == AndMethod::Prod;
-        let or_probor = self.fis.or_method == OrMethod::Probor;
-        let (mu, ante) = (&self.in_mu, &self.ante);
-        let arity = self.arity;
-        let plans = &self.plans;
-        let levels = self.grouped && self.fis.kind == FisType::Mamdani;
-        let cons = &self.cons_sel;
-        let (level, touched) = (&mut self.level, &mut self.touched);
-        let mut fired_out = 0u64;
-        // each rule combines its antecedents in order; AND rules over the padded layout
-        for_each_bit(&self.active, |r| {
-            let plan = &plans[r];
-            let acc = if plan.or {
-                let (a, b) = plan.ante;
-                ante[a as usize..b as usize].iter().fold(0.0f64, |acc, &i| {
-                    let m = mu[i as usize];
-                    if or_probor {
-                        acc + m - acc * m
-                    } else {
-                        acc.max(m)
-                    }
-                })
-            } else {
-                let ix = &self.ante_padded[r * arity..(r + 1) * arity];
-                if and_prod {
-                    ix.iter().fold(1.0, |acc, &i| acc * mu[i as usize])
-                } else {
-                    ix.iter().fold(1.0f64, |acc, &i| acc.min(mu[i as usize]))
-                }
-            };
-            let w = acc * plan.weight;
-            self.firing[r] = w;
-            if levels {
-                let (a, b) = plan.sel;
-                for c in &cons[a as usize..b as usize] {
-                    let l = &mut level[c.level as usize];
-                    // (the level is never NaN: a NaN strength is dropped, as f64::max drops it)
-                    *l = max_num(*l, w);
-                    touched[c.word as usize] |= 1 << c.bit;
-                    if w > 0.0 {
-                        fired_out |= 1 << c.out;
-                    }
-                }
-            }
-        });
-        (oor, fired_out)
-    }
-
     /// Evaluates the system at `x` (one value per input) into `out` (one per output).
     pub fn eval(&mut self, x: &[f64], out: &mut [f64]) -> EvalStatus {
         self.eval_outputs(x, out, !0)
@@ -683,269 +486,6 @@ impl Engine {
             out_of_range,
         }
     }
-}
-
-/// One input's memberships (and their complements) into the `in_mu` slices, and the rules that
-/// can fire on it (the rules free on it, and those naming a term != 0) ANDed into `active`.
-/// Only the terms `index` says can be != 0 at the input's value are evaluated; those the last
-/// evaluation set and this one does not are set to 0 (complement 1), which is what their
-/// membership functions give there, so the slices hold every term's membership after the call.
-/// `W` is the number of words of a rule mask, fixed at compile time for the usual sizes so
-/// that the mask loops unroll into registers, or 0: `can.len()` (the scratch mask) at run time.
-#[inline(always)]
-fn fuzzify_input<const W: usize>(
-    inp: &mut InputTerms,
-    xi: f64,
-    (mu_pos, mu_neg): (&mut [f64], &mut [f64]),
-    can: &mut [u64],
-    active: &mut [u64],
-) {
-    let words = if W == 0 { can.len() } else { W };
-    let (can, active) = (&mut can[..words], &mut active[..words]);
-    can.copy_from_slice(&inp.free_rules[..words]);
-    let (mfs, masks) = (&inp.mfs, &inp.term_rules);
-    let mut set = |k: usize, mu: f64, can: &mut [u64]| {
-        mu_pos[k] = mu;
-        mu_neg[k] = 1.0 - mu;
-        // a branch: in a closed loop the inputs move little between calls, so which terms
-        // are 0 is predictable
-        if mu != 0.0 {
-            for (c, &r) in can.iter_mut().zip(&masks[k * words..(k + 1) * words]) {
-                *c |= r;
-            }
-        }
-    };
-    match inp.index.candidates(xi) {
-        Some(cand) => {
-            let mut gone = inp.live & !cand;
-            while gone != 0 {
-                set(gone.trailing_zeros() as usize, 0.0, can);
-                gone &= gone - 1;
-            }
-            inp.live = cand;
-            let mut m = cand;
-            while m != 0 {
-                let k = m.trailing_zeros() as usize;
-                set(k, mfs[k].eval(xi), can);
-                m &= m - 1;
-            }
-        }
-        None => {
-            for (k, mf) in mfs.iter().enumerate() {
-                set(k, mf.eval(xi), can);
-            }
-        }
-    }
-    for (a, &c) in active.iter_mut().zip(can.iter()) {
-        *a &= c;
-    }
-}
-
-/// Which terms of one input can have a membership != 0 at a value. An input's terms are
-/// mostly triangles and trapezoids with bounded supports, of which few are != 0 at any value
-/// (3.6 of D1's 17 on average in a closed loop): the ends of the supports cut the line into
-/// open intervals and the cut points themselves, and each of those has, as bits, the terms
-/// whose closed support (`MembershipFn::support`) meets it, plus every term without one.
-/// Outside its support a term's membership is exactly 0, so evaluating the candidates only
-/// gives the same memberships as evaluating all.
-struct TermIndex {
-    /// the supports' ends, sorted, distinct
-    cuts: Vec<f64>,
-    /// the candidates on (cuts[k - 1], cuts[k]), k in 0..=cuts.len() (unbounded at the ends)
-    open: Vec<u64>,
-    /// the candidates at cuts[k]
-    at_cut: Vec<u64>,
-    all: u64,
-    /// more than 64 terms: not indexed (every call evaluates them all)
-    indexed: bool,
-    /// the interval the last value fell in (`candidates`' guess for the next)
-    last: usize,
-}
-
-impl TermIndex {
-    fn new(terms: &[super::fis::Term]) -> TermIndex {
-        let n = terms.len();
-        let all = if n >= 64 { !0 } else { (1u64 << n) - 1 };
-        let sup: Vec<Option<(f64, f64)>> = terms.iter().map(|t| t.mf.support()).collect();
-        let mut cuts: Vec<f64> = sup
-            .iter()
-            .flatten()
-            .flat_map(|&(lo, hi)| [lo, hi])
-            .collect();
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup_by(|a, b| a == b);
-        let meets = |lo_ok: &dyn Fn(f64, f64) -> bool| -> u64 {
-            sup.iter()
-                .enumerate()
-                .filter(|(_, s)| s.is_none_or(|(lo, hi)| lo_ok(lo, hi)))
-                .fold(0, |m, (k, _)| m | 1 << k)
-        };
-        let edge = |k: usize| {
-            (
-                if k == 0 {
-                    f64::NEG_INFINITY
-                } else {
-                    cuts[k - 1]
-                },
-                cuts.get(k).copied().unwrap_or(f64::INFINITY),
-            )
-        };
-        let (open, at_cut) = if n <= 64 {
-            (
-                (0..=cuts.len())
-                    .map(|k| {
-                        let (l, r) = edge(k);
-                        meets(&|lo, hi| lo < r && hi > l)
-                    })
-                    .collect(),
-                cuts.iter()
-                    .map(|&c| meets(&|lo, hi| lo <= c && c <= hi))
-                    .collect(),
-            )
-        } else {
-            (Vec::new(), Vec::new())
-        };
-        TermIndex {
-            cuts,
-            open,
-            at_cut,
-            all,
-            indexed: n <= 64,
-            last: 0,
-        }
-    }
-
-    /// The terms that can be != 0 at `x` (every term for a NaN); None: not indexed.
-    #[inline(always)]
-    fn candidates(&mut self, x: f64) -> Option<u64> {
-        if !self.indexed {
-            return None;
-        }
-        if x.is_nan() {
-            return Some(self.all);
-        }
-        // k = the first cut >= x. In a closed loop an input moves little between calls, so
-        // the last call's k is checked first (two compares) before the binary search, whose
-        // chain of dependent loads and compares was a sixth of D1's evaluation time
-        let cuts = &self.cuts;
-        let k = self.last;
-        let fits = (k == 0 || cuts[k - 1] < x) && cuts.get(k).is_none_or(|&c| c >= x);
-        let k = if fits {
-            k
-        } else {
-            cuts.partition_point(|&c| c < x)
-        };
-        self.last = k;
-        Some(match self.cuts.get(k) {
-            Some(&c) if c == x => self.at_cut[k],
-            _ => self.open[k],
-        })
-    }
-}
-
-/// max(a, b) for an `a` that is never NaN, written so that it compiles to the vector max
-/// instruction (f64::max's NaN handling keeps loops scalar); a NaN `b` is dropped, as by f64::max.
-#[inline(always)]
-fn max_num(a: f64, b: f64) -> f64 {
-    if b > a {
-        b
-    } else {
-        a
-    }
-}
-
-/// Sets the words of a (usually one-word) bit set to 0, without a call to memset for one word.
-#[inline(always)]
-fn clear_words(mask: &mut [u64]) {
-    match mask {
-        [w] => *w = 0,
-        _ => mask.iter_mut().for_each(|w| *w = 0),
-    }
-}
-
-/// `dst.copy_from_slice(src)` for the usual one- or two-word rule masks without a call to
-/// memcpy.
-#[inline(always)]
-fn copy_words(dst: &mut [u64], src: &[u64]) {
-    match (dst, src) {
-        ([d], [s]) => *d = *s,
-        ([d0, d1], [s0, s1]) => (*d0, *d1) = (*s0, *s1),
-        (dst, src) => dst.copy_from_slice(src),
-    }
-}
-
-/// Sets the bits of rules 0..n.
-fn all_rules(mask: &mut [u64], n: usize) {
-    for (w, m) in mask.iter_mut().enumerate() {
-        let left = n.saturating_sub(w * 64);
-        *m = if left >= 64 { !0 } else { (1u64 << left) - 1 };
-    }
-}
-
-/// Calls `f` with the index of every set bit of `mask`, in increasing order.
-#[inline]
-fn for_each_bit(mask: &[u64], mut f: impl FnMut(usize)) {
-    for (w, &word) in mask.iter().enumerate() {
-        let mut m = word;
-        while m != 0 {
-            f(w * 64 + m.trailing_zeros() as usize);
-            m &= m - 1;
-        }
-    }
-}
-
-/// Defuzzifies a sampled set as MATLAB's defuzz.m / fuzzy.c; None when the set's area is zero.
-pub fn defuzz(method: Defuzz, x: &[f64], mu: &[f64]) -> Option<f64> {
-    if matches!(method, Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum) {
-        // MATLAB: sum(x .* mu) / sum(mu) (not trapz)
-        let total: f64 = mu.iter().sum();
-        let num: f64 = x.iter().zip(mu).map(|(a, b)| a * b).sum();
-        return (total > 0.0).then(|| num / total);
-    }
-    let total: f64 = mu.iter().sum();
-    if total <= 0.0 {
-        return None;
-    }
-    Some(match method {
-        Defuzz::Bisector => {
-            let mut acc = 0.0;
-            let mut k = 0;
-            for (i, &m) in mu.iter().enumerate() {
-                acc += m;
-                k = i;
-                if acc >= total / 2.0 {
-                    break;
-                }
-            }
-            x[k]
-        }
-        // mom, som, lom (the weighted averages returned above)
-        _ => {
-            let max = mu.iter().cloned().fold(f64::MIN, f64::max);
-            let at_max = x.iter().zip(mu).filter(|(_, &m)| m == max).map(|(&a, _)| a);
-            match method {
-                Defuzz::Mom => {
-                    let (s, n) = at_max.fold((0.0, 0usize), |(s, n), a| (s + a, n + 1));
-                    s / n as f64
-                }
-                // defuzz.m: smallest / largest of maximum by absolute value
-                Defuzz::Som => at_max.fold(f64::NAN, |b, a| {
-                    if b.is_nan() || a.abs() < b.abs() {
-                        a
-                    } else {
-                        b
-                    }
-                }),
-                _ => at_max.fold(f64::NAN, |b, a| {
-                    if b.is_nan() || a.abs() > b.abs() {
-                        a
-                    } else {
-                        b
-                    }
-                }),
-            }
-        }
-    })
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@
 //! slashes or spaces such as `VL[SPEEDY]`, `%`/`#` comments, Windows line endings) and reports
 //! every problem of a file at once, each with its 1-based line number.
 
-use super::membership::MembershipFn;
+use super::terms::MembershipFn;
 use std::fmt::Write as _;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

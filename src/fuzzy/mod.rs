@@ -1,8 +1,12 @@
 //! A general type-1 fuzzy inference engine (Mamdani, Sugeno) with MATLAB `.fis` I/O and
 //! `evalfis` semantics. It knows nothing about vehicles: the driver module adapts it.
+mod aggregation;
+pub mod defuzz;
 pub mod engine;
 pub mod fis;
-pub mod membership;
+mod fuzzify;
+mod rules;
+pub mod terms;
 
 pub use engine::{Engine, EvalStatus};
 pub use fis::{Fis, FisProblem};

@@ -4,6 +4,7 @@
 //! slashes or spaces such as `VL[SPEEDY]`, `%`/`#` comments, Windows line endings) and reports
 //! every problem of a file at once, each with its 1-based line number.
 
+pub use super::norms::{AggMethod, AndMethod, ImpMethod, OrMethod};
 use super::terms::MembershipFn;
 use std::fmt::Write as _;
 
@@ -13,27 +14,6 @@ pub enum FisType {
     Sugeno,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AndMethod {
-    Min,
-    Prod,
-}
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum OrMethod {
-    Max,
-    Probor,
-}
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum ImpMethod {
-    Min,
-    Prod,
-}
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AggMethod {
-    Max,
-    Sum,
-    Probor,
-}
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Defuzz {
     Centroid,

@@ -5,6 +5,7 @@ pub mod defuzz;
 pub mod engine;
 pub mod fis;
 mod fuzzify;
+pub mod norms;
 mod rules;
 pub mod terms;
 

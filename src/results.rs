@@ -144,6 +144,10 @@ pub struct Summary {
     pub completed: bool,
     pub targets_total: usize,
     pub targets_reached: usize,
+    /// path runs: targets passed without the driver ever going for them (the target-advance
+    /// rule passed them in the sample they became current) and not hit either
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub targets_skipped: Option<usize>,
     /// closest approach to each target, m
     pub miss_m: Vec<f64>,
     /// simulated time at the end, s

@@ -210,16 +210,25 @@ function drawRuns() {
   return phases;
 }
 
+// the summary's end reasons in words
+const END_REASONS = {
+  path_completed: 'the last target was passed',
+  time_limit: 'the time limit was reached',
+  lost_control: 'control was lost',
+  solver_failed: 'the solver could not go on',
+};
+
 function showSummary(run) {
   const s = run.summary;
   const el = $('summary');
   el.dataset.summary = JSON.stringify(s);
   const rows = [];
   if (s.targets_total) {
-    rows.push(['Targets hit', `${s.targets_reached} of ${s.targets_total}${s.completed ? ' (completed)' : ''}`]);
+    const skipped = s.targets_skipped ? `, ${s.targets_skipped} skipped (passed before the driver went for them: check the path)` : '';
+    rows.push(['Targets hit', `${s.targets_reached} of ${s.targets_total}${skipped}${s.completed ? ' (completed)' : ''}`]);
     rows.push(['Misses (m)', s.miss_m.map((m) => m.toFixed(2)).join(', ')]);
   }
-  rows.push(['Time', `${s.time_s.toFixed(2)} s (${s.end_reason.replace('_', ' ')})`]);
+  rows.push(['Time', `${s.time_s.toFixed(2)} s (${END_REASONS[s.end_reason] ?? s.end_reason.replace('_', ' ')})`]);
   rows.push(['Distance driven', `${s.distance_m.toFixed(2)} m`]);
   rows.push(['Lost control', s.lost_control ? 'yes' : 'no']);
   if (s.yaw_rate_ss_degps !== undefined) rows.push(['Steady yaw rate', `${s.yaw_rate_ss_degps.toFixed(3)} deg/s`]);

@@ -14,6 +14,8 @@ pub struct PathProgress {
     pub completed: bool,
     /// closest approach to every target, squared until the end of the run
     miss_sq: Vec<f64>,
+    /// every target the driver has gone for (it was current after the advance at a sample)
+    approached: Vec<bool>,
     prev_pos: [f64; 2],
     pub distance_m: f64,
 }
@@ -25,6 +27,7 @@ impl PathProgress {
             target: 1,
             completed: false,
             miss_sq: vec![f64::INFINITY; targets],
+            approached: vec![false; targets],
             prev_pos: [0.0, 0.0],
             distance_m: 0.0,
         }
@@ -54,6 +57,7 @@ impl PathProgress {
             if g.distance_m <= d.reach_radius_m || g.x1_body_m < 0.0 {
                 self.target += 1;
             } else {
+                self.approached[self.target - 1] = true;
                 now = Some(g);
                 break;
             }
@@ -78,6 +82,15 @@ impl PathProgress {
             }
         }
         self.prev_pos = pos;
+    }
+
+    /// The targets passed without being gone for and missed (beyond `hit_radius_m`).
+    pub fn skipped(&self, hit_radius_m: f64) -> usize {
+        self.misses_m()
+            .iter()
+            .zip(&self.approached)
+            .filter(|(m, gone_for)| !**gone_for && **m > hit_radius_m)
+            .count()
     }
 
     /// The closest approach to every target, m.

@@ -157,6 +157,7 @@ pub fn summarise(
         completed: path && tally.completed_path && miss.last().is_some_and(|m| *m <= hit_radius),
         targets_total: miss.len(),
         targets_reached,
+        targets_skipped: path.then(|| progress.skipped(hit_radius)),
         miss_m: miss.iter().map(|m| (m * 1e4).round() / 1e4).collect(),
         time_s: t_end,
         distance_m,

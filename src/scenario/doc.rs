@@ -45,7 +45,8 @@ so that a slower car has the time it needs for the same path.
 const SUMMARY: &str = "## Summary
 
 `completed` (last target hit), `targets_total`, `targets_reached` (within `hit_radius_m`),
-`miss_m` (closest approach to each target), `time_s`, `distance_m` (path length driven),
+`targets_skipped` (path runs: targets the driver never went for, because the advance rule passed
+them the moment they became current, and that were not hit either), `miss_m` (closest approach to each target), `time_s`, `distance_m` (path length driven),
 `lost_control`, `warnings`, `end_reason` (`time_limit`, `path_completed`, `lost_control`,
 `solver_failed`), `max_lat_acc_mps2`, `max_roll_deg`, `max_sideslip_deg`, `no_rule_steps`,
 `max_brake_pressure_mpa` (with speed or yaw control); open loop (constant, step, ramp steer):

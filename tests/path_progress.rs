@@ -1,0 +1,52 @@
+//! The target-advance rule and the summary's counts, on paths whose answer is known by
+//! construction.
+
+use serde_json::json;
+
+fn summary(points: serde_json::Value) -> serde_json::Value {
+    let sc = json!({
+        "model": "2dof", "speed_kmh": 30, "duration_s": 60,
+        "vehicle": "fs-table-5-1",
+        "manoeuvre": {"kind": "path", "points_m": points}
+    });
+    let out = handsim_core::run_json(&sc.to_string(), &[], &|| 0.0).unwrap();
+    serde_json::to_value(&out.summary).unwrap()
+}
+
+#[test]
+fn a_target_passed_unsought_but_driven_through_counts_as_hit() {
+    // straight ahead along y = 0; the third target lies 50 m behind the second, so the rule
+    // passes it the moment the second is reached; the car drove through (10, 0) on its way
+    // there, so its closest approach is 0: a hit, not a skip
+    let s = summary(json!([[0, 0], [30, 0], [60, 0], [10, 0], [90, 0]]));
+    assert_eq!(s["targets_total"], 4);
+    assert_eq!(s["targets_skipped"], 0, "{s}");
+    assert_eq!(s["targets_reached"], 4, "{s}");
+    assert!(s["miss_m"][2].as_f64().unwrap() < 1e-6, "{s}");
+}
+
+#[test]
+fn a_target_off_the_path_and_behind_is_skipped_and_missed() {
+    // the third target is 20 m to the side of the start: behind the car once the second target
+    // (60, 0) is reached, never driven near
+    let s = summary(json!([[0, 0], [30, 0], [60, 0], [5, 20], [90, 0]]));
+    assert_eq!(s["targets_skipped"], 1, "{s}");
+    assert_eq!(s["targets_reached"], 3, "{s}");
+    assert!(s["miss_m"][2].as_f64().unwrap() > 15.0, "{s}");
+}
+
+#[test]
+fn a_path_driven_through_skips_nothing() {
+    let s = summary(json!([[0, 0], [30, 0], [60, 0], [90, 0]]));
+    assert_eq!(s["targets_skipped"], 0, "{s}");
+    assert_eq!(s["targets_reached"], 3, "{s}");
+    assert_eq!(s["end_reason"], "path_completed");
+}
+
+#[test]
+fn open_loop_runs_have_no_skip_count() {
+    let text = handsim_core::presets::get("scenarios", "carsimed-constant-steer-40kmh").unwrap();
+    let out = handsim_core::run_json(text, &[], &|| 0.0).unwrap();
+    let s = serde_json::to_value(&out.summary).unwrap();
+    assert!(s.get("targets_skipped").is_none(), "{s}");
+}

@@ -2,7 +2,11 @@
 //! Student Table 5.1 path at 45 km/h (2DOF and 4DOF), and the 11-speed sweep 10-60 km/h; then
 //! the memory of those runs (heap peak, allocations, the result columns).
 //! Prints figures; asserts nothing.   cargo run --release --example bench_runs
-use handsim_core::report::run_preset;
+// the report's preset runner, compiled into this example
+#[path = "../src/report.rs"]
+#[allow(dead_code)]
+mod report;
+use report::run_preset;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
 use std::time::Instant;

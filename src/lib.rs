@@ -13,6 +13,7 @@
 // `!(x > 0.0)` is deliberate throughout: a NaN must fail a validation check, which
 // `x <= 0.0` would let through.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+#[doc(hidden)] // the loop the native and wasm benchmarks time
 pub mod bench;
 pub mod channels;
 pub mod driver;
@@ -20,7 +21,6 @@ pub mod fuzzy;
 pub mod math;
 pub mod models;
 pub mod presets;
-pub mod report;
 pub mod results;
 pub mod run;
 pub mod scenario;

@@ -5,6 +5,8 @@
 //! and a hand parser keeps the error messages in the contract's form ("--vary expects
 //! KEY=START:STOP:STEP, got ...") and the binary free of a large dependency.
 
+mod report;
+
 use handsim_core::fuzzy::{fis::problems_to_string, Engine, Fis};
 use handsim_core::results::format_float;
 use handsim_core::run::{run_keeping, Keep};
@@ -60,7 +62,7 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
             _ => Err(Fail(format!("fis needs eval, check or surface\n{USAGE}"))),
         },
         Some("report") => {
-            let md = handsim_core::report::reproduction_markdown()?;
+            let md = report::reproduction_markdown()?;
             let path = args
                 .get(1)
                 .cloned()

@@ -2,9 +2,9 @@
 //! difference in %, and which targets were hit. `handsim report` writes docs/reproduction.md.
 //! The thesis values are typed in here from the seed (line numbers given); they are not ours.
 
-use crate::presets;
-use crate::run::{run, RunOutput};
-use crate::scenario::Scenario;
+use handsim_core::presets;
+use handsim_core::run::{run, RunOutput};
+use handsim_core::scenario::Scenario;
 use std::fmt::Write as _;
 
 /// Table 5.2 (seed lines 1556-1561): speed km/h, 2DOF distance m, 2DOF time s, 4DOF distance m, 4DOF time s.
@@ -280,9 +280,9 @@ pub fn reproduction_markdown() -> Result<String, String> {
 
     // ---- Car-201
     let _ = writeln!(w, "\n## Car-201 rear load-transfer mechanism (ch. 6.6)\n");
-    let n0 = crate::vehicle::rocker_n_phi_m("original").unwrap();
-    let na = crate::vehicle::rocker_n_phi_m("a").unwrap();
-    let nb = crate::vehicle::rocker_n_phi_m("b").unwrap();
+    let n0 = handsim_core::vehicle::rocker_n_phi_m("original").unwrap();
+    let na = handsim_core::vehicle::rocker_n_phi_m("a").unwrap();
+    let nb = handsim_core::vehicle::rocker_n_phi_m("b").unwrap();
     let fa = (na / n0).powi(2);
     let fb = (nb / n0).powi(2);
     let _ = writeln!(w, "| quantity | thesis | ours | diff |\n|---|---|---|---|");
@@ -350,7 +350,7 @@ pub fn reproduction_markdown() -> Result<String, String> {
         .iter()
         .zip(y0)
         .zip(x1.iter().zip(y1))
-        .map(|((a, b), (c, d))| crate::math::hypot(a - c, b - d))
+        .map(|((a, b), (c, d))| handsim_core::math::hypot(a - c, b - d))
         .fold(0.0, f64::max);
     let _ = writeln!(w, "| path gain with a 10000 Ns/m auxiliary damper, 3 deg at 43 km/h, 4 s (seed 1856) | up to 0.07 m | {gain:.4} m | {:+.0} % |", pct(gain, 0.07));
     let _ = writeln!(w, "\nThe auxiliary damper acts only while the body rolls (it adds roll damping, not stiffness): in a constant-steer test the roll transient is over within about 0.3 s, and with our roll-damping reading (C_phi enters the load transfer 6.3/6.4 and the roll equation 3.27) the path changes by millimetres. The thesis's 7 cm suggests a larger transient load transfer through the damper than our reading gives; Car-201's unsprung masses and its real roll inertia are not given, and the garbled C5 code (which uses the front damping on the rear lines) may be what produced the thesis's figure. Not tuned away.\n");

@@ -1,6 +1,10 @@
 //! The reproduction goals of the closed-loop issue, checked against the thesis's own numbers
 //! (typed in src/report.rs from the seed, with line numbers; not our output).
-use handsim_core::report::{kmh, pct, run_preset, B1_TABLE_2, TABLE_5_2};
+// the report's code and the thesis's numbers it types, compiled into this test
+#[path = "../src/report.rs"]
+#[allow(dead_code)]
+mod report;
+use report::{kmh, pct, run_preset, B1_TABLE_2, TABLE_5_2};
 
 #[test]
 fn formula_student_all_targets_within_1m_up_to_40kmh() {

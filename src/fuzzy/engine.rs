@@ -18,10 +18,10 @@ pub struct EvalStatus {
     pub no_rule_fired: u64,
     pub out_of_range: u64,
 }
-use super::aggregation::OutputSets;
+use super::aggregation::{output_sets, OutputSets};
 use super::defuzz::defuzz;
 use super::fuzzify::{InputTerms, TermIndex};
-use super::rules::{clear_words, for_each_bit, max_num, ConsRef, RulePlan, NO_SLOT};
+use super::rules::{clear_words, for_each_bit, max_num, CompiledRules, ConsRef, RulePlan};
 
 pub struct Engine {
     pub(super) fis: Fis,
@@ -81,41 +81,6 @@ impl Engine {
         if fis.inputs.len() > 64 || fis.outputs.len() > 64 {
             return Err("at most 64 inputs and 64 outputs".into());
         }
-        let mamdani = fis.kind == FisType::Mamdani;
-        let grid: Vec<Vec<f64>> = fis
-            .outputs
-            .iter()
-            .map(|o| {
-                let (lo, hi) = (o.range[0], o.range[1]);
-                let step = (hi - lo) / (points - 1) as f64;
-                (0..points)
-                    .map(|i| {
-                        if i == points - 1 {
-                            hi
-                        } else {
-                            lo + step * i as f64
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let samples: Vec<Vec<Vec<f64>>> = fis
-            .outputs
-            .iter()
-            .zip(&grid)
-            .map(|(o, g)| {
-                o.terms
-                    .iter()
-                    .map(|t| {
-                        if mamdani {
-                            g.iter().map(|&x| t.mf.eval(x)).collect()
-                        } else {
-                            Vec::new()
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
         let mut in_off = Vec::with_capacity(fis.inputs.len());
         let mut n_terms = 0;
         for v in &fis.inputs {
@@ -126,129 +91,9 @@ impl Engine {
         // is the constant 1 of the padded rules
         let mut in_mu = vec![0.0; 2 * n_terms + 1];
         in_mu[n_terms..].fill(1.0);
-        let mut ante = Vec::new();
-        let mut ante_span = Vec::with_capacity(fis.rules.len());
-        for rule in &fis.rules {
-            let start = ante.len() as u32;
-            for (i, &ix) in rule.antecedent.iter().enumerate() {
-                if ix != 0 {
-                    let k = in_off[i] + (ix.unsigned_abs() - 1) as usize;
-                    ante.push((if ix < 0 { n_terms + k } else { k }) as u32);
-                }
-            }
-            ante_span.push((start, ante.len() as u32));
-        }
-        let arity = fis.inputs.len().max(1);
-        let mut ante_padded = Vec::with_capacity(arity * fis.rules.len());
-        for &(a, b) in &ante_span {
-            ante_padded.extend_from_slice(&ante[a as usize..b as usize]);
-            ante_padded.resize(
-                ante_padded.len() + arity - (b - a) as usize,
-                2 * n_terms as u32,
-            );
-        }
-        let plans = fis
-            .rules
-            .iter()
-            .zip(&ante_span)
-            .map(|(r, &ante)| RulePlan {
-                weight: r.weight,
-                ante,
-                sel: (0, 0),
-                or: r.or,
-            })
-            .collect();
-        let support: Vec<Vec<(usize, usize)>> = samples
-            .iter()
-            .map(|terms| {
-                terms
-                    .iter()
-                    .map(|mu| {
-                        let lo = mu.iter().position(|&v| v > 0.0);
-                        let hi = mu.iter().rposition(|&v| v > 0.0);
-                        match (lo, hi) {
-                            (Some(lo), Some(hi)) => (lo, hi + 1),
-                            _ => (0, 0),
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let n_out = fis.outputs.len();
-        // (see the field)
-        let mut cons_slot = vec![NO_SLOT; fis.rules.len() * n_out];
-        for (r, rule) in fis.rules.iter().enumerate() {
-            for (j, o) in fis.outputs.iter().enumerate() {
-                let c = rule.consequent[j];
-                if c != 0 {
-                    let k = (c.unsigned_abs() - 1) as usize;
-                    cons_slot[r * n_out + j] = (if c > 0 { k } else { o.terms.len() + k }) as u32;
-                }
-            }
-        }
-        let words = fis.rules.len().div_ceil(64).max(1);
-        let mut term_rules = vec![0u64; n_terms * words];
-        let mut free_rules = vec![0u64; fis.inputs.len() * words];
-        for (r, rule) in fis.rules.iter().enumerate() {
-            let bit = 1u64 << (r % 64);
-            for (i, &ix) in rule.antecedent.iter().enumerate() {
-                // an OR rule can fire whatever one input does: free on every input
-                if ix > 0 && !rule.or {
-                    term_rules[(in_off[i] + ix as usize - 1) * words + r / 64] |= bit;
-                } else {
-                    free_rules[i * words + r / 64] |= bit;
-                }
-            }
-        }
-        let active = vec![0u64; words];
-        let mut out_rules = vec![0u64; n_out * words];
-        for (k, &slot) in cons_slot.iter().enumerate() {
-            if slot != NO_SLOT {
-                let (r, j) = (k / n_out, k % n_out);
-                out_rules[j * words + r / 64] |= 1 << (r % 64);
-            }
-        }
-        // per output two slots per term (the term, its negation); the touched bits likewise
-        let (mut level_span, mut touched_span) = (Vec::new(), Vec::new());
-        let (mut n_level, mut n_touched) = (0, 0);
-        for o in &fis.outputs {
-            let slots = 2 * o.terms.len();
-            level_span.push((n_level, n_level + slots));
-            touched_span.push((n_touched, n_touched + slots.div_ceil(64)));
-            (n_level, n_touched) = (n_level + slots, n_touched + slots.div_ceil(64));
-        }
-        let firing = vec![0.0; fis.rules.len()];
-        let weighted = matches!(
-            fis.defuzz,
-            Defuzz::Centroid | Defuzz::WtAver | Defuzz::WtSum
-        );
-        let outs = samples
-            .into_iter()
-            .zip(support)
-            .zip(grid)
-            .enumerate()
-            .map(|(j, ((samples, support), grid))| OutputSets {
-                term_centroid: samples
-                    .iter()
-                    .zip(&support)
-                    .map(|(mu, &(a, b))| {
-                        (weighted && mamdani && a < b)
-                            .then(|| defuzz(fis.defuzz, &grid[a..b], &mu[a..b]))
-                            .flatten()
-                    })
-                    .collect(),
-                agg: vec![0.0; if mamdani { points } else { 0 }],
-                dirty: (0, points),
-                single: None,
-                level: level_span[j],
-                touched: touched_span[j],
-                mid: 0.5 * (fis.outputs[j].range[0] + fis.outputs[j].range[1]),
-                grid,
-                samples,
-                support,
-            })
-            .collect();
-        let grouped = fis.agg_method == AggMethod::Max;
+        let rules = CompiledRules::of(&fis, &in_off, n_terms);
+        let (outs, n_level, n_touched) = output_sets(&fis, points);
+        let words = rules.words;
         let inputs = fis
             .inputs
             .iter()
@@ -259,28 +104,31 @@ impl Engine {
                     range: v.range,
                     mfs: v.terms.iter().map(|t| t.mf.clone()).collect(),
                     off,
-                    term_rules: term_rules[off * words..(off + nt) * words].to_vec(),
-                    free_rules: free_rules[i * words..(i + 1) * words].to_vec(),
+                    term_rules: rules.term_rules[off * words..(off + nt) * words].to_vec(),
+                    free_rules: rules.free_rules[i * words..(i + 1) * words].to_vec(),
                     index: TermIndex::new(&v.terms),
                     live: 0,
                 }
             })
             .collect();
+        let grouped = fis.agg_method == AggMethod::Max;
+        let firing = vec![0.0; fis.rules.len()];
+        let active = vec![0u64; words];
         Ok(Engine {
             fis,
             points,
             outs,
-            ante,
-            ante_padded,
-            arity,
-            plans,
+            ante: rules.ante,
+            ante_padded: rules.ante_padded,
+            arity: rules.arity,
+            plans: rules.plans,
             n_in_terms: n_terms,
-            cons_sel: Vec::with_capacity(cons_slot.len()),
-            cons_slot,
+            cons_sel: Vec::with_capacity(rules.cons_slot.len()),
+            cons_slot: rules.cons_slot,
             words,
             can: active.clone(),
             active: active.clone(),
-            out_rules,
+            out_rules: rules.out_rules,
             inputs,
             in_mu,
             firing,

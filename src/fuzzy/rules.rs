@@ -3,7 +3,7 @@
 //! each consequent's level raised to its strongest rule.
 
 use super::engine::Engine;
-use super::fis::{AndMethod, FisType, OrMethod};
+use super::fis::{AndMethod, Fis, FisType, OrMethod};
 use super::fuzzify::fuzzify_input;
 
 pub(super) const NO_SLOT: u32 = u32::MAX;
@@ -214,6 +214,102 @@ pub(super) fn for_each_bit(mask: &[u64], mut f: impl FnMut(usize)) {
         while m != 0 {
             f(w * 64 + m.trailing_zeros() as usize);
             m &= m - 1;
+        }
+    }
+}
+
+/// The rules compiled to flat arrays, built once (the `Engine` fields of the same names).
+pub(super) struct CompiledRules {
+    pub(super) ante: Vec<u32>,
+    pub(super) ante_padded: Vec<u32>,
+    pub(super) arity: usize,
+    pub(super) plans: Vec<RulePlan>,
+    pub(super) cons_slot: Vec<u32>,
+    pub(super) words: usize,
+    /// per input term, the rules that name it; per input, the rules free on it
+    pub(super) term_rules: Vec<u64>,
+    pub(super) free_rules: Vec<u64>,
+    pub(super) out_rules: Vec<u64>,
+}
+
+impl CompiledRules {
+    /// The rules of `fis`, whose input i's terms start at `in_off[i]` of `n_terms` in all.
+    pub(super) fn of(fis: &Fis, in_off: &[usize], n_terms: usize) -> CompiledRules {
+        let mut ante = Vec::new();
+        let mut ante_span = Vec::with_capacity(fis.rules.len());
+        for rule in &fis.rules {
+            let start = ante.len() as u32;
+            for (i, &ix) in rule.antecedent.iter().enumerate() {
+                if ix != 0 {
+                    let k = in_off[i] + (ix.unsigned_abs() - 1) as usize;
+                    ante.push((if ix < 0 { n_terms + k } else { k }) as u32);
+                }
+            }
+            ante_span.push((start, ante.len() as u32));
+        }
+        let arity = fis.inputs.len().max(1);
+        let mut ante_padded = Vec::with_capacity(arity * fis.rules.len());
+        for &(a, b) in &ante_span {
+            ante_padded.extend_from_slice(&ante[a as usize..b as usize]);
+            ante_padded.resize(
+                ante_padded.len() + arity - (b - a) as usize,
+                2 * n_terms as u32,
+            );
+        }
+        let plans = fis
+            .rules
+            .iter()
+            .zip(&ante_span)
+            .map(|(r, &ante)| RulePlan {
+                weight: r.weight,
+                ante,
+                sel: (0, 0),
+                or: r.or,
+            })
+            .collect();
+        let n_out = fis.outputs.len();
+        // (see the field)
+        let mut cons_slot = vec![NO_SLOT; fis.rules.len() * n_out];
+        for (r, rule) in fis.rules.iter().enumerate() {
+            for (j, o) in fis.outputs.iter().enumerate() {
+                let c = rule.consequent[j];
+                if c != 0 {
+                    let k = (c.unsigned_abs() - 1) as usize;
+                    cons_slot[r * n_out + j] = (if c > 0 { k } else { o.terms.len() + k }) as u32;
+                }
+            }
+        }
+        let words = fis.rules.len().div_ceil(64).max(1);
+        let mut term_rules = vec![0u64; n_terms * words];
+        let mut free_rules = vec![0u64; fis.inputs.len() * words];
+        for (r, rule) in fis.rules.iter().enumerate() {
+            let bit = 1u64 << (r % 64);
+            for (i, &ix) in rule.antecedent.iter().enumerate() {
+                // an OR rule can fire whatever one input does: free on every input
+                if ix > 0 && !rule.or {
+                    term_rules[(in_off[i] + ix as usize - 1) * words + r / 64] |= bit;
+                } else {
+                    free_rules[i * words + r / 64] |= bit;
+                }
+            }
+        }
+        let mut out_rules = vec![0u64; n_out * words];
+        for (k, &slot) in cons_slot.iter().enumerate() {
+            if slot != NO_SLOT {
+                let (r, j) = (k / n_out, k % n_out);
+                out_rules[j * words + r / 64] |= 1 << (r % 64);
+            }
+        }
+        CompiledRules {
+            ante,
+            ante_padded,
+            arity,
+            plans,
+            cons_slot,
+            words,
+            term_rules,
+            free_rules,
+            out_rules,
         }
     }
 }

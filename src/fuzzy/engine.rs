@@ -174,6 +174,37 @@ impl Engine {
         self.eval_outputs(x, out, !0)
     }
 
+    /// A Sugeno system's outputs in `wanted` (weighted average or sum of the rules' levels at
+    /// the firing strengths of the last `fire_rules`); returns the outputs no rule fired for.
+    fn sugeno_outputs(&self, x: &[f64], out: &mut [f64], wanted: u64) -> u64 {
+        let mut no_rule = 0u64;
+        for (j, o) in self.fis.outputs.iter().enumerate() {
+            if wanted & (1 << j) == 0 {
+                continue;
+            }
+            let (mut num, mut den) = (0.0, 0.0);
+            for (r, rule) in self.fis.rules.iter().enumerate() {
+                let c = rule.consequent[j];
+                let w = self.firing[r];
+                if c == 0 || w == 0.0 {
+                    continue;
+                }
+                let z = o.terms[(c - 1) as usize].mf.sugeno_level(x);
+                num += w * z;
+                den += w;
+            }
+            out[j] = if den == 0.0 {
+                no_rule |= 1 << j;
+                0.5 * (o.range[0] + o.range[1])
+            } else if self.fis.defuzz == Defuzz::WtSum {
+                num
+            } else {
+                num / den
+            };
+        }
+        no_rule
+    }
+
     /// As `eval`, for the outputs whose bit is set in `wanted` only (bit j = output j); the
     /// others are left as they are in `out` (and in `last_aggregated`). Their bits in the
     /// status are 0.
@@ -182,32 +213,8 @@ impl Engine {
         let (out_of_range, fired_out) = self.fire_rules(x, wanted);
         let mut no_rule = 0u64;
         if self.fis.kind == FisType::Sugeno {
-            for (j, o) in self.fis.outputs.iter().enumerate() {
-                if wanted & (1 << j) == 0 {
-                    continue;
-                }
-                let (mut num, mut den) = (0.0, 0.0);
-                for (r, rule) in self.fis.rules.iter().enumerate() {
-                    let c = rule.consequent[j];
-                    let w = self.firing[r];
-                    if c == 0 || w == 0.0 {
-                        continue;
-                    }
-                    let z = o.terms[(c - 1) as usize].mf.sugeno_level(x);
-                    num += w * z;
-                    den += w;
-                }
-                out[j] = if den == 0.0 {
-                    no_rule |= 1 << j;
-                    0.5 * (o.range[0] + o.range[1])
-                } else if self.fis.defuzz == Defuzz::WtSum {
-                    num
-                } else {
-                    num / den
-                };
-            }
             return EvalStatus {
-                no_rule_fired: no_rule,
+                no_rule_fired: self.sugeno_outputs(x, out, wanted),
                 out_of_range,
             };
         }

@@ -213,47 +213,7 @@ impl Fis {
     /// Reads a MATLAB `.fis` text. On failure returns every problem found.
     pub fn parse(text: &str) -> Result<Fis, Vec<FisProblem>> {
         let mut problems = Vec::new();
-        let mut sections: Vec<RawSection> = Vec::new();
-        for (i, raw) in text.lines().enumerate() {
-            let ln = i + 1;
-            let line = raw.trim_end_matches('\r').trim();
-            if line.is_empty() || line.starts_with('%') || line.starts_with('#') {
-                continue;
-            }
-            if line.starts_with('[') && line.ends_with(']') && !line.contains('=') {
-                sections.push(RawSection {
-                    header: line[1..line.len() - 1].trim().to_string(),
-                    line: ln,
-                    ..Default::default()
-                });
-                continue;
-            }
-            let Some(sec) = sections.last_mut() else {
-                problems.push(FisProblem {
-                    line: ln,
-                    message: "text before the first [Section]".into(),
-                });
-                continue;
-            };
-            if sec.header.eq_ignore_ascii_case("Rules") {
-                sec.rule_lines.push((line.to_string(), ln));
-            } else if let Some((k, v)) = line.split_once('=') {
-                sec.keys
-                    .push((k.trim().to_string(), v.trim().to_string(), ln));
-            } else {
-                problems.push(FisProblem {
-                    line: ln,
-                    message: format!("expected Key=Value, got '{line}'"),
-                });
-            }
-        }
-
-        let get = |s: &RawSection, key: &str| -> Option<(String, usize)> {
-            s.keys
-                .iter()
-                .find(|(k, _, _)| k.eq_ignore_ascii_case(key))
-                .map(|(_, v, l)| (v.clone(), *l))
-        };
+        let sections = split_sections(text, &mut problems);
         let Some(system) = sections
             .iter()
             .find(|s| s.header.eq_ignore_ascii_case("System"))
@@ -264,64 +224,12 @@ impl Fis {
             });
             return Err(problems);
         };
-        let mut method = |key: &str, default: &str, allowed: &[&str]| -> String {
-            match get(system, key) {
-                Some((v, l)) => {
-                    let v = unquote(&v).to_ascii_lowercase();
-                    if !allowed.contains(&v.as_str()) {
-                        problems.push(FisProblem {
-                            line: l,
-                            message: format!("{key} '{v}' is not one of {allowed:?}"),
-                        });
-                        default.to_string()
-                    } else {
-                        v
-                    }
-                }
-                None => default.to_string(),
-            }
-        };
-        let type_s = method("Type", "mamdani", &["mamdani", "sugeno"]);
-        let kind = if type_s == "sugeno" {
-            FisType::Sugeno
-        } else {
-            FisType::Mamdani
-        };
-        let and_s = method("AndMethod", "min", &["min", "prod"]);
-        let or_s = method("OrMethod", "max", &["max", "probor"]);
-        let imp_s = method("ImpMethod", "min", &["min", "prod"]);
-        let agg_s = method("AggMethod", "max", &["max", "sum", "probor"]);
-        let def_s = method(
-            "DefuzzMethod",
-            if kind == FisType::Sugeno {
-                "wtaver"
-            } else {
-                "centroid"
-            },
-            &[
-                "centroid", "bisector", "mom", "lom", "som", "wtaver", "wtsum",
-            ],
-        );
         let name = get(system, "Name")
             .map(|(v, _)| unquote(&v))
             .unwrap_or_default();
-        let defuzz = match def_s.as_str() {
-            "centroid" => Defuzz::Centroid,
-            "bisector" => Defuzz::Bisector,
-            "mom" => Defuzz::Mom,
-            "lom" => Defuzz::Lom,
-            "som" => Defuzz::Som,
-            "wtaver" => Defuzz::WtAver,
-            _ => Defuzz::WtSum,
-        };
+        let m = parse_methods(system, &mut problems);
+        let (kind, type_s, defuzz) = (m.kind, m.type_s.clone(), m.defuzz);
         let sys_line = system.line;
-        let is_sugeno_defuzz = matches!(defuzz, Defuzz::WtAver | Defuzz::WtSum);
-        if (kind == FisType::Sugeno) != is_sugeno_defuzz {
-            problems.push(FisProblem {
-                line: get(system, "DefuzzMethod").map(|x| x.1).unwrap_or(sys_line),
-                message: format!("DefuzzMethod '{def_s}' does not fit Type '{type_s}'"),
-            });
-        }
 
         let declared = |key: &str, problems: &mut Vec<FisProblem>| -> Option<usize> {
             get(system, key).and_then(|(v, l)| match v.trim().parse::<usize>() {
@@ -370,115 +278,13 @@ impl Fis {
             }
         }
 
-        let parse_var = |s: &RawSection,
-                         is_output: bool,
-                         problems: &mut Vec<FisProblem>|
-         -> Variable {
-            let name = get(s, "Name").map(|(v, _)| unquote(&v)).unwrap_or_else(|| {
-                problems.push(FisProblem {
-                    line: s.line,
-                    message: format!("[{}] has no Name", s.header),
-                });
-                String::new()
-            });
-            let mut range = [0.0, 1.0];
-            match get(s, "Range") {
-                Some((v, l)) => match parse_vector(&v) {
-                    Ok(r)
-                        if r.len() == 2 && r[0].is_finite() && r[1].is_finite() && r[0] < r[1] =>
-                    {
-                        range = [r[0], r[1]]
-                    }
-                    Ok(r) => problems.push(FisProblem {
-                        line: l,
-                        message: format!("Range must be [min max] with min < max, got {r:?}"),
-                    }),
-                    Err(e) => problems.push(FisProblem {
-                        line: l,
-                        message: format!("Range: {e}"),
-                    }),
-                },
-                None => problems.push(FisProblem {
-                    line: s.line,
-                    message: format!("[{}] has no Range", s.header),
-                }),
-            }
-            let mut mf_keys: Vec<(usize, &(String, String, usize))> = s
-                .keys
-                .iter()
-                .filter_map(|kv| {
-                    let k = kv.0.to_ascii_lowercase();
-                    k.strip_prefix("mf")
-                        .and_then(|n| n.parse::<usize>().ok())
-                        .map(|n| (n, kv))
-                })
-                .collect();
-            mf_keys.sort_by_key(|x| x.0);
-            let mut terms = Vec::new();
-            for (n, (_, v, l)) in &mf_keys {
-                if *n != terms.len() + 1 {
-                    problems.push(FisProblem {
-                        line: *l,
-                        message: format!("MF{n} out of sequence (expected MF{})", terms.len() + 1),
-                    });
-                }
-                match parse_mf_value(v) {
-                    Ok((tname, kind, params)) => {
-                        if params.iter().any(|p| !p.is_finite()) {
-                            problems.push(FisProblem {
-                                line: *l,
-                                message: format!("MF '{tname}' has a non-finite parameter"),
-                            });
-                            continue;
-                        }
-                        let sugeno_term = kind == "constant" || kind == "linear";
-                        if sugeno_term && !(is_output && kind_is_sugeno(&type_s)) {
-                            problems.push(FisProblem {
-                                line: *l,
-                                message: format!("'{kind}' terms belong to Sugeno outputs only"),
-                            });
-                            continue;
-                        }
-                        if !sugeno_term && is_output && kind_is_sugeno(&type_s) {
-                            problems.push(FisProblem { line: *l, message: format!("Sugeno outputs need 'constant' or 'linear' terms, got '{kind}'") });
-                            continue;
-                        }
-                        match MembershipFn::from_matlab(&kind, &params, n_inputs) {
-                            Ok(mf) => terms.push(Term { name: tname, mf }),
-                            Err(e) => problems.push(FisProblem {
-                                line: *l,
-                                message: format!("MF '{tname}': {e}"),
-                            }),
-                        }
-                    }
-                    Err(e) => problems.push(FisProblem {
-                        line: *l,
-                        message: e,
-                    }),
-                }
-            }
-            if let Some((v, l)) = get(s, "NumMFs") {
-                match v.trim().parse::<usize>() {
-                    Ok(n) if n == mf_keys.len() => {}
-                    Ok(n) => problems.push(FisProblem {
-                        line: l,
-                        message: format!("NumMFs={n} but {} MF lines follow", mf_keys.len()),
-                    }),
-                    Err(_) => problems.push(FisProblem {
-                        line: l,
-                        message: format!("NumMFs '{v}' is not a whole number"),
-                    }),
-                }
-            }
-            Variable { name, range, terms }
-        };
         let inputs: Vec<Variable> = in_secs
             .iter()
-            .map(|s| parse_var(s, false, &mut problems))
+            .map(|s| parse_variable(s, false, kind_is_sugeno(&type_s), n_inputs, &mut problems))
             .collect();
         let outputs: Vec<Variable> = out_secs
             .iter()
-            .map(|s| parse_var(s, true, &mut problems))
+            .map(|s| parse_variable(s, true, kind_is_sugeno(&type_s), n_inputs, &mut problems))
             .collect();
         if outputs.is_empty() {
             problems.push(FisProblem {
@@ -487,103 +293,23 @@ impl Fis {
             });
         }
 
-        let mut rules = Vec::new();
-        if let Some(rs) = sections
-            .iter()
-            .find(|s| s.header.eq_ignore_ascii_case("Rules"))
-        {
-            for (txt, l) in &rs.rule_lines {
-                match parse_rule(txt, inputs.len(), outputs.len()) {
-                    Ok(r) => {
-                        let mut ok = true;
-                        for (j, &ix) in r.antecedent.iter().enumerate() {
-                            let n = inputs[j].terms.len() as i32;
-                            if ix.abs() > n {
-                                problems.push(FisProblem {
-                                    line: *l,
-                                    message: format!(
-                                        "input {} ('{}') has {n} MFs, rule uses {ix}",
-                                        j + 1,
-                                        inputs[j].name
-                                    ),
-                                });
-                                ok = false;
-                            }
-                        }
-                        for (j, &ix) in r.consequent.iter().enumerate() {
-                            let n = outputs[j].terms.len() as i32;
-                            if ix.abs() > n {
-                                problems.push(FisProblem {
-                                    line: *l,
-                                    message: format!(
-                                        "output {} ('{}') has {n} MFs, rule uses {ix}",
-                                        j + 1,
-                                        outputs[j].name
-                                    ),
-                                });
-                                ok = false;
-                            }
-                            if ix < 0 && kind == FisType::Sugeno {
-                                problems.push(FisProblem {
-                                    line: *l,
-                                    message: "Sugeno consequents cannot be negated".into(),
-                                });
-                                ok = false;
-                            }
-                        }
-                        if ok {
-                            rules.push(r);
-                        }
-                    }
-                    Err(e) => problems.push(FisProblem {
-                        line: *l,
-                        message: e,
-                    }),
-                }
-            }
-            if let Some(n) = n_rules_decl {
-                if n != rs.rule_lines.len() {
-                    let l = get(system, "NumRules").map(|x| x.1).unwrap_or(sys_line);
-                    problems.push(FisProblem {
-                        line: l,
-                        message: format!(
-                            "NumRules={n} but [Rules] has {} lines",
-                            rs.rule_lines.len()
-                        ),
-                    });
-                }
-            }
-        } else if n_rules_decl.unwrap_or(0) > 0 {
-            problems.push(FisProblem {
-                line: 0,
-                message: "no [Rules] section".into(),
-            });
-        }
+        let rules = parse_rules(
+            &sections,
+            &inputs,
+            &outputs,
+            kind,
+            (system, n_rules_decl),
+            &mut problems,
+        );
 
         if problems.is_empty() {
             Ok(Fis {
                 name,
                 kind,
-                and_method: if and_s == "prod" {
-                    AndMethod::Prod
-                } else {
-                    AndMethod::Min
-                },
-                or_method: if or_s == "probor" {
-                    OrMethod::Probor
-                } else {
-                    OrMethod::Max
-                },
-                imp_method: if imp_s == "prod" {
-                    ImpMethod::Prod
-                } else {
-                    ImpMethod::Min
-                },
-                agg_method: match agg_s.as_str() {
-                    "sum" => AggMethod::Sum,
-                    "probor" => AggMethod::Probor,
-                    _ => AggMethod::Max,
-                },
+                and_method: m.and_method,
+                or_method: m.or_method,
+                imp_method: m.imp_method,
+                agg_method: m.agg_method,
                 defuzz,
                 inputs,
                 outputs,
@@ -697,6 +423,344 @@ impl Fis {
 
 fn kind_is_sugeno(t: &str) -> bool {
     t == "sugeno"
+}
+
+/// The [System] section's methods, each checked against what MATLAB allows.
+struct Methods {
+    kind: FisType,
+    type_s: String,
+    and_method: AndMethod,
+    or_method: OrMethod,
+    imp_method: ImpMethod,
+    agg_method: AggMethod,
+    defuzz: Defuzz,
+}
+
+fn parse_methods(system: &RawSection, problems: &mut Vec<FisProblem>) -> Methods {
+    let sys_line = system.line;
+    let mut method = |key: &str, default: &str, allowed: &[&str]| -> String {
+        match get(system, key) {
+            Some((v, l)) => {
+                let v = unquote(&v).to_ascii_lowercase();
+                if !allowed.contains(&v.as_str()) {
+                    problems.push(FisProblem {
+                        line: l,
+                        message: format!("{key} '{v}' is not one of {allowed:?}"),
+                    });
+                    default.to_string()
+                } else {
+                    v
+                }
+            }
+            None => default.to_string(),
+        }
+    };
+    let type_s = method("Type", "mamdani", &["mamdani", "sugeno"]);
+    let kind = if type_s == "sugeno" {
+        FisType::Sugeno
+    } else {
+        FisType::Mamdani
+    };
+    let and_s = method("AndMethod", "min", &["min", "prod"]);
+    let or_s = method("OrMethod", "max", &["max", "probor"]);
+    let imp_s = method("ImpMethod", "min", &["min", "prod"]);
+    let agg_s = method("AggMethod", "max", &["max", "sum", "probor"]);
+    let def_s = method(
+        "DefuzzMethod",
+        if kind == FisType::Sugeno {
+            "wtaver"
+        } else {
+            "centroid"
+        },
+        &[
+            "centroid", "bisector", "mom", "lom", "som", "wtaver", "wtsum",
+        ],
+    );
+    let defuzz = match def_s.as_str() {
+        "centroid" => Defuzz::Centroid,
+        "bisector" => Defuzz::Bisector,
+        "mom" => Defuzz::Mom,
+        "lom" => Defuzz::Lom,
+        "som" => Defuzz::Som,
+        "wtaver" => Defuzz::WtAver,
+        _ => Defuzz::WtSum,
+    };
+    let is_sugeno_defuzz = matches!(defuzz, Defuzz::WtAver | Defuzz::WtSum);
+    if (kind == FisType::Sugeno) != is_sugeno_defuzz {
+        problems.push(FisProblem {
+            line: get(system, "DefuzzMethod").map(|x| x.1).unwrap_or(sys_line),
+            message: format!("DefuzzMethod '{def_s}' does not fit Type '{type_s}'"),
+        });
+    }
+
+    Methods {
+        kind,
+        type_s,
+        and_method: if and_s == "prod" {
+            AndMethod::Prod
+        } else {
+            AndMethod::Min
+        },
+        or_method: if or_s == "probor" {
+            OrMethod::Probor
+        } else {
+            OrMethod::Max
+        },
+        imp_method: if imp_s == "prod" {
+            ImpMethod::Prod
+        } else {
+            ImpMethod::Min
+        },
+        agg_method: match agg_s.as_str() {
+            "sum" => AggMethod::Sum,
+            "probor" => AggMethod::Probor,
+            _ => AggMethod::Max,
+        },
+        defuzz,
+    }
+}
+
+/// The file's sections with their `Key=Value` lines (the rules' lines kept whole).
+fn split_sections(text: &str, problems: &mut Vec<FisProblem>) -> Vec<RawSection> {
+    let mut sections: Vec<RawSection> = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let ln = i + 1;
+        let line = raw.trim_end_matches('\r').trim();
+        if line.is_empty() || line.starts_with('%') || line.starts_with('#') {
+            continue;
+        }
+        if line.starts_with('[') && line.ends_with(']') && !line.contains('=') {
+            sections.push(RawSection {
+                header: line[1..line.len() - 1].trim().to_string(),
+                line: ln,
+                ..Default::default()
+            });
+            continue;
+        }
+        let Some(sec) = sections.last_mut() else {
+            problems.push(FisProblem {
+                line: ln,
+                message: "text before the first [Section]".into(),
+            });
+            continue;
+        };
+        if sec.header.eq_ignore_ascii_case("Rules") {
+            sec.rule_lines.push((line.to_string(), ln));
+        } else if let Some((k, v)) = line.split_once('=') {
+            sec.keys
+                .push((k.trim().to_string(), v.trim().to_string(), ln));
+        } else {
+            problems.push(FisProblem {
+                line: ln,
+                message: format!("expected Key=Value, got '{line}'"),
+            });
+        }
+    }
+
+    sections
+}
+
+/// The value of `key` in section `s` (MATLAB's keys are case-insensitive) and its line.
+fn get(s: &RawSection, key: &str) -> Option<(String, usize)> {
+    s.keys
+        .iter()
+        .find(|(k, _, _)| k.eq_ignore_ascii_case(key))
+        .map(|(_, v, l)| (v.clone(), *l))
+}
+
+/// One [InputN] or [OutputN] section: its name, range and terms (`sugeno`: the system is a
+/// Sugeno system, whose outputs have constant or linear terms of `n_inputs` inputs).
+fn parse_variable(
+    s: &RawSection,
+    is_output: bool,
+    sugeno: bool,
+    n_inputs: usize,
+    problems: &mut Vec<FisProblem>,
+) -> Variable {
+    let name = get(s, "Name").map(|(v, _)| unquote(&v)).unwrap_or_else(|| {
+        problems.push(FisProblem {
+            line: s.line,
+            message: format!("[{}] has no Name", s.header),
+        });
+        String::new()
+    });
+    let mut range = [0.0, 1.0];
+    match get(s, "Range") {
+        Some((v, l)) => match parse_vector(&v) {
+            Ok(r) if r.len() == 2 && r[0].is_finite() && r[1].is_finite() && r[0] < r[1] => {
+                range = [r[0], r[1]]
+            }
+            Ok(r) => problems.push(FisProblem {
+                line: l,
+                message: format!("Range must be [min max] with min < max, got {r:?}"),
+            }),
+            Err(e) => problems.push(FisProblem {
+                line: l,
+                message: format!("Range: {e}"),
+            }),
+        },
+        None => problems.push(FisProblem {
+            line: s.line,
+            message: format!("[{}] has no Range", s.header),
+        }),
+    }
+    let mut mf_keys: Vec<(usize, &(String, String, usize))> = s
+        .keys
+        .iter()
+        .filter_map(|kv| {
+            let k = kv.0.to_ascii_lowercase();
+            k.strip_prefix("mf")
+                .and_then(|n| n.parse::<usize>().ok())
+                .map(|n| (n, kv))
+        })
+        .collect();
+    mf_keys.sort_by_key(|x| x.0);
+    let mut terms = Vec::new();
+    for (n, (_, v, l)) in &mf_keys {
+        if *n != terms.len() + 1 {
+            problems.push(FisProblem {
+                line: *l,
+                message: format!("MF{n} out of sequence (expected MF{})", terms.len() + 1),
+            });
+        }
+        match parse_mf_value(v) {
+            Ok((tname, kind, params)) => {
+                if params.iter().any(|p| !p.is_finite()) {
+                    problems.push(FisProblem {
+                        line: *l,
+                        message: format!("MF '{tname}' has a non-finite parameter"),
+                    });
+                    continue;
+                }
+                let sugeno_term = kind == "constant" || kind == "linear";
+                if sugeno_term && !(is_output && sugeno) {
+                    problems.push(FisProblem {
+                        line: *l,
+                        message: format!("'{kind}' terms belong to Sugeno outputs only"),
+                    });
+                    continue;
+                }
+                if !sugeno_term && is_output && sugeno {
+                    problems.push(FisProblem {
+                        line: *l,
+                        message: format!(
+                            "Sugeno outputs need 'constant' or 'linear' terms, got '{kind}'"
+                        ),
+                    });
+                    continue;
+                }
+                match MembershipFn::from_matlab(&kind, &params, n_inputs) {
+                    Ok(mf) => terms.push(Term { name: tname, mf }),
+                    Err(e) => problems.push(FisProblem {
+                        line: *l,
+                        message: format!("MF '{tname}': {e}"),
+                    }),
+                }
+            }
+            Err(e) => problems.push(FisProblem {
+                line: *l,
+                message: e,
+            }),
+        }
+    }
+    if let Some((v, l)) = get(s, "NumMFs") {
+        match v.trim().parse::<usize>() {
+            Ok(n) if n == mf_keys.len() => {}
+            Ok(n) => problems.push(FisProblem {
+                line: l,
+                message: format!("NumMFs={n} but {} MF lines follow", mf_keys.len()),
+            }),
+            Err(_) => problems.push(FisProblem {
+                line: l,
+                message: format!("NumMFs '{v}' is not a whole number"),
+            }),
+        }
+    }
+    Variable { name, range, terms }
+}
+
+/// The [Rules] section, each rule checked against the inputs' and outputs' terms; `declared`:
+/// the [System] section and its NumRules.
+fn parse_rules(
+    sections: &[RawSection],
+    inputs: &[Variable],
+    outputs: &[Variable],
+    kind: FisType,
+    (system, n_rules_decl): (&RawSection, Option<usize>),
+    problems: &mut Vec<FisProblem>,
+) -> Vec<Rule> {
+    let mut rules = Vec::new();
+    let sys_line = system.line;
+    if let Some(rs) = sections
+        .iter()
+        .find(|s| s.header.eq_ignore_ascii_case("Rules"))
+    {
+        for (txt, l) in &rs.rule_lines {
+            match parse_rule(txt, inputs.len(), outputs.len()) {
+                Ok(r) => {
+                    let mut ok = true;
+                    for (j, &ix) in r.antecedent.iter().enumerate() {
+                        let n = inputs[j].terms.len() as i32;
+                        if ix.abs() > n {
+                            problems.push(FisProblem {
+                                line: *l,
+                                message: format!(
+                                    "input {} ('{}') has {n} MFs, rule uses {ix}",
+                                    j + 1,
+                                    inputs[j].name
+                                ),
+                            });
+                            ok = false;
+                        }
+                    }
+                    for (j, &ix) in r.consequent.iter().enumerate() {
+                        let n = outputs[j].terms.len() as i32;
+                        if ix.abs() > n {
+                            problems.push(FisProblem {
+                                line: *l,
+                                message: format!(
+                                    "output {} ('{}') has {n} MFs, rule uses {ix}",
+                                    j + 1,
+                                    outputs[j].name
+                                ),
+                            });
+                            ok = false;
+                        }
+                        if ix < 0 && kind == FisType::Sugeno {
+                            problems.push(FisProblem {
+                                line: *l,
+                                message: "Sugeno consequents cannot be negated".into(),
+                            });
+                            ok = false;
+                        }
+                    }
+                    if ok {
+                        rules.push(r);
+                    }
+                }
+                Err(e) => problems.push(FisProblem {
+                    line: *l,
+                    message: e,
+                }),
+            }
+        }
+        if let Some(n) = n_rules_decl {
+            if n != rs.rule_lines.len() {
+                let l = get(system, "NumRules").map(|x| x.1).unwrap_or(sys_line);
+                problems.push(FisProblem {
+                    line: l,
+                    message: format!("NumRules={n} but [Rules] has {} lines", rs.rule_lines.len()),
+                });
+            }
+        }
+    } else if n_rules_decl.unwrap_or(0) > 0 {
+        problems.push(FisProblem {
+            line: 0,
+            message: "no [Rules] section".into(),
+        });
+    }
+
+    rules
 }
 
 #[cfg(test)]

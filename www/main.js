@@ -488,9 +488,12 @@ function showView(name) {
   }
   if (name === 'plots') plots.resize();
   if (name === 'fuzzy' && !fuzzy.desc) {
-    const fisName = app.scenario.driver?.fis ?? (app.scenario.model === '4dof' ? 'yaw-control' : 'path-2dof');
-    const text = app.presets.fis[fisName] ?? (fisName.includes('[System]') ? fisName : app.presets.fis['path-2dof']);
-    fuzzy.pick.value = app.presets.fis[fisName] ? fisName : 'path-2dof';
+    // the scenario's system, or the core's default for its model
+    const byModel = schemaKey('driver.fis').default_by_model;
+    const fallback = byModel[app.scenario.model] ?? Object.values(byModel)[0];
+    const fisName = app.scenario.driver?.fis ?? fallback;
+    const text = app.presets.fis[fisName] ?? (fisName.includes('[System]') ? fisName : app.presets.fis[fallback]);
+    fuzzy.pick.value = app.presets.fis[fisName] ? fisName : fallback;
     fuzzy.load(text, fuzzy.pick.value);
   }
 }

@@ -156,8 +156,11 @@ pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option
 
 /// The Fuzzy Pilot's keys.
 fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
-    let four = r.four;
-    let default_fis = if four { "yaw-control" } else { "path-2dof" };
+    let four = r.rolls;
+    let default_fis = super::schema::DEFAULT_FIS
+        .iter()
+        .find(|(m, _)| *m == r.model)
+        .map_or("path-2dof", |(_, f)| *f);
     let spec = r.text(d, "fis").unwrap_or_else(|| default_fis.to_string());
     let loaded = load_fis(r, &spec);
     let mut caps = None;

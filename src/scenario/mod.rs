@@ -194,14 +194,14 @@ impl Scenario {
             map,
         };
         // the keys a rolling model needs are required when the model is one
-        let four = map
+        let spec = map
             .get("model")
             .and_then(Value::as_str)
-            .and_then(crate::models::by_name)
-            .is_some_and(|m| m.caps.roll);
+            .and_then(crate::models::by_name);
         let mut r = Reader {
             problems: Vec::new(),
-            four,
+            rolls: spec.is_some_and(|m| m.caps.roll),
+            model: spec.map_or("", |m| m.name),
         };
         let built = build(&mut r, &top);
         match built {
@@ -232,7 +232,7 @@ fn build(r: &mut Reader, top: &Obj) -> Option<Scenario> {
     r.unknown_keys(top, |_| Ok(()));
     let name = r.text(top, "name");
     let model = r.choice(top, "model").and_then(crate::models::by_name);
-    let four = r.four;
+    let four = r.rolls;
     let speed_kmh = r.num(top, "speed_kmh");
     let duration_s = r.num(top, "duration_s");
     let output_dt_s = r.num(top, "output_dt_s");

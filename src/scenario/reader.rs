@@ -35,8 +35,10 @@ pub(super) fn join(prefix: &str, name: &str) -> String {
 /// The problems found so far, and what the checks depend on.
 pub(super) struct Reader {
     pub problems: Vec<String>,
-    /// the 4dof model (keys required by it)
-    pub four: bool,
+    /// the model rolls (keys a rolling model needs are required)
+    pub rolls: bool,
+    /// the scenario's model name ("" if it has none)
+    pub model: &'static str,
 }
 
 impl Reader {
@@ -122,7 +124,7 @@ impl Reader {
                 self.bad(format!("{shown} is required{why}"));
                 None
             }
-            IfAbsent::RequiredFor4dof(d) if !self.four => Some(d),
+            IfAbsent::RequiredFor4dof(d) if !self.rolls => Some(d),
             IfAbsent::RequiredFor4dof(_) => {
                 self.bad(format!("{shown} is required for the 4dof model"));
                 None

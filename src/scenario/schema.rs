@@ -79,6 +79,8 @@ pub struct Key {
     pub when: &'static [(&'static str, &'static [&'static str])],
     /// a starting value for a required key (what the page fills in), if it has one
     pub suggested: Option<f64>,
+    /// a default that depends on the model: (model name, value)
+    pub default_by_model: &'static [(&'static str, &'static str)],
     pub description: &'static str,
 }
 
@@ -97,6 +99,7 @@ impl Key {
             options: &[],
             when: &[],
             suggested: None,
+            default_by_model: &[],
             description,
         }
     }
@@ -141,6 +144,10 @@ impl Key {
         self.when = w;
         self
     }
+    fn by_model(mut self, d: &'static [(&'static str, &'static str)]) -> Key {
+        self.default_by_model = d;
+        self
+    }
     fn suggest(mut self, v: f64) -> Key {
         self.suggested = Some(v);
         self
@@ -174,6 +181,10 @@ impl Key {
         v.is_finite() && lo_ok && self.max.is_none_or(|b| v <= b)
     }
 }
+
+/// The Fuzzy Pilot's system when the scenario names none: D1 for the 2DOF car, D2 (with speed
+/// and yaw control) for the 4DOF car, as in the thesis.
+pub const DEFAULT_FIS: &[(&str, &str)] = &[("2dof", "path-2dof"), ("4dof", "yaw-control")];
 
 const FOUR: &[(&str, &[&str])] = &[("model", &["4dof"])];
 const PATH: &[(&str, &[&str])] = &[("manoeuvre.kind", &["path"])];
@@ -646,7 +657,7 @@ fn driver_keys() -> Vec<Key> {
     vec![
         Key::new("driver.kind", Choice, "Driver", "the steering law that drives the path").default(IfAbsent::Text("fuzzy_pilot")).when(PATH)
             .options(crate::driver::KINDS),
-        Key::new("driver.fis", Preset("fis"), "Fuzzy system", "a preset under presets/fis/ or the .fis text; needs inputs Error1, Error2, Distance and output SteerAngle").default(IfAbsent::Derived("path-2dof (D1) for 2dof, yaw-control (D2) for 4dof")).when(FUZZY),
+        Key::new("driver.fis", Preset("fis"), "Fuzzy system", "a preset under presets/fis/ or the .fis text; needs inputs Error1, Error2, Distance and output SteerAngle").default(IfAbsent::Derived("path-2dof (D1) for 2dof, yaw-control (D2) for 4dof")).by_model(DEFAULT_FIS).when(FUZZY),
         Key::new("driver.error2_sign", NumberChoice, "Error2 sign", "−1: positive Error2 = the path turns left after the target (reproduces ch. 5); +1: eq. 5.7 as printed").def(-1.0).when(PATH)
             .options(&[("-1", "−1: positive = path turns left after target"), ("1", "+1: as eq. 5.7 printed")]),
         Key::new("driver.wrap_error2", Boolean, "Wrap Error2", "wrap Error2 to (−180, 180]").default(IfAbsent::Boolean(true)).when(PATH),
@@ -833,6 +844,14 @@ impl Schema {
         }
         if let Some(s) = k.suggested {
             m.insert("suggested".into(), json!(s));
+        }
+        if !k.default_by_model.is_empty() {
+            let d: serde_json::Map<String, Value> = k
+                .default_by_model
+                .iter()
+                .map(|(m, v)| (m.to_string(), json!(v)))
+                .collect();
+            m.insert("default_by_model".into(), Value::Object(d));
         }
         o
     }

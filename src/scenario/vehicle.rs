@@ -217,7 +217,7 @@ fn build_suspension(
 /// The vehicle object (a preset name already replaced by its object).
 pub(super) fn build_vehicle(r: &mut Reader, v: &Obj) -> Option<Vehicle> {
     r.unknown_keys(v, |_| Ok(()));
-    let four = r.four;
+    let four = r.rolls;
     let num = |r: &mut Reader, name: &str| r.num(v, name);
     let mass_kg = num(r, "mass_kg");
     let izz = num(r, "izz_kgm2");

@@ -25,16 +25,7 @@ fn set(obj: &js_sys::Object, key: &str, v: &JsValue) -> Result<(), JsValue> {
 /// Runs a scenario. Throws a JS Error with a message a person can act on for bad input.
 #[wasm_bindgen]
 pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
-    run_to_js(scenario_json, Keep::Channels)
-}
-
-/// `run_scenario` with the summary only (`names` and `columns` empty): a sweep needs nothing
-/// else, and copying every column of every run out of wasm (about 9 MB for the 11-speed
-/// Formula Student sweep) was work and garbage for nothing. The run does not record them
-/// either (`Keep::Summary`).
-#[wasm_bindgen]
-pub fn run_summary(scenario_json: &str) -> Result<JsValue, JsValue> {
-    run_to_js(scenario_json, Keep::Summary)
+    run_to_js(scenario_json)
 }
 
 /// The summary of one sweep point (`sweep::point`: the scenario with `key` set to `value`,
@@ -49,13 +40,12 @@ pub fn sweep_point_summary(scenario_json: &str, key: &str, value: f64) -> Result
     js_sys::JSON::parse(&summary)
 }
 
-fn run_to_js(scenario_json: &str, keep: Keep) -> Result<JsValue, JsValue> {
-    let out = crate::run_json_keeping(scenario_json, &[], &now_ms, keep)
+fn run_to_js(scenario_json: &str) -> Result<JsValue, JsValue> {
+    let out = crate::run_json_keeping(scenario_json, &[], &now_ms, Keep::Channels)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;
     let obj = js_sys::Object::new();
     let names = js_sys::Array::new();
     let cols = js_sys::Array::new();
-    // (none with `Keep::Summary`)
     for (n, c) in out.columns.names.iter().zip(&out.columns.data) {
         names.push(&JsValue::from_str(n));
         cols.push(&js_sys::Float64Array::from(c.as_slice()));

@@ -409,13 +409,6 @@ impl MembershipFn {
             _ => f64::NAN,
         }
     }
-
-    pub fn is_sugeno_term(&self) -> bool {
-        matches!(
-            self,
-            MembershipFn::Constant { .. } | MembershipFn::Linear { .. }
-        )
-    }
 }
 
 #[cfg(test)]

@@ -379,10 +379,7 @@ impl Integrator {
                 if first_after_change {
                     // 5 % over the proposal (which carries the 0.9 safety factor): a proposal
                     // just short of the sample then reaches it by the 10 % stretch instead of
-                    // two half steps. Measured over the 22 runs of the two 11-speed FS sweeps:
-                    // 1.00 -> 521,334 / 690,174 evaluations (2DOF / 4DOF), 1.05 -> 519,996 /
-                    // 685,056, 1.1 -> 521,280 / 697,290, 1.2 -> 566,484 / 753,762 (rejections
-                    // come back)
+                    // two half steps (fewest evaluations over the FS sweeps; more rejects above)
                     self.h_restart = h * fac_free * 1.05;
                 }
                 return Ok((t_end, y1));

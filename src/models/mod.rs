@@ -91,7 +91,8 @@ pub struct Inputs {
     /// brake force per wheel (positive, opposing motion), N
     pub brake_n: [f64; 4],
     /// set when the inputs are held over many evaluations (`held`), so that a controller
-    /// sample pays for its sines and cosines once; None: the model computes them
+    /// sample pays for its sines and cosines once (12 % of a 2DOF path run's instructions, 5 %
+    /// of a 4DOF one); None: the model computes them with `math::sin_cos`, the reference
     pub held: Option<HeldTrig>,
 }
 

@@ -1,34 +1,79 @@
-// Guided exercises built on the presets (docs/teaching.md has the long form).
+// Guided exercises built on the presets (docs/teaching.md has the long form). Each step's
+// "Set this up" loads a preset, sets keys, picks the plots and the view, and runs; "What you
+// should see" is what the run shows (tests/e2e/lessons.test.mjs checks each claim against the
+// run's numbers).
 export const LESSONS = [
   {
     id: 'understeer',
     title: '1. Understeer, oversteer and the characteristic speed',
-    preset: 'handsim-default-constant-steer',
+    readMore: 'Thesis ch. 4.2 (the HANDSIM default car, Fig 4.7).',
     steps: [
-      'Run the HANDSIM default car at 2° constant steer. The summary shows the steer characteristic (understeer: b·Cr > a·Cf) and the characteristic speed.',
-      'Open the Sweep view and sweep the speed: the yaw gain r/δ rises, peaks at the characteristic speed and falls (Fig 4.7 of the thesis).',
-      'Swap the cornering stiffnesses (front 45000, rear 35000 N/rad): the car oversteers, the summary gives a critical speed instead, and above it the run loses control.',
+      {
+        text: 'Run the HANDSIM default car at 2° constant steer.',
+        setup: { preset: 'handsim-default-constant-steer', plots: ['yaw_rate_degps', 'lat_acc_mps2', 'sideslip_deg', 'steer_deg'] },
+        see: 'The summary says "understeer" (the rear axle is stiffer than the front, taking the CG position into account) and gives the characteristic speed: the speed at which this car turns most for a given steer.',
+      },
+      {
+        text: 'Sweep the speed from 10 km/h to 1.5 times the characteristic speed.',
+        setup: { preset: 'handsim-default-constant-steer', view: 'sweep', sweep: { key: 'speed_kmh', from: 10, to: 'characteristic', step: 10 } },
+        see: 'The steady yaw gain r/δ (top plot) rises with speed, peaks at the characteristic speed and falls beyond it.',
+      },
+      {
+        text: 'Swap the cornering stiffnesses: the front axle stiffer than the rear.',
+        setup: {
+          preset: 'handsim-default-constant-steer',
+          set: { 'vehicle.tyre.cornering_stiffness_front_n_per_rad': 45000, 'vehicle.tyre.cornering_stiffness_rear_n_per_rad': 35000 },
+        },
+        see: 'The summary now says "oversteer" and gives a critical speed instead: above it the car is unstable and a run loses control.',
+      },
     ],
   },
   {
     id: 'speed',
     title: '2. How speed breaks path following',
-    preset: 'fs-table-5-1-30kmh-2dof',
+    readMore: 'Thesis ch. 5.4, Tables 5.1 and 5.2.',
     steps: [
-      'Run the Formula Student path at 30 km/h: every target is green (hit within 1 m).',
-      'Raise the speed to 45, 50, 55 km/h (each run is drawn over the last): misses grow and the path gets longer — Table 5.2 of the thesis.',
-      'Switch the model to 4DOF: load transfer costs cornering power and the 4DOF car misses first.',
-      'Drag a target to make a corner sharper and watch where the pilot gives up.',
+      {
+        text: 'Run the Formula Student path at 30 km/h.',
+        setup: { preset: 'fs-table-5-1-30kmh-2dof' },
+        see: 'Every target is hit: the car passes within 1 m of each (the summary\'s misses), and the targets are drawn as filled circles.',
+      },
+      {
+        text: 'Drive the same path at 55 km/h.',
+        setup: { preset: 'fs-table-5-1-30kmh-2dof', set: { speed_kmh: 55, duration_s: 40 } },
+        see: 'Two targets are missed by more than 1 m and the path driven is longer than at 30 km/h: the pilot turns late and runs wide.',
+      },
+      {
+        text: 'Switch to the 4DOF model (with roll and load transfer) at 45 km/h.',
+        setup: { preset: 'fs-table-5-1-30kmh-2dof', set: { model: '4dof', speed_kmh: 45, duration_s: 40 } },
+        see: 'The 4DOF car misses a target at 45 km/h, where the 2DOF car hits all seven: load transfer costs cornering grip, so the 4DOF car misses first.',
+      },
+      {
+        text: 'Move target 3 to (96, 26): a much sharper corner.',
+        setup: { preset: 'fs-table-5-1-40kmh-2dof', set: { 'manoeuvre.points_m.3': [96, 26] } },
+        see: 'The car cannot make the corner: it passes target 3, and the targets after it are already behind the car, so they are skipped. The summary counts them as skipped, not hit.',
+      },
     ],
   },
   {
     id: 'yaw',
-    title: '3. What yaw control does in the slalom',
-    preset: 'yaw-slalom-40kmh-without-yaw-control',
+    title: '3. What the yaw-rate controller does in the slalom',
+    readMore: 'Thesis ch. 7.3 (the fuzzy yaw-rate controller, Figs 7.7-7.9).',
     steps: [
-      'Run the slalom at 40 km/h without yaw control and look at the yaw rate plot.',
-      'Tick "Yaw-rate control by braking" in the Driver group: the controller brakes single wheels to follow the neutral-steer reference yaw rate (add the channel "Reference yaw rate" to a plot).',
-      'Plot the brake pressures: the thesis reports brake forces of 1/40 to 1/10 of the maximum.',
+      {
+        text: 'Run the slalom at 40 km/h without yaw control.',
+        setup: { preset: 'yaw-slalom-40kmh-without-yaw-control', plots: ['yaw_rate_degps', 'brake_fl_mpa', 'brake_fr_mpa', 'speed_kmh'] },
+        see: 'All targets are hit, and the brakes are almost unused: only the speed controller touches them (the summary\'s Max brake pressure is a few hundredths of an MPa).',
+      },
+      {
+        text: 'Turn on yaw-rate control by braking.',
+        setup: {
+          preset: 'yaw-slalom-40kmh-without-yaw-control',
+          set: { 'driver.yaw_control': true },
+          plots: ['yaw_rate_degps', 'yaw_rate_ref_degps', 'brake_fl_mpa', 'brake_fr_mpa'],
+        },
+        see: 'The controller brakes single front wheels toward the reference yaw rate (plot 2) with about 2 MPa, a sixth of the 13 MPa maximum. The path hardly changes: the distance driven differs by under 1 %. In our runs this controller does not visibly improve this slalom.',
+      },
     ],
   },
 ];

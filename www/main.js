@@ -4,7 +4,7 @@
 import { SimBridge } from './bridge.js';
 import { PlotPanel, RUN_COLORS, CHANNELS, setChannelTable } from './plots.js';
 import { Track } from './track.js';
-import { renderParams, getPath, setSchema, schemaKey } from './params.js';
+import { renderParams, getPath, setPath, setSchema, schemaKey, schemaAll, applies } from './params.js';
 import { decodeHash, shareUrl } from './share.js';
 import { FuzzyPanel } from './fuzzy-panel.js';
 import { LESSONS } from './lessons.js';
@@ -124,7 +124,9 @@ async function runNow() {
     app.lastRunMs = performance.now() - t0; // from the request to the run drawn
     // where the time went (printed by tests/e2e/bench.mjs)
     app.lastRunBreakdown = { worker_ms: msg.worker_ms, reply_ms: tReply - t0, draw_ms: performance.now() - tReply, ...phases };
+    // the status hook stays "done"; the summary says the run lost control, in words
     setStatus('done');
+    $('status').title = run.summary.lost_control ? 'The run lost control: see the summary' : '';
   } catch (e) {
     if (e.superseded) return;
     showError(e.message);
@@ -218,6 +220,12 @@ const END_REASONS = {
   solver_failed: 'the solver could not go on',
 };
 
+function clearSummary() {
+  const el = $('summary');
+  el.dataset.summary = '';
+  el.replaceChildren();
+}
+
 function showSummary(run) {
   const s = run.summary;
   const el = $('summary');
@@ -230,11 +238,11 @@ function showSummary(run) {
   }
   rows.push(['Time', `${s.time_s.toFixed(2)} s (${END_REASONS[s.end_reason] ?? s.end_reason.replace('_', ' ')})`]);
   rows.push(['Distance driven', `${s.distance_m.toFixed(2)} m`]);
-  rows.push(['Lost control', s.lost_control ? 'yes' : 'no']);
-  if (s.yaw_rate_ss_degps !== undefined) rows.push(['Steady yaw rate', `${s.yaw_rate_ss_degps.toFixed(3)} deg/s`]);
-  if (s.lat_acc_ss_mps2 !== undefined) rows.push(['Steady lat. acc.', `${s.lat_acc_ss_mps2.toFixed(3)} m/s²`]);
-  if (s.yaw_gain_ss_per_s !== undefined) rows.push(['Steady yaw gain r/δ', `${s.yaw_gain_ss_per_s.toFixed(3)} 1/s`]);
-  if (s.understeer_gradient_deg_per_g !== undefined) rows.push(['Understeer gradient', `${s.understeer_gradient_deg_per_g.toFixed(3)} deg/g`]);
+  rows.push(['Lost control', s.lost_control ? 'yes: no steady-state figures (see the warnings for why)' : 'no']);
+  if (!s.lost_control && s.yaw_rate_ss_degps !== undefined) rows.push(['Steady yaw rate', `${s.yaw_rate_ss_degps.toFixed(3)} deg/s`]);
+  if (!s.lost_control && s.lat_acc_ss_mps2 !== undefined) rows.push(['Steady lat. acc.', `${s.lat_acc_ss_mps2.toFixed(3)} m/s²`]);
+  if (!s.lost_control && s.yaw_gain_ss_per_s !== undefined) rows.push(['Steady yaw gain r/δ', `${s.yaw_gain_ss_per_s.toFixed(3)} 1/s`]);
+  if (!s.lost_control && s.understeer_gradient_deg_per_g !== undefined) rows.push(['Understeer gradient', `${s.understeer_gradient_deg_per_g.toFixed(3)} deg/g`]);
   rows.push(['Steer characteristic', `${s.steer_characteristic} (linear K ${s.understeer_gradient_linear_deg_per_g.toFixed(3)} deg/g)`]);
   if (s.characteristic_speed_kmh) rows.push(['Characteristic speed', `${s.characteristic_speed_kmh.toFixed(1)} km/h`]);
   if (s.critical_speed_kmh) rows.push(['Critical speed', `${s.critical_speed_kmh.toFixed(1)} km/h`]);
@@ -395,6 +403,34 @@ async function sweepOnWorkers(scenarioText, key, values, onProgress = () => {}) 
   return { rows: values.map((_, i) => results[i % k].rows[Math.floor(i / k)]), workers: k };
 }
 
+/** The sweep's parameter list: every numeric key of the form that applies to this scenario, by label. */
+function fillSweepKeys() {
+  const list = $('sweep-keys');
+  list.replaceChildren();
+  for (const [key, k] of Object.entries(schemaAll())) {
+    if ((k.type !== 'number' && k.type !== 'integer') || key.includes('[') || !applies(k, app.scenario)) continue;
+    const o = document.createElement('option');
+    o.value = key;
+    o.label = `${k.label}${k.unit && k.unit !== '-' ? ` (${k.unit})` : ''} — ${k.group}`;
+    list.append(o);
+  }
+  showSweepKeyLabel();
+}
+function showSweepKeyLabel() {
+  const k = schemaKey($('sweep-key').value.trim());
+  $('sweep-key-label').textContent = k ? `${k.label}${k.unit && k.unit !== '-' ? ` (${k.unit})` : ''}` : 'not a scenario key';
+}
+/** A speed range that shows what the scenario is about: a path up to 60 km/h, an open-loop
+ * understeering car past its characteristic speed (1.5×), where the yaw gain peaks. */
+function defaultSweepRange() {
+  if ($('sweep-key').value.trim() !== 'speed_kmh') return;
+  const vchar = latest()?.summary?.characteristic_speed_kmh;
+  const top = app.scenario.manoeuvre?.kind !== 'path' && vchar ? Math.min(400, Math.ceil((1.5 * vchar) / 10) * 10) : 60;
+  $('sweep-start').value = 10;
+  $('sweep-stop').value = top;
+  $('sweep-step').value = top > 100 ? 10 : 5;
+}
+
 async function runSweep() {
   const key = $('sweep-key').value.trim();
   const a = Number($('sweep-start').value);
@@ -406,22 +442,36 @@ async function runSweep() {
   if (values.length > 200) return setStatus('sweep: at most 200 runs', 'error');
   const bar = $('sweep-progress');
   bar.value = 0;
+  $('sweep-errors').replaceChildren();
   setStatus('running');
   const t0 = performance.now();
   try {
     const res = await sweepOnWorkers(JSON.stringify(app.scenario), key, values, (p) => (bar.value = p));
     bar.value = 1;
     drawSweep(key, res.rows);
+    // what the sweep drew, for tests and a look from the console
+    window.handsim.lastSweep = { key, rows: res.rows };
     const scaled = key === 'speed_kmh' && app.scenario.manoeuvre?.kind === 'path' ? ' (time limit scaled with 1/speed)' : '';
     const on = res.workers > 1 ? ` on ${res.workers} workers` : '';
     $('sweep-time').textContent = `${values.length} runs in ${(performance.now() - t0).toFixed(0)} ms${on}${scaled}`;
-    setStatus('done');
+    // every point that failed keeps its message, with the core's words
+    const errs = res.rows.filter((r) => r.error);
+    for (const r of errs) {
+      const li = document.createElement('li');
+      li.textContent = `${key} = ${r.value}: ${r.error}`;
+      $('sweep-errors').append(li);
+    }
+    if (errs.length === res.rows.length) setStatus(`sweep: every run failed: ${errs[0].error}`, 'error');
+    else if (errs.length) setStatus(`done (${errs.length} of ${res.rows.length} runs failed; see the list)`, 'done');
+    else setStatus('done');
   } catch (e) {
     setStatus(e.message, 'error');
   }
 }
 let sweepPlots = [];
 function drawSweep(key, rows) {
+  const k = schemaKey(key);
+  const keyLabel = k ? `${k.label}${k.unit && k.unit !== '-' ? ` (${k.unit})` : ''}` : key;
   const box = $('sweep-plots');
   sweepPlots.forEach((p) => p.destroy());
   sweepPlots = [];
@@ -442,17 +492,17 @@ function drawSweep(key, rows) {
         ['Understeer gradient (deg/g)', pick((s) => s.understeer_gradient_deg_per_g ?? null)],
         ['Max sideslip (deg)', pick((s) => s.max_sideslip_deg)],
       ];
-  const errs = rows.filter((r) => r.error);
-  if (errs.length) $('sweep-time').textContent = `${errs.length} runs failed: ${errs[0].error}`;
   for (const [label, y] of sets) {
     const cell = document.createElement('div');
     cell.className = 'plot-cell';
     box.append(cell);
     const r = cell.getBoundingClientRect();
     sweepPlots.push(new uPlot({
-      width: Math.max(220, r.width), height: 200, legend: { show: false }, scales: { x: { time: false } },
-      series: [{ label: key }, { label, stroke: RUN_COLORS[0], width: 2, points: { show: true, size: 6 } }],
-      axes: [{ label: key }, { label, size: 56 }],
+      width: Math.max(220, r.width), height: 200, legend: { show: false },
+      // a flat series still gets an axis that reads (uPlot gives a zero-height range ticks that all show the same number)
+      scales: { x: { time: false }, y: { range: (u, lo, hi) => (hi - lo > 1e-3 * Math.max(1e-9, Math.abs(hi)) ? [lo, hi] : [lo - Math.max(1e-3, Math.abs(lo) * 0.05), hi + Math.max(1e-3, Math.abs(hi) * 0.05)]) } },
+      series: [{ label: keyLabel }, { label, stroke: RUN_COLORS[0], width: 2, points: { show: true, size: 6 } }],
+      axes: [{ label: keyLabel, size: 40 }, { label, size: 64 }],
     }, [x, y], cell));
   }
 }
@@ -463,21 +513,74 @@ function showLesson(id) {
   if (!l) return;
   const box = $('lesson');
   box.replaceChildren();
-  const h = document.createElement('h3');
-  h.textContent = l.title;
+  const det = document.createElement('details');
+  det.open = true;
+  const sum = document.createElement('summary');
+  sum.textContent = l.title;
   const ol = document.createElement('ol');
-  for (const s of l.steps) {
+  l.steps.forEach((st, i) => {
     const li = document.createElement('li');
-    li.textContent = s;
+    const p = document.createElement('p');
+    p.textContent = st.text + ' ';
+    const b = document.createElement('button');
+    b.className = 'small';
+    b.textContent = 'Set this up';
+    b.dataset.testid = `lesson-setup-${i + 1}`;
+    b.onclick = () => setupStep(st);
+    p.append(b);
+    const see = document.createElement('p');
+    see.className = 'lesson-see';
+    see.textContent = `What you should see: ${st.see}`;
+    li.append(p, see);
     ol.append(li);
-  }
+  });
+  const more = document.createElement('p');
+  more.className = 'note';
+  more.textContent = `Read more: ${l.readMore}`;
   const close = document.createElement('button');
+  close.className = 'small';
   close.textContent = 'Close lesson';
   close.onclick = () => (box.hidden = true);
-  box.append(h, ol, close);
+  det.append(sum, ol, more, close);
+  box.append(det);
   box.hidden = false;
+  return setupStep(l.steps[0]);
+}
+
+/** A lesson step's set-up: its preset with its keys set, its plots and view, then the run (and sweep). */
+async function setupStep(st) {
+  const s = st.setup;
   app.runs = [];
-  loadScenario(JSON.parse(app.presets.scenarios[l.preset]), { run: true });
+  app.runCounter = 0;
+  clearSummary();
+  drawRuns();
+  const sc = JSON.parse(app.presets.scenarios[s.preset]);
+  $('preset').value = s.preset;
+  loadScenario(sc);
+  const changed = [];
+  for (const [key, v] of Object.entries(s.set ?? {})) {
+    setPath(app.scenario, key, v);
+    const k = schemaKey(key);
+    changed.push(k ? `${k.label} ${Array.isArray(v) ? JSON.stringify(v) : v}${k.unit && k.unit !== '-' ? ' ' + k.unit : ''}` : key.startsWith('manoeuvre.points_m') ? 'a target moved' : key);
+  }
+  if (changed.length) app.scenario.name = `${sc.name} — ${changed.join(', ')}`;
+  loadScenario(app.scenario);
+  if (s.plots) {
+    plots.choices = s.plots.slice(0, 4);
+    plots.availKey = null;
+  }
+  showView(s.view ?? 'plots');
+  await runNow();
+  if (s.sweep) {
+    const vchar = latest()?.summary?.characteristic_speed_kmh;
+    const to = s.sweep.to === 'characteristic' ? Math.ceil((1.5 * vchar) / s.sweep.step) * s.sweep.step : s.sweep.to;
+    $('sweep-key').value = s.sweep.key;
+    $('sweep-start').value = s.sweep.from;
+    $('sweep-stop').value = to;
+    $('sweep-step').value = s.sweep.step;
+    showSweepKeyLabel();
+    await runSweep();
+  }
 }
 
 // ------------------------------------------------------------------ views
@@ -485,8 +588,13 @@ function showView(name) {
   for (const v of ['plots', 'fuzzy', 'sweep']) {
     $(`view-${v}`).hidden = v !== name;
     $(`tab-${v}`).setAttribute('aria-selected', String(v === name));
+    $(`tab-${v}`).tabIndex = v === name ? 0 : -1;
   }
   if (name === 'plots') plots.resize();
+  if (name === 'sweep') {
+    fillSweepKeys();
+    defaultSweepRange();
+  }
   if (name === 'fuzzy' && !fuzzy.desc) {
     // the scenario's system, or the core's default for its model
     const byModel = schemaKey('driver.fis').default_by_model;
@@ -556,6 +664,8 @@ async function boot() {
   sel.onchange = () => {
     if (!presets.scenarios[sel.value]) return;
     app.runs = [];
+    app.runCounter = 0;
+    clearSummary();
     drawRuns();
     loadScenario(JSON.parse(presets.scenarios[sel.value]));
     setStatus('ready');
@@ -592,6 +702,14 @@ async function boot() {
 
   const fromLink = await decodeHash(location.hash);
   if (fromLink.scenario) {
+    // a link that decodes but is not a valid scenario: the core's words, and the default scenario
+    const invalid = (await bridge.request('validate', { scenario: JSON.stringify(fromLink.scenario) })).error;
+    if (invalid) {
+      fromLink.error = `The link's scenario cannot be used:\n${invalid}\n`;
+      delete fromLink.scenario;
+    }
+  }
+  if (fromLink.scenario) {
     try {
       const o = document.createElement('option');
       o.value = '';
@@ -622,11 +740,26 @@ $('play').onclick = togglePlay;
 $('scrub').oninput = () => setTime(Number($('scrub').value));
 $('speed').onchange = () => (app.speed = Number($('speed').value));
 $('sweep-run').onclick = runSweep;
+$('sweep-key').oninput = showSweepKeyLabel;
 $('clear-runs').onclick = () => {
   app.runs = [];
+  app.runCounter = 0;
   drawRuns();
+  clearSummary();
 };
-for (const v of ['plots', 'fuzzy', 'sweep']) $(`tab-${v}`).onclick = () => showView(v);
+const VIEWS = ['plots', 'fuzzy', 'sweep'];
+for (const v of VIEWS) $(`tab-${v}`).onclick = () => showView(v);
+// the ARIA tab pattern: arrows move between the tabs (and select), Home and End go to the ends
+document.querySelector('.tabs').addEventListener('keydown', (e) => {
+  const at = VIEWS.findIndex((v) => $(`tab-${v}`) === document.activeElement);
+  if (at < 0) return;
+  const to = { ArrowRight: at + 1, ArrowLeft: at - 1, Home: 0, End: VIEWS.length - 1 }[e.key];
+  if (to === undefined) return;
+  e.preventDefault();
+  const v = VIEWS[(to + VIEWS.length) % VIEWS.length];
+  showView(v);
+  $(`tab-${v}`).focus();
+});
 window.addEventListener('hashchange', async () => {
   const d = await decodeHash(location.hash);
   if (d.scenario) loadScenario(d.scenario, { run: true });
@@ -639,5 +772,5 @@ document.addEventListener('keydown', (e) => {
     togglePlay();
   }
 });
-window.handsim = { app, bridge, track, plots, CHANNELS, getPath, sweepOnWorkers };
+window.handsim = { app, bridge, track, plots, CHANNELS, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep };
 boot();

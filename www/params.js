@@ -12,6 +12,9 @@ export function setSchema(schema) {
 export function schemaKey(key) {
   return SCHEMA[key];
 }
+export function schemaAll() {
+  return SCHEMA;
+}
 
 // groups shown folded until opened (the rest are open)
 const FOLDED = new Set(['Solver', 'Limits']);

@@ -1,0 +1,110 @@
+// Every lesson step: press "Set this up", wait for its run (and sweep), and check the step's
+// "What you should see" claim against the run's numbers.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { serve, launch, openPage, waitStatus, shot } from './harness.mjs';
+
+let srv;
+let browser;
+before(async () => {
+  srv = await serve();
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+  srv?.server.close();
+});
+
+const summaryOf = async (page) => JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
+
+/** Opens lesson `n` (its option in the picker), then runs step `k`'s set-up; returns the new
+ * run's summary (and waits for the step's sweep, if it has one). */
+async function step(page, n, k) {
+  const before = await page.getAttribute('[data-testid=summary]', 'data-summary');
+  await page.evaluate(() => (window.handsim.lastSweep = null));
+  if (k === 1) await page.selectOption('[data-testid=lessons]', { index: n });
+  else await page.click(`[data-testid=lesson-setup-${k}]`);
+  // a new summary, and the step done (its sweep too)
+  await page.waitForFunction(
+    ([prev, sweep]) => {
+      const s = document.querySelector('[data-testid=summary]').dataset.summary;
+      const done = document.querySelector('[data-testid=status]').textContent === 'done';
+      return s && s !== prev && done && (!sweep || window.handsim.lastSweep);
+    },
+    [before, await page.evaluate(([n, k]) => !!window.handsim.LESSONS[n - 1].steps[k - 1].setup.sweep, [n, k])],
+    { timeout: 60000 },
+  );
+  return summaryOf(page);
+}
+
+test('lesson 1: understeer, the yaw-gain peak at the characteristic speed, oversteer', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  const s1 = await step(page, 1, 1);
+  assert.equal(s1.steer_characteristic, 'understeer');
+  assert.ok(s1.characteristic_speed_kmh > 0);
+  await step(page, 1, 2);
+  const sweep = await page.evaluate(() => window.handsim.lastSweep);
+  const gains = sweep.rows.map((r) => [r.value, r.summary.yaw_gain_ss_per_s]);
+  const [vPeak] = gains.reduce((a, b) => (b[1] > a[1] ? b : a));
+  assert.ok(Math.abs(vPeak - s1.characteristic_speed_kmh) <= 0.05 * s1.characteristic_speed_kmh, `peak at ${vPeak} km/h, characteristic ${s1.characteristic_speed_kmh}`);
+  assert.ok(sweep.rows.at(-1).value >= 1.4 * s1.characteristic_speed_kmh, 'the sweep goes past the peak');
+  await shot(page, 'lesson-1-sweep.png');
+  const s3 = await step(page, 1, 3);
+  assert.equal(s3.steer_characteristic, 'oversteer');
+  assert.ok(s3.critical_speed_kmh > 0 && s3.characteristic_speed_kmh === undefined);
+  assert.deepEqual(errors, []);
+});
+
+test('lesson 2: every target at 30 km/h; misses at 55; the 4DOF car misses first; a sharp corner skips targets', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  const s1 = await step(page, 2, 1);
+  assert.equal(s1.targets_reached, 7);
+  assert.ok(Math.max(...s1.miss_m) <= 1);
+  const s2 = await step(page, 2, 2);
+  assert.equal(s2.targets_total - s2.targets_reached, 2, JSON.stringify(s2.miss_m));
+  assert.ok(s2.distance_m > s1.distance_m);
+  const s3 = await step(page, 2, 3);
+  assert.equal(s3.model, '4dof');
+  assert.ok(s3.targets_reached < 7, `4DOF hits ${s3.targets_reached}`);
+  // the 2DOF car at the same speed hits them all
+  const two = await page.evaluate(async () => {
+    const { bridge, app } = window.handsim;
+    const sc = structuredClone(app.scenario);
+    sc.model = '2dof';
+    delete sc.driver;
+    return (await bridge.run(sc)).summary;
+  });
+  assert.equal(two.targets_reached, 7);
+  const s4 = await step(page, 2, 4);
+  assert.ok(s4.targets_skipped >= 1, JSON.stringify(s4));
+  assert.match(await page.textContent('[data-testid=summary]'), /skipped/);
+  assert.doesNotMatch(await page.textContent('[data-testid=summary]'), /\(completed\)/);
+  assert.deepEqual(errors, []);
+});
+
+test('lesson 3: yaw control brakes single wheels at a fraction of the maximum; the path hardly changes', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  const s1 = await step(page, 3, 1);
+  assert.equal(s1.targets_reached, s1.targets_total);
+  assert.ok(s1.max_brake_pressure_mpa < 0.1, `${s1.max_brake_pressure_mpa}`);
+  const s2 = await step(page, 3, 2);
+  assert.ok(s2.max_brake_pressure_mpa > 1 && s2.max_brake_pressure_mpa < 13 / 4, `${s2.max_brake_pressure_mpa}`);
+  assert.ok(Math.abs(s2.distance_m - s1.distance_m) < 0.01 * s1.distance_m);
+  const plotted = await page.evaluate(() => window.handsim.plots.choices);
+  assert.ok(plotted.includes('yaw_rate_ref_degps'));
+  assert.deepEqual(errors, []);
+});
+
+test('with a lesson open at 1366x768 the summary can be scrolled into view', async () => {
+  const { page, errors } = await openPage(browser, srv.url, { width: 1366, height: 768 });
+  await waitStatus(page, 'ready');
+  await step(page, 2, 1);
+  await page.locator('[data-testid=summary]').scrollIntoViewIfNeeded();
+  const box = await page.locator('[data-testid=summary] table').boundingBox();
+  assert.ok(box && box.y >= 0 && box.y + Math.min(box.height, 100) <= 768, JSON.stringify(box));
+  await shot(page, 'lesson-open-1366x768.png');
+  assert.deepEqual(errors, []);
+});

@@ -11,6 +11,9 @@ import { LESSONS } from './lessons.js';
 import uPlot from '../vendor/uPlot.esm.js';
 
 const DEFAULT_PRESET = 'fs-table-5-1-40kmh-2dof';
+// ?embed=1: the track, Run, the summary and one plot, for an iframe in a course page
+const EMBED = new URLSearchParams(location.search).get('embed') === '1';
+if (EMBED) document.body.classList.add('embed');
 const MAX_RUNS = 5;
 const $ = (id) => document.getElementById(id);
 
@@ -349,6 +352,12 @@ async function share() {
   const out = $('share-link');
   out.value = url;
   out.hidden = false;
+  // the same scenario as an iframe for a course page (Moodle, Canvas)
+  const u = new URL(url);
+  u.searchParams.set('embed', '1');
+  const frame = $('share-embed');
+  frame.value = `<iframe src="${u.href}" width="900" height="560" title="HandSim Web: ${(app.scenario.name || 'scenario').replace(/"/g, '&quot;')}" style="border:1px solid #ccc"></iframe>`;
+  frame.hidden = false;
   out.select();
   try {
     await navigator.clipboard.writeText(url);
@@ -774,3 +783,5 @@ document.addEventListener('keydown', (e) => {
 });
 window.handsim = { app, bridge, track, plots, CHANNELS, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep };
 boot();
+// works offline after one visit (a failure to register costs nothing but that)
+if ('serviceWorker' in navigator) navigator.serviceWorker.register('sw.js').catch(() => {});

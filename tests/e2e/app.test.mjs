@@ -358,3 +358,46 @@ test('the forms come from the core schema: labels, units, ranges and a message n
   assert.match(await page.textContent('#p-speed_kmh ~ .field-error'), /^Speed uses a comma: write 0\.9$/);
   assert.deepEqual(errors, []);
 });
+
+test('after one visit the page works offline: reload without a network, and a run still works', async () => {
+  const context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  await page.goto(srv.url);
+  await waitStatus(page, 'ready');
+  // the service worker is installed (its files cached) and controls the page
+  await page.evaluate(async () => {
+    await navigator.serviceWorker.ready;
+    if (!navigator.serviceWorker.controller) await new Promise((r) => navigator.serviceWorker.addEventListener('controllerchange', r, { once: true }));
+  });
+  await context.setOffline(true);
+  await page.reload();
+  await waitStatus(page, 'ready');
+  await page.click('[data-testid=run]');
+  await waitStatus(page, 'done');
+  const s = JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
+  assert.equal(s.targets_total, 7);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the embed view runs a #s= link and shows its summary; Share offers the iframe', async () => {
+  const sc = JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/scenarios/fs-table-5-1-30kmh-2dof.json'), 'utf8'));
+  const { page, errors } = await openPage(browser, `${srv.url}?embed=1#s=${b64url(sc)}`, { width: 900, height: 560 });
+  await waitStatus(page, 'done');
+  const s = JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
+  assert.equal(s.name, sc.name);
+  assert.equal(s.targets_reached, 7);
+  assert.ok(await page.isVisible('[data-testid=summary] table'));
+  assert.ok(await page.isVisible('[data-testid=track]'));
+  assert.equal(await page.isVisible('#side'), false);
+  assert.equal(await page.locator('.plot-cell:visible').count(), 1);
+  await shot(page, 'embed-900x560.png');
+  const full = await openPage(browser, srv.url);
+  await waitStatus(full.page, 'ready');
+  await full.page.click('[data-testid=share]');
+  const frame = await full.page.inputValue('[data-testid=share-embed]');
+  assert.match(frame, /^<iframe src="[^"]*\?embed=1#[sz]=/);
+  assert.deepEqual(errors, []);
+});

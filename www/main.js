@@ -2,7 +2,8 @@
 // animation, the plots, runs overlay, share links, export, sweeps, the fuzzy panel and lessons.
 // The page computes no physics: every number comes from the worker.
 import { SimBridge } from './bridge.js';
-import { PlotPanel, RUN_COLORS, CHANNELS, setChannelTable } from './plots.js';
+import { PlotPanel, CHANNELS, setChannelTable } from './plots.js';
+import { RUN_COLORS, RUN_DASHES, UI } from './ui.js';
 import { Track } from './track.js';
 import { renderParams, getPath, setPath, setSchema, schemaKey, schemaAll, applies } from './params.js';
 import { decodeHash, shareUrl } from './share.js';
@@ -49,6 +50,7 @@ class Run {
     this.n = n;
     this.index = new Map(this.names.map((nm, i) => [nm, i]));
     this.color = RUN_COLORS[(n - 1) % RUN_COLORS.length];
+    this.dash = RUN_DASHES[(n - 1) % RUN_DASHES.length];
     this.label = `run ${n}`;
   }
   col(name) {
@@ -151,6 +153,7 @@ function relabel() {
   const base = flatten(app.runs[0]?.scenario);
   app.runs.forEach((r, k) => {
     r.color = RUN_COLORS[k % RUN_COLORS.length];
+    r.dash = RUN_DASHES[k % RUN_DASHES.length];
     if (k === 0) {
       r.label = `run ${r.n}: ${r.scenario.name || 'scenario'}`;
       return;
@@ -190,7 +193,7 @@ function drawRuns() {
     const li = document.createElement('li');
     const sw = document.createElement('span');
     sw.className = 'swatch';
-    sw.style.background = r.color;
+    sw.style.borderTop = `${Math.round(3 * UI.scale)}px ${r.dash.length ? (r.dash[0] > 4 ? 'dashed' : 'dotted') : 'solid'} ${r.color}`;
     const txt = document.createElement('span');
     txt.textContent = r.label;
     const x = document.createElement('button');
@@ -208,6 +211,7 @@ function drawRuns() {
     legend.append(li);
   }
   $('run-count').textContent = `${app.runs.length} of ${MAX_RUNS} runs shown`;
+  describeTrack();
   if (app.runs.length === 1 || !track._viewed) {
     track.resetView();
     track._viewed = true;
@@ -227,6 +231,20 @@ function clearSummary() {
   const el = $('summary');
   el.dataset.summary = '';
   el.replaceChildren();
+}
+
+/** The track's text alternative: what a screen reader (or a test) gets instead of the picture. */
+function describeTrack() {
+  const r = latest();
+  const pts = app.scenario?.manoeuvre?.kind === 'path' ? app.scenario.manoeuvre.points_m.length - 1 : 0;
+  let text = pts ? `Track with ${pts} targets.` : 'Track of an open-loop manoeuvre.';
+  if (r) {
+    const s = r.summary;
+    text += ` ${app.runs.length} run${app.runs.length > 1 ? 's' : ''} drawn; the latest drove ${s.distance_m.toFixed(1)} m in ${s.time_s.toFixed(2)} s`;
+    if (s.targets_total) text += `, hit ${s.targets_reached} of ${s.targets_total} targets${s.targets_skipped ? `, skipped ${s.targets_skipped}` : ''}`;
+    text += s.lost_control ? ' and lost control.' : '.';
+  }
+  $('track').setAttribute('aria-label', text);
 }
 
 function showSummary(run) {
@@ -739,7 +757,21 @@ async function boot() {
   } else setStatus('ready');
 }
 
+/** Projector mode: one scale for the page's text and the drawings' text, lines and car. */
+function setDisplay(scale) {
+  UI.scale = scale;
+  UI.projector = scale > 1;
+  document.documentElement.style.fontSize = `${13 * scale}px`;
+  document.body.classList.toggle('projector', UI.projector);
+  plots.availKey = null;
+  plots.render();
+  track.resize?.();
+  track.draw();
+  drawRuns();
+}
+
 $('run').onclick = runNow;
+$('display').onchange = () => setDisplay(Number($('display').value));
 $('share').onclick = share;
 $('export-csv').onclick = exportCsv;
 $('export-json').onclick = exportJson;

@@ -2,7 +2,8 @@
 import uPlot from '../vendor/uPlot.esm.js';
 import { XYPlot } from './xyplot.js';
 
-export const RUN_COLORS = ['#1f6feb', '#d9480f', '#2f9e44', '#9c36b5', '#e8590c'];
+import { RUN_COLORS, RUN_DASHES, UI, font } from './ui.js';
+export { RUN_COLORS };
 
 // label and unit of each channel, from the core's channel table (`setChannelTable` at boot)
 export const CHANNELS = {};
@@ -10,6 +11,19 @@ export function setChannelTable(list) {
   for (const c of list) CHANNELS[c.name] = c.unit && c.unit !== '-' ? `${c.label} (${c.unit})` : c.label;
 }
 export const DEFAULT_PLOTS = ['yaw_rate_degps', 'lat_acc_mps2', 'swa_deg', 'sideslip_deg'];
+
+/** A value as a person reads it: 4 significant digits, no exponent for everyday sizes. */
+function fmt(v) {
+  if (!Number.isFinite(v)) return String(v);
+  const a = Math.abs(v);
+  return a !== 0 && (a < 1e-3 || a >= 1e6) ? v.toExponential(3) : String(Number(v.toPrecision(4)));
+}
+
+/** An axis with the projector scale's fonts and a grid that reads on a projector. */
+function axis(label, size) {
+  const grid = { stroke: UI.projector ? '#adb5bd' : '#e9ecef', width: UI.scale };
+  return { label, size: size * UI.scale, font: font(11), labelFont: font(12, 'bold'), grid, ticks: grid, stroke: UI.projector ? '#000' : '#495057' };
+}
 
 export class PlotPanel {
   /** container: element; onScrub(t) when the user moves the cursor over a plot */
@@ -50,7 +64,7 @@ export class PlotPanel {
         for (let i = 0; i < n; i++) col[i] = i < y.length ? y[i] : null;
       }
       data.push(col);
-      series.push({ label: r.label, stroke: r.color, width: r === this.runs[this.runs.length - 1] ? 2 : 1.25 });
+      series.push({ label: r.label, stroke: r.color, dash: r.dash, width: UI.scale * (r === this.runs[this.runs.length - 1] ? 2 : 1.25) });
     }
     return { data, series };
   }
@@ -105,9 +119,14 @@ export class PlotPanel {
       const head = document.createElement('div');
       head.className = 'plot-head';
       head.append(sel, png);
+      // the values at the cursor, one per run (the hover readout)
+      const readout = document.createElement('div');
+      readout.className = 'plot-readout';
+      readout.setAttribute('aria-live', 'off');
       const holder = document.createElement('div');
       holder.className = 'plot-holder';
-      cell.append(head, holder);
+      holder.readout = readout;
+      cell.append(head, readout, holder);
       this.container.append(cell);
       this.plots.push(this.makePlot(holder, ch));
     });
@@ -130,11 +149,19 @@ export class PlotPanel {
       legend: { show: false },
       cursor: { y: false, sync: { key: this.sync.key }, drag: { x: true, y: false } },
       scales: { x: { time: false } },
-      axes: [{ label: 'time (s)', size: 36 }, { label: CHANNELS[ch] ?? ch, size: 56 }],
+      axes: [axis('time (s)', 36), axis(CHANNELS[ch] ?? ch, 56)],
       hooks: {
         setCursor: [
           (u) => {
-            if (this.programmatic || u.cursor.idx == null || u.cursor.left < 0) return;
+            const i = u.cursor.idx;
+            if (i != null && holder.readout) {
+              const vals = u.series.slice(1).map((sr, k) => {
+                const v = u.data[k + 1][i];
+                return v == null ? '' : `<span style="color:${sr._stroke ?? sr.stroke}">${sr.label.split(':')[0]}: ${fmt(v)}</span>`;
+              });
+              holder.readout.innerHTML = `t ${fmt(u.data[0][i])} s · ${vals.filter(Boolean).join(' · ')}`;
+            }
+            if (this.programmatic || i == null || u.cursor.left < 0) return;
             const tt = u.posToVal(u.cursor.left, 'x');
             if (Number.isFinite(tt)) this.onScrub(tt);
           },

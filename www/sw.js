@@ -20,6 +20,7 @@ const FILES = [
   'www/plots.js',
   'www/share.js',
   'www/track.js',
+  'www/ui.js',
   'www/worker.js',
   'www/xyplot.js',
 ];

@@ -2,6 +2,7 @@
 // space) with the target points (click empty space to add at the end, drag to move,
 // Shift+click a segment to insert, right-click or Delete to remove), the driven paths of every
 // run, the misses of the latest run, and the car at the animation time drawn to scale.
+import { UI, font } from './ui.js';
 
 export class Track {
   constructor(canvas, { onPointsChanged, onPointsDragging }) {
@@ -235,13 +236,17 @@ export class Track {
       e.preventDefault();
       this.points[i] = [round1(this.points[i][0] + mv[0]), round1(this.points[i][1] + mv[1])];
       this.changed();
-    } else if (e.key === 'Tab' && this.points.length) {
-      // Tab cycles targets inside the canvas only with Alt, so plain Tab still leaves it
-      if (e.altKey) {
-        e.preventDefault();
-        this.selected = (i + 1) % this.points.length;
-        this.draw();
-      }
+    } else if ((e.key === ']' || e.key === '[' || e.key === 'n' || e.key === 'p') && this.points.length) {
+      // next / previous target (plain Tab still leaves the canvas)
+      e.preventDefault();
+      const d = e.key === ']' || e.key === 'n' ? 1 : -1;
+      this.selected = (Math.max(0, i) + d + this.points.length) % this.points.length;
+      this.draw();
+    } else if (/^[0-9]$/.test(e.key) && Number(e.key) < this.points.length) {
+      // a target by its number (0: the start)
+      e.preventDefault();
+      this.selected = Number(e.key);
+      this.draw();
     }
   }
 
@@ -307,7 +312,8 @@ export class Track {
       const y = r.col('y_m');
       if (!x.length) return;
       c.strokeStyle = r.color;
-      c.lineWidth = k === this.runs.length - 1 ? 2.5 : 1.5;
+      c.setLineDash((r.dash ?? []).map((d) => d * UI.scale));
+      c.lineWidth = UI.scale * (k === this.runs.length - 1 ? 2.5 : 1.5);
       c.globalAlpha = k === this.runs.length - 1 ? 1 : 0.7;
       c.beginPath();
       // points closer than half a pixel to the last one drawn add nothing visible (a sample
@@ -325,6 +331,7 @@ export class Track {
         py = sy;
       }
       c.stroke();
+      c.setLineDash([]);
       c.globalAlpha = 1;
     });
     // targets, with the latest run's misses
@@ -334,21 +341,66 @@ export class Track {
         const [x, y] = this.toScreen(p);
         const miss = i > 0 && latest?.summary?.miss_m ? latest.summary.miss_m[i - 1] : undefined;
         const hit = miss !== undefined && miss <= this.hitRadiusM;
+        // hit: a filled circle; missed: a diamond; not run yet: a ring (shape as well as colour)
+        const r0 = UI.scale * (i === this.selected ? 8 : 6.5);
         c.beginPath();
-        c.arc(x, y, i === this.selected ? 8 : 6.5, 0, 2 * Math.PI);
-        c.fillStyle = i === 0 ? '#495057' : miss === undefined ? '#fab005' : hit ? '#2f9e44' : '#e03131';
+        if (i > 0 && miss !== undefined && !hit) {
+          c.moveTo(x, y - r0 * 1.25);
+          c.lineTo(x + r0 * 1.25, y);
+          c.lineTo(x, y + r0 * 1.25);
+          c.lineTo(x - r0 * 1.25, y);
+          c.closePath();
+        } else c.arc(x, y, r0, 0, 2 * Math.PI);
+        c.fillStyle = i === 0 ? '#495057' : miss === undefined ? '#fff' : hit ? '#2f9e44' : '#e03131';
         c.fill();
-        c.strokeStyle = i === this.selected ? '#000' : '#fff';
-        c.lineWidth = 2;
+        c.strokeStyle = i === this.selected ? '#000' : miss === undefined && i > 0 ? '#e67700' : '#fff';
+        c.lineWidth = 2 * UI.scale;
         c.stroke();
         c.fillStyle = '#212529';
-        c.font = '12px system-ui, sans-serif';
-        c.fillText(i === 0 ? 'start' : String(i), x + 9, y - 8);
+        c.font = font(12);
+        c.fillText(i === 0 ? 'start' : String(i), x + 9 * UI.scale, y - 8 * UI.scale);
         if (miss !== undefined && !hit && Number.isFinite(miss)) {
           c.fillStyle = '#c92a2a';
-          c.fillText(`miss ${miss.toFixed(1)} m`, x + 9, y + 14);
+          c.fillText(`miss ${miss.toFixed(1)} m`, x + 9 * UI.scale, y + 14 * UI.scale);
         }
       });
+      this.drawKey(c);
+    }
+  }
+
+  /** The key to the targets' marks, bottom right. */
+  drawKey(c) {
+    const k = UI.scale;
+    const items = [
+      ['hit', '#2f9e44', 'circle'],
+      ['missed', '#e03131', 'diamond'],
+      ['not run yet', '#fff', 'ring'],
+    ];
+    c.font = font(11);
+    const w = 190 * k;
+    const x0 = this.w - w - 8;
+    const y0 = this.h - 22 * k;
+    c.fillStyle = 'rgba(255,255,255,0.85)';
+    c.fillRect(x0 - 4, y0 - 12 * k, w, 20 * k);
+    let x = x0;
+    for (const [label, colour, shape] of items) {
+      const r = 5 * k;
+      c.beginPath();
+      if (shape === 'diamond') {
+        c.moveTo(x + r, y0 - r * 1.2);
+        c.lineTo(x + 2.2 * r, y0);
+        c.lineTo(x + r, y0 + r * 1.2);
+        c.lineTo(x - 0.2 * r, y0);
+        c.closePath();
+      } else c.arc(x + r, y0, r, 0, 2 * Math.PI);
+      c.fillStyle = colour;
+      c.fill();
+      c.strokeStyle = shape === 'ring' ? '#e67700' : '#fff';
+      c.lineWidth = 1.5 * k;
+      c.stroke();
+      c.fillStyle = '#212529';
+      c.fillText(label, x + 2.6 * r, y0 + 4 * k);
+      x += c.measureText(label).width + 4 * r;
     }
   }
 
@@ -358,26 +410,26 @@ export class Track {
     const step = nice.find((n) => n * s >= 40) ?? 1000;
     const [x0, y1] = this.toWorld(0, 0);
     const [x1, y0] = this.toWorld(this.w, this.h);
-    c.lineWidth = 1;
-    c.font = '10px system-ui, sans-serif';
+    c.lineWidth = UI.scale;
+    c.font = font(10);
     for (let x = Math.ceil(x0 / step) * step; x <= x1; x += step) {
       const [sx] = this.toScreen([x, 0]);
-      c.strokeStyle = x === 0 ? '#ced4da' : '#eef0f2';
+      c.strokeStyle = x === 0 ? '#ced4da' : UI.projector ? '#ced4da' : '#eef0f2';
       c.beginPath();
       c.moveTo(sx, 0);
       c.lineTo(sx, this.h);
       c.stroke();
-      c.fillStyle = '#868e96';
+      c.fillStyle = UI.projector ? '#343a40' : '#6c757d';
       c.fillText(`${x}`, sx + 2, this.h - 4);
     }
     for (let y = Math.ceil(y0 / step) * step; y <= y1; y += step) {
       const [, sy] = this.toScreen([0, y]);
-      c.strokeStyle = y === 0 ? '#ced4da' : '#eef0f2';
+      c.strokeStyle = y === 0 ? '#ced4da' : UI.projector ? '#ced4da' : '#eef0f2';
       c.beginPath();
       c.moveTo(0, sy);
       c.lineTo(this.w, sy);
       c.stroke();
-      c.fillStyle = '#868e96';
+      c.fillStyle = UI.projector ? '#343a40' : '#6c757d';
       c.fillText(`${y}`, 2, sy - 2);
     }
     // scale bar
@@ -393,7 +445,7 @@ export class Track {
     c.lineTo(this.w - 20, 25);
     c.stroke();
     c.fillStyle = '#212529';
-    c.font = '11px system-ui, sans-serif';
+    c.font = font(11);
     c.fillText(`${step} m`, this.w - 20 - len / 2 - 12, 36);
   }
 
@@ -412,7 +464,8 @@ export class Track {
     const tr = v.track_rear_m ?? 1.4;
     const wheelR = v.wheel_radius_m ?? 0.29;
     const [sx, sy] = this.toScreen([x, y]);
-    const s = this.view.scale;
+    // on a projector the car is drawn at least about 30 px long
+    const s = this.view.scale * Math.max(1, UI.projector ? 30 / ((a + b + 0.7) * this.view.scale) : 1);
     // bounding box in device pixels (for clearing): the car's half-diagonal plus the arrow
     const reach = (Math.hypot(a + b, Math.max(tf, tr)) / 2 + a + 1.5) * s + 4;
     const box = [(sx - reach) * this.dpr, (sy - reach) * this.dpr, (sx + reach) * this.dpr, (sy + reach) * this.dpr];

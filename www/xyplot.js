@@ -94,7 +94,7 @@ export class XYPlot {
     const { x: cx, y: cy } = this.state;
     this.series = this.runs
       .filter((q) => q.index.has(cx) && q.index.has(cy))
-      .map((q) => ({ x: q.col(cx), y: q.col(cy), t: q.col('t_s'), color: q.color }));
+      .map((q) => ({ x: q.col(cx), y: q.col(cy), t: q.col('t_s'), color: q.color, dash: q.dash }));
     let [x0, x1, y0, y1] = [Infinity, -Infinity, Infinity, -Infinity];
     for (const s of this.series)
       for (let i = 0; i < s.x.length; i++) {
@@ -128,6 +128,7 @@ export class XYPlot {
       c.restore();
       for (const s of this.series) {
         c.strokeStyle = s.color;
+        c.setLineDash(s.dash ?? []);
         c.lineWidth = 1.5;
         c.beginPath();
         for (let i = 0; i < s.x.length; i++) {
@@ -137,6 +138,7 @@ export class XYPlot {
         }
         c.stroke();
       }
+      c.setLineDash([]);
     }
     this.setTime(this.time);
   }

@@ -359,6 +359,14 @@ test('the forms come from the core schema: labels, units, ranges and a message n
   assert.deepEqual(errors, []);
 });
 
+test('the service worker caches every module of the page', () => {
+  const sw = fs.readFileSync(path.join(ROOT, 'www/sw.js'), 'utf8');
+  for (const f of fs.readdirSync(path.join(ROOT, 'www'))) {
+    if (f === 'sw.js' || !/\.(js|css|svg)$/.test(f)) continue;
+    assert.ok(sw.includes(`'www/${f}'`), `www/sw.js does not cache www/${f}`);
+  }
+});
+
 test('after one visit the page works offline: reload without a network, and a run still works', async () => {
   const context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
   const page = await context.newPage();

@@ -40,8 +40,12 @@ export async function launch() {
 }
 
 /** A page that records console errors and page errors. */
+// HANDSIM_ZOOM=1.5 runs every test as on a page zoomed to 150 %: the same screen, a CSS viewport
+// 1.5 times smaller, drawn at 1.5 device pixels per CSS pixel
+export const ZOOM = Number(process.env.HANDSIM_ZOOM ?? 1);
+
 export async function openPage(browser, url, { width = 1366, height = 768 } = {}) {
-  const page = await browser.newPage({ viewport: { width, height } });
+  const page = await browser.newPage({ viewport: { width: Math.round(width / ZOOM), height: Math.round(height / ZOOM) }, deviceScaleFactor: ZOOM });
   const errors = [];
   page.on('console', (m) => {
     if (m.type() === 'error') errors.push(m.text());

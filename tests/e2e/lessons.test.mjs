@@ -104,7 +104,8 @@ test('with a lesson open at 1366x768 the summary can be scrolled into view', asy
   await step(page, 2, 1);
   await page.locator('[data-testid=summary]').scrollIntoViewIfNeeded();
   const box = await page.locator('[data-testid=summary] table').boundingBox();
-  assert.ok(box && box.y >= 0 && box.y + Math.min(box.height, 100) <= 768, JSON.stringify(box));
+  const { height } = page.viewportSize();
+  assert.ok(box && box.y >= 0 && box.y + Math.min(box.height, 100) <= height, JSON.stringify(box));
   await shot(page, 'lesson-open-1366x768.png');
   assert.deepEqual(errors, []);
 });

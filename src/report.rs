@@ -64,6 +64,7 @@ pub fn reproduction_markdown() -> Result<String, String> {
     let _ = writeln!(w, "Defaults that these runs use, each a parameter: Error2 sign -1 (`driver.error2_sign`), absolute fuzzy output, controller sample 0.01 s, target advance when within 0.5 m or passed (x' < 0), Dormand-Prince 5(4) rel 1e-6 / abs 1e-9, the Avon tyre table on the Formula Student cars and Dunlop D8 on the 1200 kg car, D1 for 2DOF and D2 (with its fuzzy speed control) for 4DOF.\n");
 
     table_5_2(w)?;
+    target_advance(w)?;
     readings(w)?;
     b1_table_2(w)?;
     yaw_control(w)?;
@@ -106,6 +107,41 @@ fn table_5_2(w: &mut String) -> Result<(), String> {
         let _ = writeln!(w, "| {v} km/h | {} | {} |", hits(&a), hits(&b));
     }
 
+    Ok(())
+}
+
+/// The report's section: the two target-advance rules on Table 5.2.
+fn target_advance(w: &mut String) -> Result<(), String> {
+    let _ = writeln!(
+        w,
+        "\n## The target-advance rule (`driver.target_advance`) on Table 5.2\n"
+    );
+    let _ = writeln!(w, "\"behind\" (the default, 5.3.1 as printed): a target is passed once it is reached or behind the car, which can pass several at once. \"crossing\": the current target only, once reached or once the car crosses the line through it square to the segment leading to it. Both columns are computed by this report.\n");
+    let _ = writeln!(w, "| speed | model | thesis distance (m) | behind | diff | targets hit (skipped) | crossing | diff | targets hit (skipped) |");
+    let _ = writeln!(w, "|---|---|---|---|---|---|---|---|---|");
+    let crossing = ["driver.target_advance=crossing".to_string()];
+    let mut mean = [0.0f64; 2];
+    for &(v, d2, _, d4, _) in TABLE_5_2 {
+        for (m, d) in [("2dof", d2), ("4dof", d4)] {
+            let name = format!("fs-table-5-1-{}-{m}", kmh(v));
+            let a = run_preset(&name, &[])?;
+            let b = run_preset(&name, &crossing)?;
+            let cell =
+                |o: &RunOutput| format!("{} ({})", hits(o), o.summary.targets_skipped.unwrap_or(0));
+            let (pa, pb) = (pct(a.summary.distance_m, d), pct(b.summary.distance_m, d));
+            mean[0] += pa.abs() / (2 * TABLE_5_2.len()) as f64;
+            mean[1] += pb.abs() / (2 * TABLE_5_2.len()) as f64;
+            let _ = writeln!(
+                w,
+                "| {v} km/h | {m} | {d} | {:.2} | {pa:+.1} % | {} | {:.2} | {pb:+.1} % | {} |",
+                a.summary.distance_m,
+                cell(&a),
+                b.summary.distance_m,
+                cell(&b)
+            );
+        }
+    }
+    let _ = writeln!(w, "\nMean |distance diff| over the table: behind {:.1} %, crossing {:.1} %. The default stays \"behind\" until the readings are decided together (every path run moves with it).", mean[0], mean[1]);
     Ok(())
 }
 

@@ -50,3 +50,26 @@ fn open_loop_runs_have_no_skip_count() {
     let s = serde_json::to_value(&out.summary).unwrap();
     assert!(s.get("targets_skipped").is_none(), "{s}");
 }
+
+#[test]
+fn the_crossing_rule_passes_one_target_at_a_time() {
+    // with the target behind the car, "behind" passes it with the one before, in one sample;
+    // "crossing" waits until the car crosses the line through it (it never does here: the
+    // car drives away from it), so the driver turns back for it
+    let sc = |rule: &str| {
+        json!({
+            "model": "2dof", "speed_kmh": 30, "duration_s": 60,
+            "vehicle": "fs-table-5-1",
+            "manoeuvre": {"kind": "path", "points_m": [[0, 0], [30, 0], [60, 0], [5, 20], [90, 0]]},
+            "driver": {"target_advance": rule}
+        })
+    };
+    let run = |rule: &str| {
+        let out = handsim_core::run_json(&sc(rule).to_string(), &[], &|| 0.0).unwrap();
+        serde_json::to_value(&out.summary).unwrap()
+    };
+    let (behind, crossing) = (run("behind"), run("crossing"));
+    assert_eq!(behind["targets_skipped"], 1, "{behind}");
+    assert_eq!(crossing["targets_skipped"], 0, "{crossing}");
+    assert!(crossing["miss_m"][2].as_f64().unwrap() < behind["miss_m"][2].as_f64().unwrap());
+}

@@ -4,7 +4,7 @@
 
 use crate::driver::targets::{pilot_inputs_at, point_segment_distance_sq, PilotInputs};
 use crate::models::{State, IX, IY};
-use crate::scenario::{DriverCfg, Scenario};
+use crate::scenario::{DriverCfg, Scenario, TargetAdvance};
 
 pub struct PathProgress {
     /// index into the path of the target the driver is after (the path's first point is the
@@ -33,7 +33,7 @@ impl PathProgress {
         }
     }
 
-    /// Passes the targets reached (within the reach radius) or behind the car (x' < 0) and
+    /// Passes the targets the advance rule says are done (`driver.target_advance`) and
     /// returns the geometry of the current one, which the driver uses at this sample; `yaw` is
     /// the heading's (sine, cosine).
     pub fn advance(
@@ -44,6 +44,7 @@ impl PathProgress {
         yaw: (f64, f64),
     ) -> Option<PilotInputs> {
         let mut now = None;
+        let mut moved = false;
         while self.target < path.len() {
             let g = pilot_inputs_at(
                 path,
@@ -54,8 +55,15 @@ impl PathProgress {
                 d.wrap_error2,
                 d.error2_sign,
             );
-            if g.distance_m <= d.reach_radius_m || g.x1_body_m < 0.0 {
+            let reached = g.distance_m <= d.reach_radius_m;
+            let pass = match d.target_advance {
+                TargetAdvance::Behind => reached || g.x1_body_m < 0.0,
+                // the current target only, once reached or crossed
+                TargetAdvance::Crossing => !moved && (reached || crossed(path, self.target, x)),
+            };
+            if pass {
                 self.target += 1;
+                moved = true;
             } else {
                 self.approached[self.target - 1] = true;
                 now = Some(g);
@@ -97,4 +105,12 @@ impl PathProgress {
     pub fn misses_m(&self) -> Vec<f64> {
         self.miss_sq.iter().map(|d| d.sqrt()).collect()
     }
+}
+
+/// Whether the car at `x` is beyond the line through target `k` square to the segment from
+/// point `k - 1` to it.
+fn crossed(path: &[[f64; 2]], k: usize, x: &State) -> bool {
+    let (a, b) = (path[k - 1], path[k]);
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    (x[IX] - b[0]) * dx + (x[IY] - b[1]) * dy > 0.0
 }

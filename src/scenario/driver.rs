@@ -37,6 +37,17 @@ pub struct DriverCfg {
     pub steering_wheel_limit_deg: f64,
     pub wrap_error2: bool,
     pub error2_sign: f64,
+    pub target_advance: TargetAdvance,
+}
+
+/// When the driver moves on to the next target (`driver.target_advance`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TargetAdvance {
+    /// reached (within the reach radius) or behind the car (x' < 0): several at once (5.3.1)
+    Behind,
+    /// reached, or the car has crossed the line through the target square to the segment that
+    /// leads to it: the current target only
+    Crossing,
 }
 
 /// The steering law and its own parameters (`driver.kind`).
@@ -139,6 +150,10 @@ pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option
     let limit = r.num(d, "steering_wheel_limit_deg");
     let wrap = r.flag(d, "wrap_error2");
     let sign = r.num(d, "error2_sign");
+    let advance = r.choice(d, "target_advance").map(|a| match a {
+        "crossing" => TargetAdvance::Crossing,
+        _ => TargetAdvance::Behind,
+    });
     let kind = match kind? {
         "fuzzy_pilot" => DriverKind::FuzzyPilot(fuzzy_pilot(r, d)?),
         k => unreachable!("driver.kind {k} is in the schema but not parsed"),
@@ -151,6 +166,7 @@ pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option
         steering_wheel_limit_deg: limit?,
         wrap_error2: wrap?,
         error2_sign: sign?,
+        target_advance: advance?,
     })
 }
 

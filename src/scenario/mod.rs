@@ -14,7 +14,8 @@ pub mod schema;
 mod vehicle;
 
 pub use driver::{
-    DriverCfg, DriverKind, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit,
+    DriverCfg, DriverKind, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, TargetAdvance,
+    YawErrorUnit,
 };
 pub use manoeuvre::Manoeuvre;
 

@@ -665,6 +665,8 @@ fn driver_keys() -> Vec<Key> {
             .options(&[("absolute", "absolute steering-wheel angle"), ("incremental", "increment per second")]),
         Key::new("driver.incremental_rate_per_s", Number, "Incremental rate", "scale of the incremental output").unit("1/s").def(1.0).above(0.0).when(FUZZY),
         Key::new("driver.sample_time_s", Number, "Controller sample time", "the driver's sample (zero-order hold); a whole multiple of output_dt_s").unit("s").default(IfAbsent::Derived("output_dt_s")).within(1e-4, 1.0).when(PATH),
+        Key::new("driver.target_advance", Choice, "Target advance", "when the driver moves on to the next target: once the current one is reached or behind the car, which can pass several at once (thesis 5.3.1), or once the car crosses the line through the current target square to the path's segment, one target at a time").default(IfAbsent::Text("behind")).when(PATH)
+            .options(&[("behind", "reached or behind the car (thesis 5.3.1)"), ("crossing", "crossed the line through the target, one at a time")]),
         Key::new("driver.reach_radius_m", Number, "Reach radius", "a target is reached within this distance (it is also passed once it is behind the car)").unit("m").def(0.5).above(0.0).when(PATH),
         Key::new("driver.hit_radius_m", Number, "Hit radius", "a target counts as hit in the summary within this distance").unit("m").def(1.0).above(0.0).when(PATH),
         Key::new("driver.steering_wheel_limit_deg", Number, "Steering-wheel limit", "clamp of the steering-wheel angle").unit("deg").def(90.0).within(1.0, 1080.0).when(PATH),

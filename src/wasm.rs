@@ -95,6 +95,17 @@ pub fn channel_table() -> String {
     crate::channels::to_json()
 }
 
+/// The units of the Fuzzy Pilot's inputs and outputs by name, as JSON (the .fis format has
+/// none): what the driver feeds to and reads from the system.
+#[wasm_bindgen]
+pub fn pilot_units() -> String {
+    let m: serde_json::Map<String, serde_json::Value> = crate::driver::fuzzy_pilot::UNITS
+        .iter()
+        .map(|(n, u)| (n.to_string(), serde_json::Value::from(*u)))
+        .collect();
+    serde_json::Value::Object(m).to_string()
+}
+
 /// The text of a preset (kind: "scenarios", "vehicles", "tyres", "fis"), or undefined.
 #[wasm_bindgen]
 pub fn preset(kind: &str, name: &str) -> Option<String> {
@@ -199,27 +210,27 @@ impl FuzzySystem {
         }
     }
     /// Membership curves of every term of input (`output` false) or output `var`, `n` samples
-    /// each over the variable's range, concatenated term after term.
-    pub fn term_curves(&self, output: bool, var: usize, n: usize) -> Vec<f64> {
+    /// each over [lo, hi] (a span of the variable's range, the page's zoom), concatenated term
+    /// after term.
+    pub fn term_curves(&self, output: bool, var: usize, n: usize, lo: f64, hi: f64) -> Vec<f64> {
         let f = self.engine.fis();
         let vars = if output { &f.outputs } else { &f.inputs };
         let Some(v) = vars.get(var) else {
             return Vec::new();
         };
-        if !(2..=2000).contains(&n) {
+        if !(2..=2000).contains(&n) || !(lo < hi) {
             return Vec::new();
         }
         let mut out = Vec::with_capacity(n * v.terms.len());
         for t in &v.terms {
             for i in 0..n {
-                out.push(
-                    t.mf.eval(v.range[0] + (v.range[1] - v.range[0]) * i as f64 / (n - 1) as f64),
-                );
+                out.push(t.mf.eval(lo + (hi - lo) * i as f64 / (n - 1) as f64));
             }
         }
         out
     }
-    /// Control surface of output `out` over inputs ix, iy (grid x grid, row-major in y), others fixed at `base`.
+    /// Control surface of output `out` over inputs ix, iy (grid x grid, row-major in y) on the
+    /// spans `span` = [x_lo, x_hi, y_lo, y_hi], the other inputs fixed at `base`.
     pub fn surface(
         &mut self,
         ix: usize,
@@ -227,18 +238,19 @@ impl FuzzySystem {
         out: usize,
         grid: usize,
         base: &[f64],
+        span: &[f64],
     ) -> Vec<f64> {
-        let fis = self.engine.fis();
-        let n_in = fis.inputs.len();
+        let n_in = self.engine.fis().inputs.len();
         if ix >= n_in
             || iy >= n_in
             || out >= self.n_out
             || base.len() < n_in
+            || span.len() < 4
             || !(2..=400).contains(&grid)
         {
             return Vec::new();
         }
-        let (rx, ry) = (fis.inputs[ix].range, fis.inputs[iy].range);
+        let (rx, ry) = ([span[0], span[1]], [span[2], span[3]]);
         let mut x = base[..n_in].to_vec();
         let mut y = vec![0.0; self.n_out];
         let mut z = Vec::with_capacity(grid * grid);

@@ -4,10 +4,28 @@
 
 const TERM_COLORS = ['#1f6feb', '#d9480f', '#2f9e44', '#9c36b5', '#e8590c', '#0c8599', '#c2255c', '#5c940d', '#364fc7'];
 
+/** Where a variable's terms are: the span of their break points inside the range (shoulders
+ * that run out to the range's ends left out), widened a little; the whole range if the terms
+ * fill it. A ±360° Error1 whose terms lie within ±18° is then drawn over about ±22°. */
+export function termSpan(v) {
+  const [lo, hi] = v.range;
+  const inner = v.terms
+    .flatMap((t) => (t.type === 'constant' || t.type === 'linear' ? [] : t.params))
+    .filter((p) => Number.isFinite(p) && p > lo && p < hi);
+  if (inner.length < 2) return [lo, hi];
+  let a = Math.min(...inner);
+  let b = Math.max(...inner);
+  const pad = 0.2 * (b - a || hi - lo);
+  a = Math.max(lo, a - pad);
+  b = Math.min(hi, b + pad);
+  return b - a < 0.02 * (hi - lo) ? [lo, hi] : [a, b];
+}
+
 export class FuzzyPanel {
-  constructor(root, bridge, { presets }) {
+  constructor(root, bridge, { presets, units = {} }) {
     this.root = root;
     this.bridge = bridge;
+    this.units = units; // the pilot's variables' units, by name
     this.presets = presets; // {name: text}
     this.desc = null;
     this.x = [];
@@ -83,13 +101,14 @@ export class FuzzyPanel {
     for (const [k, v] of s.inputs.entries()) {
       const box = el('div', 'fz-var');
       const cv = el('canvas');
-      cv.width = 260;
-      cv.height = 90;
+      cv.width = 300;
+      cv.height = 120;
+      const span = termSpan(v);
       const sl = el('input');
       sl.type = 'range';
-      sl.min = v.range[0];
-      sl.max = v.range[1];
-      sl.step = (v.range[1] - v.range[0]) / 1000;
+      sl.min = span[0];
+      sl.max = span[1];
+      sl.step = (span[1] - span[0]) / 1000;
       sl.value = this.x[k];
       sl.dataset.testid = `fuzzy-slider-${k}`;
       sl.setAttribute('aria-label', `${v.name} value`);
@@ -98,43 +117,38 @@ export class FuzzyPanel {
         this.x[k] = Number(sl.value);
         this.evaluate();
       };
-      box.append(el('div', 'fz-name', v.name), cv, sl, val);
+      box.append(el('div', 'fz-name', this.nameOf(v)), cv, sl, val);
       vars.append(box);
-      this.sliders.push({ sl, val, cv, v });
+      this.sliders.push({ sl, val, cv, v, span });
       await this.drawCurves(cv, v, false, k);
     }
     for (const [k, v] of s.outputs.entries()) {
       const box = el('div', 'fz-var out');
       const cv = el('canvas');
-      cv.width = 260;
-      cv.height = 90;
+      cv.width = 300;
+      cv.height = 120;
       const val = el('span', 'fz-val');
-      box.append(el('div', 'fz-name', `→ ${v.name}`), cv, val);
+      box.append(el('div', 'fz-name', `→ ${this.nameOf(v)}`), cv, val);
       vars.append(box);
-      this.outVals.push({ cv, val, v });
+      this.outVals.push({ cv, val, v, span: termSpan(v) });
       if (s.type === 'mamdani') await this.drawCurves(cv, v, true, k);
     }
     // rules
     const rules = el('table', 'fz-rules');
     rules.dataset.testid = 'fuzzy-rules';
     const head = el('tr');
-    head.append(el('th', '', '#'), el('th', '', 'if'), el('th', '', 'then'), el('th', '', 'strength'));
+    head.append(el('th', '', '#'), el('th', '', 'rule (MATLAB verbose form)'), el('th', '', 'strength'));
     rules.append(head);
     this.ruleRows = s.rules.map((r, i) => {
       const tr = el('tr');
-      const ifs = r.antecedent
-        .map((ix, j) => (ix === 0 ? null : `${s.inputs[j].name} is ${ix < 0 ? 'not ' : ''}${s.inputs[j].terms[Math.abs(ix) - 1].name}`))
-        .filter(Boolean)
-        .join(r.or ? ' or ' : ' and ');
-      const thens = r.consequent
-        .map((ix, j) => (ix === 0 ? null : `${s.outputs[j].name} is ${ix < 0 ? 'not ' : ''}${s.outputs[j].terms[Math.abs(ix) - 1].name}`))
-        .filter(Boolean)
-        .join(', ');
+      const text = verbose(s, r, i);
       const bar = el('div', 'fz-bar-fill');
       const cell = el('td', 'fz-strength');
       const num = el('span');
       cell.append(bar, num);
-      tr.append(el('td', '', String(i + 1)), el('td', '', ifs), el('td', '', thens), cell);
+      const t = el('td', 'fz-rule', text);
+      t.title = text;
+      tr.append(el('td', '', String(i + 1)), t, cell);
       tr.dataset.rule = i;
       rules.append(tr);
       return { tr, bar, num };
@@ -168,43 +182,89 @@ export class FuzzyPanel {
     draw();
   }
 
+  /** A variable's name with the unit the pilot gives it. */
+  nameOf(v) {
+    const u = this.units[v.name];
+    return u ? `${v.name} (${u})` : v.name;
+  }
+
   async drawCurves(cv, v, output, k) {
-    const n = 121;
-    const { curves } = await this.bridge.request('fisCurves', { handle: 'panel', output, var: k, n });
+    const n = 161;
+    const [lo, hi] = termSpan(v);
+    const { curves } = await this.bridge.request('fisCurves', { handle: 'panel', output, var: k, n, lo, hi });
     const c = cv.getContext('2d');
     c.clearRect(0, 0, cv.width, cv.height);
-    const W = cv.width;
-    const H = cv.height - 14;
-    v.terms.forEach((t, j) => {
-      c.strokeStyle = TERM_COLORS[j % TERM_COLORS.length];
-      c.lineWidth = 1.5;
-      c.beginPath();
-      for (let i = 0; i < n; i++) {
-        const px = (i / (n - 1)) * W;
-        const py = H - curves[j * n + i] * (H - 10) + 2;
-        i ? c.lineTo(px, py) : c.moveTo(px, py);
-      }
-      c.stroke();
-    });
+    const L = 22; // room for the 0-1 axis
+    const W = cv.width - L - 4;
+    const top = 14;
+    const H = cv.height - 16 - top;
+    const px = (i) => L + (i / (n - 1)) * W;
+    const py = (mu) => top + H - mu * H;
+    // the membership axis, 0 to 1, and the grid
+    c.strokeStyle = '#ced4da';
+    c.lineWidth = 1;
+    c.beginPath();
+    c.moveTo(L, py(0));
+    c.lineTo(L + W, py(0));
+    c.moveTo(L, py(1));
+    c.lineTo(L + W, py(1));
+    c.stroke();
     c.fillStyle = '#495057';
     c.font = '10px system-ui, sans-serif';
-    c.fillText(String(v.range[0]), 1, cv.height - 2);
-    const hi = String(v.range[1]);
-    c.fillText(hi, W - c.measureText(hi).width - 1, cv.height - 2);
+    c.fillText('1', L - 9, py(1) + 4);
+    c.fillText('0', L - 9, py(0) + 4);
+    v.terms.forEach((t, j) => {
+      const colour = TERM_COLORS[j % TERM_COLORS.length];
+      c.strokeStyle = colour;
+      c.lineWidth = 1.5;
+      c.beginPath();
+      let peak = 0;
+      for (let i = 0; i < n; i++) {
+        const mu = curves[j * n + i];
+        if (mu > curves[j * n + peak]) peak = i;
+        i ? c.lineTo(px(i), py(mu)) : c.moveTo(px(i), py(mu));
+      }
+      c.stroke();
+      // the term's name at its peak (alternately above the plot and inside it, to keep
+      // neighbours apart)
+      c.fillStyle = colour;
+      const name = t.name;
+      const w = c.measureText(name).width;
+      const x = Math.max(L, Math.min(L + W - w, px(peak) - w / 2));
+      c.fillText(name, x, j % 2 ? top + 10 : top - 3);
+    });
+    c.fillStyle = '#495057';
+    const lo_s = fmt(lo);
+    const hi_s = fmt(hi);
+    c.fillText(lo_s, L, cv.height - 3);
+    c.fillText(hi_s, L + W - c.measureText(hi_s).width, cv.height - 3);
+    const unit = this.units[v.name];
+    if (unit) {
+      const u = unit.split(',')[0];
+      c.fillText(u, L + W / 2 - c.measureText(u).width / 2, cv.height - 3);
+    }
     cv._base = c.getImageData(0, 0, cv.width, cv.height);
-    cv.title = v.terms.map((t) => t.name).join(', ');
+    cv._plot = { L, W, lo, hi, top, H };
+    cv.title = `${this.nameOf(v)}: terms ${v.terms.map((t) => t.name).join(', ')}; drawn over ${lo_s} to ${hi_s} (range ${v.range.join(' to ')})`;
+    cv.setAttribute('aria-label', cv.title);
   }
 
   markValue(cv, v, x) {
     const c = cv.getContext('2d');
     if (cv._base) c.putImageData(cv._base, 0, 0);
-    const px = ((x - v.range[0]) / (v.range[1] - v.range[0])) * cv.width;
+    const p = cv._plot;
+    if (!p) return;
+    // outside the drawn span: a mark at the edge
+    const at = Math.max(0, Math.min(1, (x - p.lo) / (p.hi - p.lo)));
+    const px = p.L + at * p.W;
     c.strokeStyle = '#e03131';
     c.lineWidth = 2;
+    c.setLineDash(at === 0 || at === 1 ? [3, 3] : []);
     c.beginPath();
-    c.moveTo(px, 0);
-    c.lineTo(px, cv.height - 14);
+    c.moveTo(px, p.top);
+    c.lineTo(px, p.top + p.H);
     c.stroke();
+    c.setLineDash([]);
   }
 
   async evaluate() {
@@ -222,7 +282,7 @@ export class FuzzyPanel {
     firing.forEach((f, i) => {
       const r = this.ruleRows[i];
       r.bar.style.width = `${Math.round(f * 100)}%`;
-      r.num.textContent = f > 0 ? f.toFixed(3) : '';
+      r.num.textContent = f > 0 ? fmt(f) : '';
       r.tr.classList.toggle('firing', f > 0);
       r.tr.dataset.strength = f;
     });
@@ -230,7 +290,9 @@ export class FuzzyPanel {
 
   async drawSurface(ix, iy, out) {
     const grid = 41;
-    const { z } = await this.bridge.request('fisSurface', { handle: 'panel', ix, iy, out, grid, base: this.x });
+    const xs = this.desc.inputs;
+    const [sx, sy] = [termSpan(xs[ix]), termSpan(xs[iy])];
+    const { z } = await this.bridge.request('fisSurface', { handle: 'panel', ix, iy, out, grid, base: this.x, span: [...sx, ...sy] });
     const c = this.surfCanvas.getContext('2d');
     const [lo, hi] = this.desc.outputs[out].range;
     const cell = this.surfCanvas.width / grid;
@@ -240,8 +302,7 @@ export class FuzzyPanel {
         c.fillStyle = heat(t);
         c.fillRect(i * cell, this.surfCanvas.height - (j + 1) * cell, cell + 1, cell + 1);
       }
-    const xs = this.desc.inputs;
-    this.surfLegend.textContent = `x: ${xs[ix].name} [${xs[ix].range.join(', ')}], y: ${xs[iy].name} [${xs[iy].range.join(', ')}]; colour: ${this.desc.outputs[out].name} from ${lo} (blue) to ${hi} (red); other inputs at the slider values`;
+    this.surfLegend.textContent = `x: ${this.nameOf(xs[ix])} from ${fmt(sx[0])} to ${fmt(sx[1])}, y: ${this.nameOf(xs[iy])} from ${fmt(sy[0])} to ${fmt(sy[1])}; colour: ${this.nameOf(this.desc.outputs[out])} from ${fmt(lo)} (blue) to ${fmt(hi)} (red); the other inputs at their slider values`;
   }
 
   /** Called with the channels at the animation time of a path run. */
@@ -265,8 +326,19 @@ function heat(t) {
   const g = Math.round(255 * (1 - Math.abs(2 * t - 1)) * 0.85);
   return `rgb(${r},${g},${b})`;
 }
+/** A value rounded for reading: 4 significant digits, and 0 for what is 0 to rounding. */
 function fmt(v) {
-  return Number.isFinite(v) ? (Math.abs(v) >= 100 ? v.toFixed(1) : v.toPrecision(4)) : String(v);
+  if (!Number.isFinite(v)) return String(v);
+  if (Math.abs(v) < 1e-9) return '0';
+  return String(Number(v.toPrecision(4)));
+}
+
+/** A rule as MATLAB's showrule writes it (verbose): "If (E1 is Z) and (E2 is not N) then (S is L) (1)". */
+function verbose(s, r, i) {
+  const part = (vars, ix, j) => `(${vars[j].name} is ${ix < 0 ? 'not ' : ''}${vars[j].terms[Math.abs(ix) - 1].name})`;
+  const ifs = r.antecedent.map((ix, j) => (ix === 0 ? null : part(s.inputs, ix, j))).filter(Boolean).join(r.or ? ' or ' : ' and ');
+  const thens = r.consequent.map((ix, j) => (ix === 0 ? null : part(s.outputs, ix, j))).filter(Boolean).join(', ');
+  return `${i + 1}. If ${ifs} then ${thens} (${fmt(r.weight)})`;
 }
 function el(tag, cls = '', text) {
   const e = document.createElement(tag);

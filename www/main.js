@@ -658,6 +658,7 @@ async function boot() {
     await bridge.ready;
     const core = await bridge.request('presets', {});
     app.presets = core.presets;
+    app.pilotUnits = core.pilotUnits;
     setSchema(core.schema);
     setChannelTable(core.channels);
   } catch (e) {
@@ -708,7 +709,7 @@ async function boot() {
     showLesson(ls.value);
     ls.value = '';
   };
-  fuzzy = new FuzzyPanel($('view-fuzzy'), bridge, { presets: { ...presets.fis } });
+  fuzzy = new FuzzyPanel($('view-fuzzy'), bridge, { presets: { ...presets.fis }, units: app.pilotUnits });
 
   fileLoader($('load-vehicle'), (text) => {
     const v = JSON.parse(text);

@@ -53,7 +53,7 @@ const handlers = {
       for (const n of core.preset_names(k)) out[k][n] = core.preset(k, n);
     }
     // and what the core knows of its formats: the page renders its forms and plots from them
-    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()) }, []];
+    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotUnits: JSON.parse(core.pilot_units()) }, []];
   },
   // benchmark: ns per 4DOF right-hand-side evaluation, timed in the core
   async benchRhs(msg) {
@@ -96,13 +96,13 @@ const handlers = {
   async fisCurves(msg) {
     const sys = fuzzy.get(msg.handle);
     if (!sys) throw new Error('no fuzzy system loaded');
-    const c = sys.term_curves(msg.output, msg.var, msg.n);
+    const c = sys.term_curves(msg.output, msg.var, msg.n, msg.lo, msg.hi);
     return [{ curves: c }, [c.buffer]];
   },
   async fisSurface(msg) {
     const sys = fuzzy.get(msg.handle);
     if (!sys) throw new Error('no fuzzy system loaded');
-    const z = sys.surface(msg.ix, msg.iy, msg.out, msg.grid, Float64Array.from(msg.base));
+    const z = sys.surface(msg.ix, msg.iy, msg.out, msg.grid, Float64Array.from(msg.base), Float64Array.from(msg.span));
     return [{ z }, [z.buffer]];
   },
 };

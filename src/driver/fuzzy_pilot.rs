@@ -12,6 +12,24 @@ use crate::models::{State, IR, IU};
 use crate::scenario::{DriverCfg, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit};
 use crate::vehicle::Vehicle;
 
+/// The units of the variables the pilot feeds to and reads from its system, by name (a `.fis`
+/// file carries none): the geometry of 5.3.2 in degrees and metres, the controller's errors in
+/// the readings' default units, the steering-wheel angle and the brake line pressures.
+pub const UNITS: &[(&str, &str)] = &[
+    ("Error1", "deg"),
+    ("Error2", "deg"),
+    ("Distance", "m"),
+    ("YawError", "rad/s"),
+    ("SpeedError", "m/s"),
+    ("Speed", "km/h"),
+    ("SteerAngle", "deg, steering wheel"),
+    ("Throttle", "0-1"),
+    ("Pbif", "MPa"),
+    ("Pbir", "MPa"),
+    ("Pbof", "MPa"),
+    ("Pbor", "MPa"),
+];
+
 pub struct FuzzyPilot {
     engine: Engine,
     cfg: FuzzyPilotCfg,

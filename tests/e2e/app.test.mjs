@@ -409,3 +409,25 @@ test('the embed view runs a #s= link and shows its summary; Share offers the ifr
   assert.match(frame, /^<iframe src="[^"]*\?embed=1#[sz]=/);
   assert.deepEqual(errors, []);
 });
+
+test('the Fuzzy tab is readable: each plot over where its terms are, with names, units and MATLAB-verbose rules', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  await page.click('[data-testid=tab-fuzzy]');
+  await page.waitForFunction(() => document.querySelectorAll('[data-testid=fuzzy-rules] tr[data-rule]').length === 105, null, { timeout: 10000 });
+  // D1's Error1 runs over ±360 deg, its terms within about ±18: the plot and slider span the terms
+  const s = await page.evaluate(() => {
+    const sl = document.querySelector('[data-testid=fuzzy-slider-0]');
+    return { min: Number(sl.min), max: Number(sl.max), name: document.querySelector('.fz-name').textContent, title: document.querySelector('.fz-var canvas').title };
+  });
+  assert.ok(s.min > -60 && s.min < -10 && s.max < 60 && s.max > 10, JSON.stringify(s));
+  assert.equal(s.name, 'Error1 (deg)');
+  assert.match(s.title, /terms .*zero/);
+  const rule = await page.textContent('[data-testid=fuzzy-rules] tr[data-rule="0"] .fz-rule');
+  assert.match(rule, /^1\. If \(Error1 is [^)]+\) and \(Error2 is [^)]+\) and \(Distance is [^)]+\) then \(SteerAngle is [^)]+\) \(1\)$/);
+  // strengths print rounded (no 1e-15 noise)
+  const nums = await page.evaluate(() => [...document.querySelectorAll('.fz-strength span')].map((e) => e.textContent).filter(Boolean));
+  assert.ok(nums.every((t) => !/e-/.test(t)), nums.join(' '));
+  await shot(page, 'fuzzy-tab.png');
+  assert.deepEqual(errors, []);
+});

@@ -127,6 +127,9 @@ async function runNow() {
     setTime(app.playing ? 0 : run.tEnd);
     phases.cursor_ms = performance.now() - tp;
     app.lastRunMs = performance.now() - t0; // from the request to the run drawn
+    window.handsimStats.runsDrawn += 1;
+    window.handsimStats.lastRunMs = msg.worker_ms;
+    window.handsimStats.lastDrawMs = performance.now() - tReply;
     // where the time went (printed by tests/e2e/bench.mjs)
     app.lastRunBreakdown = { worker_ms: msg.worker_ms, reply_ms: tReply - t0, draw_ms: performance.now() - tReply, ...phases };
     // the status hook stays "done"; the summary says the run lost control, in words
@@ -588,9 +591,10 @@ async function setupStep(st) {
   for (const [key, v] of Object.entries(s.set ?? {})) {
     setPath(app.scenario, key, v);
     const k = schemaKey(key);
-    changed.push(k ? `${k.label} ${Array.isArray(v) ? JSON.stringify(v) : v}${k.unit && k.unit !== '-' ? ' ' + k.unit : ''}` : key.startsWith('manoeuvre.points_m') ? 'a target moved' : key);
+    const shown = typeof v === 'boolean' ? (v ? 'on' : 'off') : Array.isArray(v) ? JSON.stringify(v) : v;
+    changed.push(k ? `${k.label}: ${shown}${k.unit && k.unit !== '-' ? ' ' + k.unit : ''}` : key.startsWith('manoeuvre.points_m') ? 'a target moved' : key);
   }
-  if (changed.length) app.scenario.name = `${sc.name} — ${changed.join(', ')}`;
+  if (changed.length) app.scenario.name = `${sc.name} — changed: ${changed.join(', ')}`;
   loadScenario(app.scenario);
   if (s.plots) {
     plots.choices = s.plots.slice(0, 4);
@@ -814,6 +818,16 @@ document.addEventListener('keydown', (e) => {
     togglePlay();
   }
 });
+// the page hooks of ../shared/interfaces.md: runs drawn on the track and the last one's times,
+// and a track point's client coordinates (for a test that drags a target)
+window.handsimStats = { runsDrawn: 0, lastRunMs: null, lastDrawMs: null };
+window.handsimTrack = {
+  toScreen(x_m, y_m) {
+    const [x, y] = track.toScreen([x_m, y_m]);
+    const r = $('track').getBoundingClientRect();
+    return { x: r.left + x, y: r.top + y };
+  },
+};
 window.handsim = { app, bridge, track, plots, CHANNELS, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep };
 boot();
 // works offline after one visit (a failure to register costs nothing but that)

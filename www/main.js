@@ -75,7 +75,9 @@ function resolveVehicle(s) {
 
 function loadScenario(s, { run = false } = {}) {
   app.scenario = resolveVehicle(structuredClone(s));
-  $('scenario-name').textContent = app.scenario.name || 'custom scenario';
+  app.baseName = app.scenario.name || 'custom scenario';
+  app.edited = new Map();
+  $('scenario-name').textContent = app.baseName;
   renderParams($('params'), app.scenario, onParamsChanged);
   const pts = app.scenario.manoeuvre?.kind === 'path' ? app.scenario.manoeuvre.points_m : null;
   track.setScenario(pts, app.scenario.vehicle, app.scenario.driver?.hit_radius_m ?? 1);
@@ -88,6 +90,14 @@ function onParamsChanged(scenario, errors, key) {
   if (errors.length) {
     setStatus(`fix the parameters: ${errors[0]}`, 'error');
     return;
+  }
+  // the scenario's name follows the settings: what was changed since it was loaded
+  const k = schemaKey(key);
+  if (k) {
+    const v = getPath(scenario, key);
+    app.edited.set(k.label, `${k.label}: ${typeof v === 'boolean' ? (v ? 'on' : 'off') : v ?? 'default'}${k.unit && k.unit !== '-' && typeof v === 'number' ? ' ' + k.unit : ''}`);
+    app.scenario.name = `${app.baseName} — changed: ${[...app.edited.values()].join(', ')}`;
+    $('scenario-name').textContent = app.scenario.name;
   }
   if (['model', 'manoeuvre.kind', 'vehicle.tyre.kind'].includes(key)) {
     renderParams($('params'), app.scenario, onParamsChanged);
@@ -134,7 +144,7 @@ async function runNow() {
     app.lastRunBreakdown = { worker_ms: msg.worker_ms, reply_ms: tReply - t0, draw_ms: performance.now() - tReply, ...phases };
     // the status hook stays "done"; the summary says the run lost control, in words
     setStatus('done');
-    $('status').title = run.summary.lost_control ? 'The run lost control: see the summary' : '';
+    $('status-note').textContent = run.summary.lost_control ? '— the car lost control' : '';
   } catch (e) {
     if (e.superseded) return;
     showError(e.message);
@@ -222,6 +232,27 @@ function drawRuns() {
   return phases;
 }
 
+// what the summary's words mean, for a first-year student (shown on hover)
+const GLOSSARY = {
+  'Targets hit': 'A target counts as hit when the car passes within the hit radius (1 m unless the scenario says otherwise).',
+  'Steer characteristic': 'Understeer: the car needs more steer as it goes faster round the same circle (the front tyres slip more); oversteer: less, and above the critical speed it is unstable; neutral: the same.',
+  'Characteristic speed': 'The speed at which an understeering car turns most for a given steer angle (its yaw gain r/δ peaks).',
+  'Critical speed': 'The speed above which an oversteering car is unstable: it spins without steering.',
+  'Understeer gradient': 'How much more steer (degrees) the car needs per g of lateral acceleration: > 0 understeer, < 0 oversteer.',
+  'Steady yaw gain r/δ': 'Yaw rate per radian of road-wheel steer once the car turns steadily.',
+  'Max lat. acc.': 'The largest sideways acceleration of the run.',
+  'Solver': "The integrator's steps and the time the run took in the core.",
+};
+// what a warning means and what to do about it
+const WARNING_HELP = [
+  [/^target \d+ .* missed/, 'The car passed farther than the hit radius from this target: slow down, or make the corner gentler.'],
+  [/^time limit/, 'The run stopped at its time limit before the last target: raise the time limit, or check that the path can be driven.'],
+  [/^lost control/, 'A loss-of-control limit (limits.*) was crossed, and the run ended there.'],
+  [/^tyre table clamped/, 'The slip or the load went outside the tyre table, which was then read at its edge: the forces there are guesses.'],
+  [/^no steering rule fired/, 'For some samples no rule of the fuzzy system applied, and the output fell back to the middle of its range.'],
+  [/^a fuzzy input was outside its range/, 'An input to the fuzzy system went beyond its range: the system answers there, but was not designed for it.'],
+];
+
 // the summary's end reasons in words
 const END_REASONS = {
   path_completed: 'the last target was passed',
@@ -279,6 +310,7 @@ function showSummary(run) {
     const tr = document.createElement('tr');
     const th = document.createElement('th');
     th.textContent = k;
+    if (GLOSSARY[k]) th.title = GLOSSARY[k];
     const td = document.createElement('td');
     td.textContent = v;
     tr.append(th, td);
@@ -289,6 +321,8 @@ function showSummary(run) {
   for (const w of s.warnings) {
     const li = document.createElement('li');
     li.textContent = w;
+    const help = WARNING_HELP.find(([re]) => re.test(w));
+    if (help) li.title = help[1];
     warn.append(li);
   }
   el.replaceChildren(tbl, warn);

@@ -227,6 +227,20 @@ fn child<'v>(r: &mut Reader, o: &Obj<'v>, name: &'v str, empty: &'v Map<String, 
     }
 }
 
+/// The object at `name`, which the scenario must have (a problem if it has not).
+fn required_child<'v>(
+    r: &mut Reader,
+    o: &Obj<'v>,
+    name: &'v str,
+    empty: &'v Map<String, Value>,
+) -> Option<Obj<'v>> {
+    if !o.has(name) {
+        r.bad(format!("{name} is required"));
+        return None;
+    }
+    Some(child(r, o, name, empty))
+}
+
 /// Every key of the scenario, checked; `None` when there was a problem.
 fn build(r: &mut Reader, top: &Obj) -> Option<Scenario> {
     let empty = Map::new();
@@ -245,26 +259,9 @@ fn build(r: &mut Reader, top: &Obj) -> Option<Scenario> {
             ));
         }
     }
-    let vehicle = match top.get("vehicle") {
-        None => {
-            r.bad("vehicle is required");
-            None
-        }
-        Some(_) => {
-            let v = child(r, top, "vehicle", &empty);
-            vehicle::build_vehicle(r, &v)
-        }
-    };
-    let parsed = match top.get("manoeuvre") {
-        None => {
-            r.bad("manoeuvre is required");
-            None
-        }
-        Some(_) => {
-            let m = child(r, top, "manoeuvre", &empty);
-            manoeuvre::parse(r, &m)
-        }
-    };
+    let vehicle =
+        required_child(r, top, "vehicle", &empty).and_then(|v| vehicle::build_vehicle(r, &v));
+    let parsed = required_child(r, top, "manoeuvre", &empty).and_then(|m| manoeuvre::parse(r, &m));
     let is_path = parsed
         .as_ref()
         .is_some_and(|p| p.manoeuvre == Manoeuvre::Path);

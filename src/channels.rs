@@ -29,13 +29,11 @@ pub struct Sample<'a> {
     pub target_index: usize,
     /// the yaw controller's reference car, if the driver has one
     pub x_ref: Option<&'a State>,
+    /// body sideslip atan(V/U), rad (computed once: three channels and the limits read it)
+    pub sideslip_rad: f64,
 }
 
 impl Sample<'_> {
-    /// body sideslip, rad
-    fn sideslip_rad(&self) -> f64 {
-        m::atan2(self.x[IV], self.x[IU])
-    }
     /// `num` per radian of road-wheel steer (0 without steer)
     fn per_steer(&self, num: f64) -> f64 {
         let delta = self.inputs.steer_rad;
@@ -208,13 +206,13 @@ fn body_channels() -> Vec<Channel> {
             s.inputs.steer_rad.to_degrees() * s.vehicle.steering_ratio
         }),
         ch("sideslip_deg", "deg", "Sideslip", ANY, |s, _| {
-            s.sideslip_rad().to_degrees()
+            s.sideslip_rad.to_degrees()
         }),
         ch("yaw_gain_per_s", "1/s", "Yaw gain r/δ", ANY, |s, _| {
             s.per_steer(s.x[IR])
         }),
         ch("sideslip_gain", "-", "Sideslip gain β/δ", ANY, |s, _| {
-            s.per_steer(s.sideslip_rad())
+            s.per_steer(s.sideslip_rad)
         }),
         ch(
             "curvature_gain_per_m",

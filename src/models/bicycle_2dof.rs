@@ -36,7 +36,14 @@ impl Bicycle2dof {
 
 impl VehicleModel for Bicycle2dof {
     fn derivatives(&self, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
-        bicycle_2dof(&self.vehicle, &self.terms, x, u, aux)
+        bicycle_2dof(
+            &self.vehicle,
+            &self.terms,
+            &BodyState::from_vector(x),
+            u,
+            aux,
+        )
+        .to_vector()
     }
     fn vehicle(&self) -> &Vehicle {
         &self.vehicle
@@ -50,10 +57,10 @@ impl VehicleModel for Bicycle2dof {
 fn bicycle_2dof(
     v: &Vehicle,
     k: &VehicleTerms,
-    x: &State,
+    x: &BodyState,
     u: &Inputs,
     aux: Option<&mut Aux>,
-) -> State {
+) -> BodyState {
     match &v.tyre {
         Tyre::FixedLoad { front, rear } => bicycle_2dof_on(v, k, x, u, aux, |x, steer_rad| {
             // the tables reduced to these loads once (a run's 2DOF car): the same values as
@@ -80,10 +87,10 @@ fn bicycle_2dof(
 fn bicycle_2dof_any_tyre(
     v: &Vehicle,
     k: &VehicleTerms,
-    x: &State,
+    x: &BodyState,
     u: &Inputs,
     aux: Option<&mut Aux>,
-) -> State {
+) -> BodyState {
     bicycle_2dof_on(v, k, x, u, aux, |x, steer_rad| {
         let (af, ar) = axle_slips_rad(v, x, steer_rad);
         let (wf, wr) = v.static_axle_loads_n();
@@ -111,18 +118,17 @@ fn bicycle_2dof_any_tyre(
 fn bicycle_2dof_on(
     v: &Vehicle,
     k: &VehicleTerms,
-    x: &State,
+    x: &BodyState,
     u: &Inputs,
     aux: Option<&mut Aux>,
-    forces: impl FnOnce(&State, f64) -> (f64, f64, bool, f64, (f64, f64)),
-) -> State {
+    forces: impl FnOnce(&BodyState, f64) -> (f64, f64, bool, f64, (f64, f64)),
+) -> BodyState {
     // the divisions by the mass and the inertia as products with their reciprocals
     let (inv_mass, inv_izz) = (k.inv_mass, k.inv_izz);
     let (ff, fr, clamped, mz_tyres, (fz_f, fz_r)) = forces(x, u.steer_rad);
     let fxf = u.drive_n[FL] + u.drive_n[FR] - u.brake_n[FL] - u.brake_n[FR];
     let (sd, cd) = u.steer_sin_cos_plus(0.0);
-    let mut dx = [0.0; NX];
-    kinematics(x, u, &mut dx);
+    let mut dx = kinematics(x, u);
     // The tyre forces come last on the chain from one solver stage to the next (state ->
     // slip -> force -> derivative -> next stage), so each enters with one product and one sum:
     // the two tyres of an axle, the steer cosine, the lever arm and the division by the mass or
@@ -133,8 +139,8 @@ fn bicycle_2dof_on(
     let (two_cd, rest_lat) = (2.0 * cd, fxf * sd);
     let lat_of =
         |ff: f64, fr: f64, rest: f64| ff * (two_cd * inv_mass) + (fr * (2.0 * inv_mass) + rest);
-    dx[IV] = lat_of(ff, fr, rest_lat * inv_mass - x[IR] * x[IU]);
-    dx[IR] = ff * (v.a_m * two_cd * inv_izz)
+    dx.v_mps = lat_of(ff, fr, rest_lat * inv_mass - x.yaw_rate_radps * x.u_mps);
+    dx.yaw_rate_radps = ff * (v.a_m * two_cd * inv_izz)
         + (fr * (-2.0 * v.b_m * inv_izz) + (v.a_m * rest_lat + mz_tyres) * inv_izz);
     if let Some(aux) = aux {
         let lat = lat_of(ff, fr, rest_lat * inv_mass);

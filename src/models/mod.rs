@@ -34,7 +34,8 @@ pub const FR: usize = 1;
 pub const RL: usize = 2;
 pub const RR: usize = 3;
 
-/// The body's state with named fields; `to_vector` / `from_vector` are the solver's view.
+/// The body's state with named fields; `to_vector` / `from_vector` are the solver's view. The
+/// models' right-hand sides also give their rates in it (each field the rate of its state).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BodyState {
     pub x_m: f64,
@@ -271,31 +272,34 @@ impl VehicleTerms {
     }
 }
 
-/// The body's motion over the ground: dX, dY and dpsi.
+/// The body's motion over the ground: the rates of X, Y and psi (the other fields 0).
 #[inline]
-pub(crate) fn kinematics(x: &State, u: &Inputs, dx: &mut State) {
+pub(crate) fn kinematics(x: &BodyState, u: &Inputs) -> BodyState {
     let (s, c) = match &u.held {
-        Some(h) => m::sin_cos_near(x[IPSI], &h.heading),
-        None => m::sin_cos(x[IPSI]),
+        Some(h) => m::sin_cos_near(x.yaw_rad, &h.heading),
+        None => m::sin_cos(x.yaw_rad),
     };
-    dx[IX] = x[IU] * c - x[IV] * s;
-    dx[IY] = x[IU] * s + x[IV] * c;
-    dx[IPSI] = x[IR];
+    BodyState {
+        x_m: x.u_mps * c - x.v_mps * s,
+        y_m: x.u_mps * s + x.v_mps * c,
+        yaw_rad: x.yaw_rate_radps,
+        ..Default::default()
+    }
 }
 
 /// Slip angles of the front and rear axle (small-angle form of the C4/C5 code), rad.
 #[inline]
-pub fn axle_slips_rad(v: &Vehicle, x: &State, steer_rad: f64) -> (f64, f64) {
+pub fn axle_slips_rad(v: &Vehicle, x: &BodyState, steer_rad: f64) -> (f64, f64) {
     axle_slips(v, x, steer_rad, 1.0)
 }
 
 /// `axle_slips_rad` in the unit of which one radian is `per_rad` (1, or `1f64.to_degrees()`
 /// for degrees), the conversion folded into 1/U: off the chain from the state to the forces.
 #[inline(always)]
-pub(crate) fn axle_slips(v: &Vehicle, x: &State, steer_rad: f64, per_rad: f64) -> (f64, f64) {
-    let per_u = per_rad / x[IU];
+pub(crate) fn axle_slips(v: &Vehicle, x: &BodyState, steer_rad: f64, per_rad: f64) -> (f64, f64) {
+    let per_u = per_rad / x.u_mps;
     (
-        steer_rad * per_rad - (x[IV] + v.a_m * x[IR]) * per_u,
-        (v.b_m * x[IR] - x[IV]) * per_u,
+        steer_rad * per_rad - (x.v_mps + v.a_m * x.yaw_rate_radps) * per_u,
+        (v.b_m * x.yaw_rate_radps - x.v_mps) * per_u,
     )
 }

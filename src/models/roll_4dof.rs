@@ -41,7 +41,14 @@ impl Roll4dof {
 
 impl VehicleModel for Roll4dof {
     fn derivatives(&self, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
-        roll_4dof(&self.vehicle, &self.terms, x, u, aux)
+        roll_4dof(
+            &self.vehicle,
+            &self.terms,
+            &BodyState::from_vector(x),
+            u,
+            aux,
+        )
+        .to_vector()
     }
     fn vehicle(&self) -> &Vehicle {
         &self.vehicle
@@ -67,7 +74,8 @@ impl LoadTransfer {
 
 /// The 4DOF model's load transfer at state `x`.
 pub fn load_transfer(v: &Vehicle, x: &State) -> LoadTransfer {
-    transfer_with_rear_roll(v, &VehicleTerms::of(v), x, v.rear_roll_at(x[IPHI]))
+    let x = &BodyState::from_vector(x);
+    transfer_with_rear_roll(v, &VehicleTerms::of(v), x, v.rear_roll_at(x.roll_rad))
 }
 
 /// `load_transfer` with the rear axle's roll stiffness and damping at this roll angle given (the
@@ -76,10 +84,10 @@ pub fn load_transfer(v: &Vehicle, x: &State) -> LoadTransfer {
 fn transfer_with_rear_roll(
     v: &Vehicle,
     k: &VehicleTerms,
-    x: &State,
+    x: &BodyState,
     (k_r, c_r): (f64, f64),
 ) -> LoadTransfer {
-    let (phi, p) = (x[IPHI], x[IP]);
+    let (phi, p) = (x.roll_rad, x.roll_rate_radps);
     let (half_wf, half_wr) = k.half_axle_loads_n;
     let elastic_f = (v.roll_front.stiffness_nm_per_rad * phi
         + v.roll_front.damping_nms_per_rad * p)
@@ -99,7 +107,13 @@ fn transfer_with_rear_roll(
 
 /// The model's right-hand side, with the vehicle's terms given.
 #[inline]
-fn roll_4dof(v: &Vehicle, k: &VehicleTerms, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State {
+fn roll_4dof(
+    v: &Vehicle,
+    k: &VehicleTerms,
+    x: &BodyState,
+    u: &Inputs,
+    aux: Option<&mut Aux>,
+) -> BodyState {
     roll_4dof_on(v, k, x, u, aux, |af, ar| {
         [
             v.tyre.at_slip(Axle::Front, af),
@@ -113,12 +127,12 @@ fn roll_4dof(v: &Vehicle, k: &VehicleTerms, x: &State, u: &Inputs, aux: Option<&
 fn roll_4dof_on<'t>(
     v: &Vehicle,
     k: &VehicleTerms,
-    x: &State,
+    x: &BodyState,
     u: &Inputs,
     aux: Option<&mut Aux>,
     sections: impl FnOnce(f64, f64) -> [WheelSlip<'t>; 2],
-) -> State {
-    let (phi, p) = (x[IPHI], x[IP]);
+) -> BodyState {
+    let (phi, p) = (x.roll_rad, x.roll_rate_radps);
     // divisions by the mass and inertias as products (as in the 2DOF model)
     let (inv_mass, inv_izz, inv_ixx) = (k.inv_mass, k.inv_izz, k.inv_ixx);
     // roll steer (HANDSIM's Data Entry): the front wheels steer by roll_steer[0] * phi on top of
@@ -159,7 +173,7 @@ fn roll_4dof_on<'t>(
     let mut fz = [0.0; 4];
     let mut clamped = false;
     // first guess of the lateral acceleration: the steady turn r*U
-    let mut ay = x[IR] * x[IU];
+    let mut ay = x.yaw_rate_radps * x.u_mps;
     // the slip part of the tyre look-ups is the same in every load pass
     let sections = sections(af, ar);
     for pass in 0..LOAD_PASSES {
@@ -233,16 +247,15 @@ fn roll_4dof_on<'t>(
         0.0
     };
     let mz = (mzs[FL] + mzs[FR]) + (mzs[RL] + mzs[RR]) + mz_tyres;
-    let uu = x[IU];
+    let uu = x.u_mps;
     let resist = k.rolling_resistance_n + k.drag_n_per_mps2 * uu * uu;
-    let mut dx = [0.0; NX];
-    kinematics(x, u, &mut dx);
-    dx[IU] = (fxb - resist * uu.signum()) * inv_mass + x[IR] * x[IV];
-    dx[IV] = ay - x[IR] * uu;
-    dx[IR] = mz * inv_izz;
+    let mut dx = kinematics(x, u);
+    dx.u_mps = (fxb - resist * uu.signum()) * inv_mass + x.yaw_rate_radps * x.v_mps;
+    dx.v_mps = ay - x.yaw_rate_radps * uu;
+    dx.yaw_rate_radps = mz * inv_izz;
     let (ms, d) = (k.sprung_mass_kg, k.roll_arm_m);
-    dx[IPHI] = p;
-    dx[IP] = (ms * ay * d + k.ms_g_d * phi
+    dx.roll_rad = p;
+    dx.roll_rate_radps = (ms * ay * d + k.ms_g_d * phi
         - (v.roll_front.damping_nms_per_rad + c_r) * p
         - (v.roll_front.stiffness_nm_per_rad + k_r) * phi)
         * inv_ixx;

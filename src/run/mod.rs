@@ -158,6 +158,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         // the first stage of the next step, if the integration stands at t
         integ.offer_derivative(t, dx);
         progress.record(&sc.path_m, step, &x);
+        let beta = BodyState::from_vector(&x).sideslip_rad();
         let sample = Sample {
             t_s: t,
             x: &x,
@@ -169,8 +170,8 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
             geometry: geometry.as_ref().unwrap_or(&NO_GEOMETRY),
             target_index: progress.target,
             x_ref: driver.as_ref().and_then(|d| d.reference()),
+            sideslip_rad: beta,
         };
-        let beta = BodyState::from_vector(&x).sideslip_rad();
         record(&mut rec, &chans, &end_chans, &sample, &mut tally);
         tally_sample(&mut tally, &aux, &x, beta, &controls, sc);
 

@@ -405,6 +405,8 @@ test('the embed view runs a #s= link and shows its summary; Share offers the ifr
   const full = await openPage(browser, srv.url);
   await waitStatus(full.page, 'ready');
   await full.page.click('[data-testid=share]');
+  // the link is made asynchronously (compressed)
+  await full.page.waitForFunction(() => document.querySelector('[data-testid=share-embed]').value !== '');
   const frame = await full.page.inputValue('[data-testid=share-embed]');
   assert.match(frame, /^<iframe src="[^"]*\?embed=1#[sz]=/);
   assert.deepEqual(errors, []);

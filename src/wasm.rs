@@ -95,13 +95,13 @@ pub fn channel_table() -> String {
     crate::channels::to_json()
 }
 
-/// The units of the Fuzzy Pilot's inputs and outputs by name, as JSON (the .fis format has
-/// none): what the driver feeds to and reads from the system.
+/// The Fuzzy Pilot's variables by name, as JSON `{name: {unit, meaning}}` (the .fis format
+/// has neither): what the driver feeds to and reads from the system.
 #[wasm_bindgen]
-pub fn pilot_units() -> String {
-    let m: serde_json::Map<String, serde_json::Value> = crate::driver::fuzzy_pilot::UNITS
+pub fn pilot_variables() -> String {
+    let m: serde_json::Map<String, serde_json::Value> = crate::driver::fuzzy_pilot::VARIABLES
         .iter()
-        .map(|(n, u)| (n.to_string(), serde_json::Value::from(*u)))
+        .map(|(n, u, d)| (n.to_string(), serde_json::json!({"unit": u, "meaning": d})))
         .collect();
     serde_json::Value::Object(m).to_string()
 }

@@ -22,10 +22,12 @@ export function termSpan(v) {
 }
 
 export class FuzzyPanel {
-  constructor(root, bridge, { presets, units = {} }) {
+  constructor(root, bridge, { presets, variables = {} }) {
     this.root = root;
     this.bridge = bridge;
-    this.units = units; // the pilot's variables' units, by name
+    // the pilot's variables' units and meanings, by name
+    this.units = Object.fromEntries(Object.entries(variables).map(([n, v]) => [n, v.unit]));
+    this.meanings = Object.fromEntries(Object.entries(variables).map(([n, v]) => [n, v.meaning]));
     this.presets = presets; // {name: text}
     this.desc = null;
     this.x = [];
@@ -117,7 +119,9 @@ export class FuzzyPanel {
         this.x[k] = Number(sl.value);
         this.evaluate();
       };
-      box.append(el('div', 'fz-name', this.nameOf(v)), cv, sl, val);
+      const nameEl = el('div', 'fz-name', this.nameOf(v));
+      if (this.meanings[v.name]) nameEl.title = this.meanings[v.name];
+      box.append(nameEl, cv, sl, val);
       vars.append(box);
       this.sliders.push({ sl, val, cv, v, span });
       await this.drawCurves(cv, v, false, k);
@@ -128,7 +132,9 @@ export class FuzzyPanel {
       cv.width = 300;
       cv.height = 120;
       const val = el('span', 'fz-val');
-      box.append(el('div', 'fz-name', `→ ${this.nameOf(v)}`), cv, val);
+      const nameEl = el('div', 'fz-name', `→ ${this.nameOf(v)}`);
+      if (this.meanings[v.name]) nameEl.title = this.meanings[v.name];
+      box.append(nameEl, cv, val);
       vars.append(box);
       this.outVals.push({ cv, val, v, span: termSpan(v) });
       if (s.type === 'mamdani') await this.drawCurves(cv, v, true, k);

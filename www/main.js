@@ -696,7 +696,7 @@ async function boot() {
     await bridge.ready;
     const core = await bridge.request('presets', {});
     app.presets = core.presets;
-    app.pilotUnits = core.pilotUnits;
+    app.pilotVariables = core.pilotVariables;
     setSchema(core.schema);
     setChannelTable(core.channels);
   } catch (e) {
@@ -747,7 +747,7 @@ async function boot() {
     showLesson(ls.value);
     ls.value = '';
   };
-  fuzzy = new FuzzyPanel($('view-fuzzy'), bridge, { presets: { ...presets.fis }, units: app.pilotUnits });
+  fuzzy = new FuzzyPanel($('view-fuzzy'), bridge, { presets: { ...presets.fis }, variables: app.pilotVariables });
 
   fileLoader($('load-vehicle'), (text) => {
     const v = JSON.parse(text);

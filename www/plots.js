@@ -129,6 +129,9 @@ export class PlotPanel {
       cell.append(head, readout, holder);
       this.container.append(cell);
       this.plots.push(this.makePlot(holder, ch));
+      // the plot's text alternative
+      holder.setAttribute('role', 'img');
+      holder.setAttribute('aria-label', `${CHANNELS[ch] ?? ch} against time, ${this.runs.length} run${this.runs.length === 1 ? '' : 's'}`);
     });
     const xy = document.createElement('div');
     xy.className = 'plot-cell xy';

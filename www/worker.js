@@ -53,7 +53,7 @@ const handlers = {
       for (const n of core.preset_names(k)) out[k][n] = core.preset(k, n);
     }
     // and what the core knows of its formats: the page renders its forms and plots from them
-    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotUnits: JSON.parse(core.pilot_units()) }, []];
+    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotVariables: JSON.parse(core.pilot_variables()) }, []];
   },
   // benchmark: ns per 4DOF right-hand-side evaluation, timed in the core
   async benchRhs(msg) {

@@ -12,22 +12,23 @@ use crate::models::{State, IR, IU};
 use crate::scenario::{DriverCfg, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit};
 use crate::vehicle::Vehicle;
 
-/// The units of the variables the pilot feeds to and reads from its system, by name (a `.fis`
-/// file carries none): the geometry of 5.3.2 in degrees and metres, the controller's errors in
-/// the readings' default units, the steering-wheel angle and the brake line pressures.
-pub const UNITS: &[(&str, &str)] = &[
-    ("Error1", "deg"),
-    ("Error2", "deg"),
-    ("Distance", "m"),
-    ("YawError", "rad/s"),
-    ("SpeedError", "m/s"),
-    ("Speed", "km/h"),
-    ("SteerAngle", "deg, steering wheel"),
-    ("Throttle", "0-1"),
-    ("Pbif", "MPa"),
-    ("Pbir", "MPa"),
-    ("Pbof", "MPa"),
-    ("Pbor", "MPa"),
+/// The variables the pilot feeds to and reads from its system, by name, with their units (a
+/// `.fis` file carries none) and what they mean: the geometry of 5.3.2 in degrees and metres,
+/// the controller's errors in the readings' default units, the steering-wheel angle and the
+/// brake line pressures.
+pub const VARIABLES: &[(&str, &str, &str)] = &[
+    ("Error1", "deg", "the angle from the car's heading to the current target"),
+    ("Error2", "deg", "how far the path turns at the current target: the angle between the line to it and the line from it to the next target"),
+    ("Distance", "m", "the distance to the current target"),
+    ("YawError", "rad/s", "the reference car's yaw rate minus the car's, signed by the turn"),
+    ("SpeedError", "m/s", "the speed minus the speed to hold"),
+    ("Speed", "km/h", "the car's speed"),
+    ("SteerAngle", "deg, steering wheel", "the steering-wheel angle the pilot asks for"),
+    ("Throttle", "0-1", "the throttle position"),
+    ("Pbif", "MPa", "brake pressure, inner front wheel"),
+    ("Pbir", "MPa", "brake pressure, inner rear wheel"),
+    ("Pbof", "MPa", "brake pressure, outer front wheel"),
+    ("Pbor", "MPa", "brake pressure, outer rear wheel"),
 ];
 
 pub struct FuzzyPilot {

@@ -70,9 +70,9 @@ export const LESSONS = [
         setup: {
           preset: 'yaw-slalom-40kmh-without-yaw-control',
           set: { 'driver.yaw_control': true },
-          plots: ['yaw_rate_degps', 'yaw_rate_ref_degps', 'brake_fl_mpa', 'brake_fr_mpa'],
+          plots: ['yaw_rate_degps', 'brake_fl_mpa', 'brake_fr_mpa', 'yaw_rate_ref_degps'],
         },
-        see: 'The controller brakes single front wheels toward the reference yaw rate (plot 2) with about 2 MPa, a sixth of the 13 MPa maximum. The path hardly changes: the distance driven differs by under 1 %. In our runs this controller does not visibly improve this slalom.',
+        see: 'The controller brakes single front wheels toward the reference yaw rate (the grey dashed line on the yaw-rate plot) with about 2 MPa, a sixth of the 13 MPa maximum (the red line on the brake plots). The path hardly changes: the distance driven differs by under 1 %. In our runs this controller does not visibly improve this slalom.',
       },
     ],
   },

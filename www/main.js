@@ -698,6 +698,7 @@ async function boot() {
     app.presets = core.presets;
     app.pilotVariables = core.pilotVariables;
     setSchema(core.schema);
+    plots.defaultMaxBrake = core.schema['vehicle.max_brake_pressure_mpa'].default;
     setChannelTable(core.channels);
   } catch (e) {
     setStatus(`the simulation core failed to load: ${e.message}`, 'error');

@@ -55,18 +55,31 @@ export class PlotPanel {
     const t = longest ? longest.col('t_s') : new Float64Array(0);
     const data = [t];
     const series = [];
+    const padded = (y) => {
+      if (y.length >= t.length) return y;
+      const col = new Array(t.length);
+      for (let i = 0; i < t.length; i++) col[i] = i < y.length ? y[i] : null;
+      return col;
+    };
     for (const r of runs) {
-      const y = r.col(ch);
-      const n = t.length;
-      let col = y;
-      if (y.length < n) {
-        col = new Array(n);
-        for (let i = 0; i < n; i++) col[i] = i < y.length ? y[i] : null;
-      }
-      data.push(col);
+      data.push(padded(r.col(ch)));
       series.push({ label: r.label, stroke: r.color, dash: r.dash, width: UI.scale * (r === this.runs[this.runs.length - 1] ? 2 : 1.25) });
     }
+    // with yaw control, the yaw rate plot also shows what the controller aims at: the latest
+    // run's reference yaw rate, thin and grey
+    const latest = runs[runs.length - 1];
+    if (ch === 'yaw_rate_degps' && latest?.names.includes('yaw_rate_ref_degps')) {
+      data.push(padded(latest.col('yaw_rate_ref_degps')));
+      series.push({ label: `reference (run ${latest.n})`, stroke: '#495057', dash: [4, 3], width: UI.scale });
+    }
     return { data, series };
+  }
+
+  /** The brake pressure limit of the latest run's car, for a brake pressure plot (else null). */
+  brakeMax(ch) {
+    if (!/^brake_(fl|fr|rl|rr)_mpa$/.test(ch)) return null;
+    const r = this.runs[this.runs.length - 1];
+    return r?.scenario?.vehicle?.max_brake_pressure_mpa ?? this.defaultMaxBrake;
   }
 
   update() {
@@ -151,9 +164,31 @@ export class PlotPanel {
       series,
       legend: { show: false },
       cursor: { y: false, sync: { key: this.sync.key }, drag: { x: true, y: false } },
-      scales: { x: { time: false } },
+      scales: { x: { time: false }, y: this.brakeMax(ch) ? { range: [0, 1.05 * this.brakeMax(ch)] } : {} },
       axes: [axis('time (s)', 36), axis(CHANNELS[ch] ?? ch, 56)],
       hooks: {
+        // a brake pressure plot marks the pressure limit (the controller's "fraction of the maximum")
+        draw: [
+          (u) => {
+            const max = this.brakeMax(ch);
+            if (!max) return;
+            const y = u.valToPos(max, 'y', true);
+            const c = u.ctx;
+            c.save();
+            c.strokeStyle = '#c92a2a';
+            c.setLineDash([6, 4]);
+            c.lineWidth = UI.scale * devicePixelRatio;
+            c.beginPath();
+            c.moveTo(u.bbox.left, y);
+            c.lineTo(u.bbox.left + u.bbox.width, y);
+            c.stroke();
+            c.fillStyle = '#c92a2a';
+            c.font = font(11 * devicePixelRatio);
+            const label = `maximum ${max} MPa`;
+            c.fillText(label, u.bbox.left + u.bbox.width - c.measureText(label).width - 6, y + 14 * UI.scale * devicePixelRatio);
+            c.restore();
+          },
+        ],
         setCursor: [
           (u) => {
             const i = u.cursor.idx;

@@ -93,8 +93,15 @@ test('lesson 3: yaw control brakes single wheels at a fraction of the maximum; t
   const s2 = await step(page, 3, 2);
   assert.ok(s2.max_brake_pressure_mpa > 1 && s2.max_brake_pressure_mpa < 13 / 4, `${s2.max_brake_pressure_mpa}`);
   assert.ok(Math.abs(s2.distance_m - s1.distance_m) < 0.01 * s1.distance_m);
-  const plotted = await page.evaluate(() => window.handsim.plots.choices);
-  assert.ok(plotted.includes('yaw_rate_ref_degps'));
+  // the yaw-rate plot carries the reference; the brake plots span up to the 13 MPa maximum
+  const shown = await page.evaluate(() => {
+    const p = window.handsim.plots;
+    const k = p.choices.indexOf('yaw_rate_degps');
+    const b = p.choices.indexOf('brake_fl_mpa');
+    return { yaw: p.plots[k].series.map((s) => s.label), brakeTop: p.plots[b].scales.y.max };
+  });
+  assert.ok(shown.yaw.some((l) => /^reference/.test(l)), shown.yaw.join(' | '));
+  assert.ok(shown.brakeTop >= 13, `brake plot up to ${shown.brakeTop}`);
   assert.deepEqual(errors, []);
 });
 

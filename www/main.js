@@ -684,9 +684,37 @@ const track = new Track($('track'), {
   onPointsChanged: (pts) => {
     // a drop is one deliberate edit: run at once (typing in the forms is debounced instead)
     app.scenario.manoeuvre.points_m = pts;
+    app.dragging = false;
     runNow();
   },
+  onPointsDragging: (pts) => liveRun(pts),
 });
+
+/** While a target is dragged: the scenario re-runs with the target where the pointer is, and the
+ * track redraws that path and its misses (a newer position supersedes a queued run; the running
+ * one finishes). The plots and the summary follow on release. */
+async function liveRun(pts) {
+  app.dragging = true;
+  const sc = structuredClone(app.scenario);
+  sc.manoeuvre.points_m = pts.map((p) => [...p]);
+  try {
+    const t0 = performance.now();
+    const msg = await bridge.run(sc);
+    if (!app.dragging) return; // released meanwhile: the drop's run draws
+    const tReply = performance.now();
+    const live = new Run(msg, sc, app.runCounter + 1);
+    live.label = 'live';
+    live.color = RUN_COLORS[app.runs.length % RUN_COLORS.length];
+    live.dash = [];
+    track.setRuns([...app.runs, live]);
+    window.handsimStats.runsDrawn += 1;
+    window.handsimStats.lastRunMs = msg.worker_ms;
+    window.handsimStats.lastDrawMs = performance.now() - tReply;
+    app.lastLiveMs = performance.now() - t0;
+  } catch (e) {
+    if (!e.superseded) setStatus(e.message, 'error');
+  }
+}
 const plots = new PlotPanel($('plots'), { onScrub: (t) => setTime(t) });
 let fuzzy = null;
 

@@ -433,3 +433,33 @@ test('the Fuzzy tab is readable: each plot over where its terms are, with names,
   await shot(page, 'fuzzy-tab.png');
   assert.deepEqual(errors, []);
 });
+
+test('dragging a target re-drives the car live: paths drawn during the drag, the last one the final position, the drop equals handsim run', async () => {
+  const { page, errors } = await openPage(browser, srv.url);
+  await waitStatus(page, 'ready');
+  await page.click('[data-testid=run]');
+  await waitStatus(page, 'done');
+  const start = await page.evaluate(() => window.handsimStats.runsDrawn);
+  const [x, y] = await page.evaluate(() => window.handsim.app.scenario.manoeuvre.points_m[3]);
+  const a = await page.evaluate(([x, y]) => window.handsimTrack.toScreen(x, y), [x, y]);
+  const b = await page.evaluate(([x, y]) => window.handsimTrack.toScreen(x, y - 10), [x, y]);
+  await page.mouse.move(a.x, a.y);
+  await page.mouse.down();
+  for (let i = 1; i <= 20; i++) {
+    await page.mouse.move(a.x + ((b.x - a.x) * i) / 20, a.y + ((b.y - a.y) * i) / 20);
+    await page.waitForTimeout(16);
+  }
+  // the pointer rests: the runs catch up, and the last path drawn is the final position's
+  await page.waitForFunction(() => window.handsim.track.runs.at(-1)?.label === 'live' && JSON.stringify(window.handsim.track.runs.at(-1).scenario.manoeuvre.points_m) === JSON.stringify(window.handsim.track.points));
+  const during = await page.evaluate(() => window.handsimStats.runsDrawn);
+  assert.ok(during - start >= 3, `${during - start} paths drawn during the drag`);
+  await page.mouse.up();
+  await page.waitForFunction(() => window.handsim.app.runs.length === 2);
+  await waitStatus(page, 'done');
+  const { scenario, summary } = await page.evaluate(() => {
+    const r = window.handsim.app.runs.at(-1);
+    return { scenario: r.scenario, summary: r.summary };
+  });
+  compareSummaries(summary, native(scenario).summary, 1e-9);
+  assert.deepEqual(errors, []);
+});

@@ -699,34 +699,29 @@ fn parse_rules(
             match parse_rule(txt, inputs.len(), outputs.len()) {
                 Ok(r) => {
                     let mut ok = true;
-                    for (j, &ix) in r.antecedent.iter().enumerate() {
-                        let n = inputs[j].terms.len() as i32;
-                        if ix.abs() > n {
-                            problems.push(FisProblem {
-                                line: *l,
-                                message: format!(
-                                    "input {} ('{}') has {n} MFs, rule uses {ix}",
-                                    j + 1,
-                                    inputs[j].name
-                                ),
-                            });
-                            ok = false;
+                    let sides = [
+                        ("input", &r.antecedent, inputs),
+                        ("output", &r.consequent, outputs),
+                    ];
+                    for (what, indices, vars) in sides {
+                        for (j, &ix) in indices.iter().enumerate() {
+                            let n = vars[j].terms.len() as i32;
+                            if ix.abs() > n {
+                                problems.push(FisProblem {
+                                    line: *l,
+                                    message: format!(
+                                        "{what} {} ('{}') has {n} MFs, rule uses {ix}",
+                                        j + 1,
+                                        vars[j].name
+                                    ),
+                                });
+                                ok = false;
+                            }
                         }
                     }
-                    for (j, &ix) in r.consequent.iter().enumerate() {
-                        let n = outputs[j].terms.len() as i32;
-                        if ix.abs() > n {
-                            problems.push(FisProblem {
-                                line: *l,
-                                message: format!(
-                                    "output {} ('{}') has {n} MFs, rule uses {ix}",
-                                    j + 1,
-                                    outputs[j].name
-                                ),
-                            });
-                            ok = false;
-                        }
-                        if ix < 0 && kind == FisType::Sugeno {
+                    let negated = r.consequent.iter().filter(|&&ix| ix < 0).count();
+                    if kind == FisType::Sugeno {
+                        for _ in 0..negated {
                             problems.push(FisProblem {
                                 line: *l,
                                 message: "Sugeno consequents cannot be negated".into(),

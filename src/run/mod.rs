@@ -114,6 +114,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         .as_ref()
         .map_or(1, |d| (d.sample_time_s / sc.output_dt_s).round() as usize);
     let breaks = open_loop.breaks_s();
+    let has_brakes = sc.driver.as_ref().is_some_and(|d| d.uses_brakes());
     let mut step = 0usize;
     loop {
         let t = step as f64 * sc.output_dt_s;
@@ -173,7 +174,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
             sideslip_rad: beta,
         };
         record(&mut rec, &chans, &end_chans, &sample, &mut tally);
-        tally_sample(&mut tally, &aux, &x, beta, &controls, sc);
+        tally_sample(&mut tally, &aux, &x, beta, &controls, has_brakes);
 
         // ---- end conditions at this sample
         if ends_here(sc, &x, beta, &progress, step >= n_steps, &mut tally) {
@@ -307,7 +308,7 @@ fn tally_sample(
     x: &State,
     beta: f64,
     controls: &Controls,
-    sc: &Scenario,
+    has_brakes: bool,
 ) {
     if aux.tyre_clamped {
         tally.tyre_clamped_samples += 1;
@@ -315,7 +316,7 @@ fn tally_sample(
     tally.max_lat_acc_mps2 = tally.max_lat_acc_mps2.max(aux.lat_acc_mps2.abs());
     tally.max_roll_deg = tally.max_roll_deg.max(x[IPHI].abs().to_degrees());
     tally.max_sideslip_deg = tally.max_sideslip_deg.max(beta.abs().to_degrees());
-    if sc.driver.as_ref().is_some_and(|d| d.uses_brakes()) {
+    if has_brakes {
         tally.max_brake_mpa = tally
             .max_brake_mpa
             .max(controls.brake_mpa.iter().cloned().fold(0.0, f64::max));

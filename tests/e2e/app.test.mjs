@@ -1,24 +1,15 @@
 // End-to-end tests of the page in real headless Chromium.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import fs from 'node:fs';
 import zlib from 'node:zlib';
 import path from 'node:path';
 import os from 'node:os';
-import { serve, launch, openPage, waitStatus, b64url, shot, ROOT } from './harness.mjs';
+import { pageSuite, openPage, waitStatus, b64url, shot, ROOT } from './harness.mjs';
 
 const BIN = path.join(ROOT, 'target/release/handsim');
-let srv;
-let browser;
-before(async () => {
-  srv = await serve();
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-  srv?.server.close();
-});
+const env = pageSuite();
 
 function native(scenario) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'handsim-'));
@@ -42,7 +33,7 @@ function compareSummaries(a, b, tol) {
 }
 
 test('page loads, the worker reports ready, a run is drawn, no console errors', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   await page.click('[data-testid=run]');
   await waitStatus(page, 'done');
@@ -76,7 +67,7 @@ test('wasm in the worker gives the same numbers as the native CLI (<= 1e-12 rela
   const scen = JSON.parse(fs.readFileSync(path.join(ROOT, '../shared/contract/constant_steer.json'), 'utf8'));
   for (const sc of [scen, JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/scenarios/fs-table-5-1-45kmh-4dof.json'), 'utf8'))]) {
     const ref = native(sc);
-    const { page, errors } = await openPage(browser, `${srv.url}#s=${b64url(sc)}`);
+    const { page, errors } = await openPage(env.browser, `${env.srv.url}#s=${b64url(sc)}`);
     await waitStatus(page, 'done');
     const got = await page.evaluate(() => {
       const r = window.handsim.app.runs.at(-1);
@@ -99,7 +90,7 @@ test('wasm in the worker gives the same numbers as the native CLI (<= 1e-12 rela
 });
 
 test('dragging a target re-runs and overlays a second run', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   await page.click('[data-testid=run]');
   await waitStatus(page, 'done');
@@ -126,7 +117,7 @@ test('a bad link shows an error and the default preset, never a blank page', asy
   // a compressed link that is not DEFLATE, and one that unpacks to 8 MB of spaces
   const zbomb = '#z=' + zlib.deflateRawSync(Buffer.alloc(8_000_000, ' ')).toString('base64url');
   for (const bad of ['#s=%%%notbase64', '#s=' + Buffer.from('{ not json').toString('base64url'), '#s=' + 'A'.repeat(300000), '#s=' + b64url({ model: '2dof', speed_kmh: 40 }), '#z=AAAA', zbomb]) {
-    const { page } = await openPage(browser, srv.url + bad);
+    const { page } = await openPage(env.browser, env.srv.url + bad);
     await page.waitForFunction(() => {
       const s = document.querySelector('[data-testid=status]').textContent;
       return s !== 'loading' && s !== 'running';
@@ -144,7 +135,7 @@ test('a bad link shows an error and the default preset, never a blank page', asy
 });
 
 test('every preset runs in the page without console errors', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   const res = await page.evaluate(async () => {
     const { bridge, app } = window.handsim;
@@ -178,7 +169,7 @@ test('every preset runs in the page without console errors', async () => {
 });
 
 test('fuzzy panel: load yaw_control.fis, move a slider, a rule row strength changes', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   await page.click('[data-testid=tab-fuzzy]');
   await page.setInputFiles('[data-testid=fuzzy-file]', path.join(ROOT, '../shared/fis/yaw_control.fis'));
@@ -218,7 +209,7 @@ test('fuzzy panel: load yaw_control.fis, move a slider, a rule row strength chan
 });
 
 test('own files: a tyre table and a vehicle through the file pickers run as the CLI runs them; a bad vehicle file says why', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   await page.click('text=Load your own files');
   // a tyre table: the default Formula Student scenario on the Goodyear table
@@ -251,7 +242,7 @@ test('own files: a tyre table and a vehicle through the file pickers run as the 
 });
 
 test('sweep view: speed sweep with progress, and the 1920x1080 layout', async () => {
-  const { page, errors } = await openPage(browser, srv.url, { width: 1920, height: 1080 });
+  const { page, errors } = await openPage(env.browser, env.srv.url, { width: 1920, height: 1080 });
   await waitStatus(page, 'ready');
   await page.click('[data-testid=run]');
   await waitStatus(page, 'done');
@@ -279,7 +270,7 @@ test('sweep view: speed sweep with progress, and the 1920x1080 layout', async ()
 });
 
 test('share button makes a (compressed #z=) link that reproduces the scenario', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   await page.fill('#p-speed_kmh', '33');
   await page.dispatchEvent('#p-speed_kmh', 'change');
@@ -292,7 +283,7 @@ test('share button makes a (compressed #z=) link that reproduces the scenario', 
   assert.match(link, /#z=[A-Za-z0-9_-]+$/);
   const scenario = await page.evaluate(() => window.handsim.app.scenario);
   assert.ok(link.split('#z=')[1].length < b64url(scenario).length * 0.75, 'z link shorter than s link');
-  const { page: p2 } = await openPage(browser, link);
+  const { page: p2 } = await openPage(env.browser, link);
   await waitStatus(p2, 'done');
   const a = await page.getAttribute('[data-testid=summary]', 'data-summary');
   const b = await p2.getAttribute('[data-testid=summary]', 'data-summary');
@@ -308,7 +299,7 @@ test('share button makes a (compressed #z=) link that reproduces the scenario', 
 });
 
 test("the page's sweep rows equal handsim sweep's (the time-limit rule lives in the core)", async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   const preset = 'fs-table-5-1-45kmh-2dof';
   const cli = execFileSync(BIN, ['sweep', preset, '--vary', 'speed_kmh=10:60:10'], { encoding: 'utf8' }).trim().split('\n');
@@ -335,7 +326,7 @@ test("the page's sweep rows equal handsim sweep's (the time-limit rule lives in 
 });
 
 test('the forms come from the core schema: labels, units, ranges and a message naming the field', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   const schema = JSON.parse(execFileSync(BIN, ['schema'], { encoding: 'utf8' }));
   const shown = await page.evaluate(() =>
@@ -368,11 +359,11 @@ test('the service worker caches every module of the page', () => {
 });
 
 test('after one visit the page works offline: reload without a network, and a run still works', async () => {
-  const context = await browser.newContext({ viewport: { width: 1366, height: 768 } });
+  const context = await env.browser.newContext({ viewport: { width: 1366, height: 768 } });
   const page = await context.newPage();
   const errors = [];
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(srv.url);
+  await page.goto(env.srv.url);
   await waitStatus(page, 'ready');
   // the service worker is installed (its files cached) and controls the page
   await page.evaluate(async () => {
@@ -392,7 +383,7 @@ test('after one visit the page works offline: reload without a network, and a ru
 
 test('the embed view runs a #s= link and shows its summary; Share offers the iframe', async () => {
   const sc = JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/scenarios/fs-table-5-1-30kmh-2dof.json'), 'utf8'));
-  const { page, errors } = await openPage(browser, `${srv.url}?embed=1#s=${b64url(sc)}`, { width: 900, height: 560 });
+  const { page, errors } = await openPage(env.browser, `${env.srv.url}?embed=1#s=${b64url(sc)}`, { width: 900, height: 560 });
   await waitStatus(page, 'done');
   const s = JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
   assert.equal(s.name, sc.name);
@@ -402,7 +393,7 @@ test('the embed view runs a #s= link and shows its summary; Share offers the ifr
   assert.equal(await page.isVisible('#side'), false);
   assert.equal(await page.locator('.plot-cell:visible').count(), 1);
   await shot(page, 'embed-900x560.png');
-  const full = await openPage(browser, srv.url);
+  const full = await openPage(env.browser, env.srv.url);
   await waitStatus(full.page, 'ready');
   await full.page.click('[data-testid=share]');
   // the link is made asynchronously (compressed)
@@ -413,7 +404,7 @@ test('the embed view runs a #s= link and shows its summary; Share offers the ifr
 });
 
 test('the Fuzzy tab is readable: each plot over where its terms are, with names, units and MATLAB-verbose rules', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   await page.click('[data-testid=tab-fuzzy]');
   await page.waitForFunction(() => document.querySelectorAll('[data-testid=fuzzy-rules] tr[data-rule]').length === 105, null, { timeout: 10000 });
@@ -435,7 +426,7 @@ test('the Fuzzy tab is readable: each plot over where its terms are, with names,
 });
 
 test('dragging a target re-drives the car live: paths drawn during the drag, the last one the final position, the drop equals handsim run', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   await page.click('[data-testid=run]');
   await waitStatus(page, 'done');

@@ -4,6 +4,7 @@ import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
+import { before, after } from 'node:test';
 
 export const ROOT = path.resolve(new URL('../..', import.meta.url).pathname);
 export const DIST = path.join(ROOT, 'dist');
@@ -69,4 +70,18 @@ export function b64url(obj) {
 export function shot(page, name) {
   fs.mkdirSync(ARTIFACTS, { recursive: true });
   return page.screenshot({ path: path.join(ARTIFACTS, name) });
+}
+
+/** The server and browser a test file shares: started before its tests, closed after them. */
+export function pageSuite() {
+  const env = {};
+  before(async () => {
+    env.srv = await serve();
+    env.browser = await launch();
+  });
+  after(async () => {
+    await env.browser?.close();
+    env.srv?.server.close();
+  });
+  return env;
 }

@@ -1,19 +1,10 @@
 // Every lesson step: press "Set this up", wait for its run (and sweep), and check the step's
 // "What you should see" claim against the run's numbers.
-import { test, before, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { serve, launch, openPage, waitStatus, shot } from './harness.mjs';
+import { pageSuite, openPage, waitStatus, shot } from './harness.mjs';
 
-let srv;
-let browser;
-before(async () => {
-  srv = await serve();
-  browser = await launch();
-});
-after(async () => {
-  await browser?.close();
-  srv?.server.close();
-});
+const env = pageSuite();
 
 const summaryOf = async (page) => JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
 
@@ -38,7 +29,7 @@ async function step(page, n, k) {
 }
 
 test('lesson 1: understeer, the yaw-gain peak at the characteristic speed, oversteer', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   const s1 = await step(page, 1, 1);
   assert.equal(s1.steer_characteristic, 'understeer');
@@ -57,7 +48,7 @@ test('lesson 1: understeer, the yaw-gain peak at the characteristic speed, overs
 });
 
 test('lesson 2: every target at 30 km/h; misses at 55; the 4DOF car misses first; a sharp corner skips targets', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   const s1 = await step(page, 2, 1);
   assert.equal(s1.targets_reached, 7);
@@ -85,7 +76,7 @@ test('lesson 2: every target at 30 km/h; misses at 55; the 4DOF car misses first
 });
 
 test('lesson 3: yaw control brakes single wheels at a fraction of the maximum; the path hardly changes', async () => {
-  const { page, errors } = await openPage(browser, srv.url);
+  const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   const s1 = await step(page, 3, 1);
   assert.equal(s1.targets_reached, s1.targets_total);
@@ -106,7 +97,7 @@ test('lesson 3: yaw control brakes single wheels at a fraction of the maximum; t
 });
 
 test('with a lesson open at 1366x768 the summary can be scrolled into view', async () => {
-  const { page, errors } = await openPage(browser, srv.url, { width: 1366, height: 768 });
+  const { page, errors } = await openPage(env.browser, env.srv.url, { width: 1366, height: 768 });
   await waitStatus(page, 'ready');
   await step(page, 2, 1);
   await page.locator('[data-testid=summary]').scrollIntoViewIfNeeded();

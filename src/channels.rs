@@ -31,6 +31,8 @@ pub struct Sample<'a> {
     pub x_ref: Option<&'a State>,
     /// body sideslip atan(V/U), rad (computed once: three channels and the limits read it)
     pub sideslip_rad: f64,
+    /// the speed the driver holds (the speed plan's at the car, else speed_kmh), m/s
+    pub target_speed_mps: f64,
 }
 
 impl Sample<'_> {
@@ -65,6 +67,8 @@ pub enum When {
     Path,
     /// runs with the yaw-rate controller
     YawControl,
+    /// path runs with a speed plan
+    SpeedPlan,
 }
 
 /// What a model must do for a channel to exist.
@@ -410,6 +414,12 @@ fn driver_channels() -> Vec<Channel> {
             |s, _| s.x_ref.map_or(0.0, |r| r[IR].to_degrees()),
         )
     });
+    t.push(Channel {
+        when: When::SpeedPlan,
+        ..ch("speed_plan_kmh", "km/h", "Planned speed", ANY, |s, _| {
+            s.target_speed_mps * 3.6
+        })
+    });
     t
 }
 
@@ -439,16 +449,27 @@ pub fn by_name(name: &str) -> Option<&'static Channel> {
 
 /// The channels a run records, in CSV order: those its model can give, the driver's on a
 /// path, the reference car's with yaw control.
-pub fn for_run(caps: Capabilities, path: bool, yaw_control: bool) -> Vec<&'static Channel> {
+pub fn for_run(caps: Capabilities, run: RunKind) -> Vec<&'static Channel> {
     all()
         .iter()
         .filter(|c| c.needs.met_by(caps))
         .filter(|c| match c.when {
             When::Always => true,
-            When::Path => path,
-            When::YawControl => yaw_control,
+            When::Path => run.path,
+            When::YawControl => run.yaw_control,
+            When::SpeedPlan => run.speed_plan,
         })
         .collect()
+}
+
+/// What a run has that decides which channels it records.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RunKind {
+    /// a path driver
+    pub path: bool,
+    /// a yaw-rate controller with its reference car
+    pub yaw_control: bool,
+    pub speed_plan: bool,
 }
 
 /// The names of the models that have channel `c`.
@@ -474,6 +495,7 @@ pub fn to_json() -> String {
                     When::Always => "always",
                     When::Path => "path",
                     When::YawControl => "yaw_control",
+                    When::SpeedPlan => "speed_plan",
                 },
             })
         })

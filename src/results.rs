@@ -181,7 +181,30 @@ pub struct Summary {
     pub characteristic_speed_kmh: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub critical_speed_kmh: Option<f64>,
+    /// path runs: the CG's distance to the polyline through the start and the targets, RMS
+    /// over the output samples, m
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cross_track_rms_m: Option<f64>,
+    /// path runs: its largest value, m
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cross_track_max_m: Option<f64>,
+    /// path runs: the heading minus the nearest segment's, RMS, deg
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub heading_error_rms_deg: Option<f64>,
+    /// path runs: the steering-wheel rate between the driver's samples, RMS, deg/s
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steer_rate_rms_degps: Option<f64>,
     pub solver: SolverSummary,
+}
+
+impl Summary {
+    /// Adds a path run's tracking metrics.
+    pub fn add_tracking(&mut self, t: &crate::run::tracking::TrackingMetrics) {
+        self.cross_track_rms_m = Some(t.cross_track_rms_m);
+        self.cross_track_max_m = Some(t.cross_track_max_m);
+        self.heading_error_rms_deg = Some(t.heading_error_rms_deg);
+        self.steer_rate_rms_degps = Some(t.steer_rate_rms_degps);
+    }
 }
 
 #[cfg(test)]

@@ -172,6 +172,26 @@ impl Vehicle {
         let (cf, cr) = self.axle_cornering_stiffness_n_per_rad();
         self.mass_kg / self.wheelbase_m() * (self.b_m / cf - self.a_m / cr)
     }
+    /// The default lateral-acceleration limit of a speed plan, m/s²: 0.85 g times the lower
+    /// axle's peak lateral friction (peak force over load at the static loads, slip 0-30 deg);
+    /// 8 for a linear tyre, which has no peak.
+    pub fn lateral_acc_limit_mps2(&self) -> f64 {
+        use crate::tyre::Axle;
+        if matches!(self.tyre, Tyre::Linear { .. }) {
+            return 8.0;
+        }
+        let (wf, wr) = self.static_axle_loads_n();
+        let peak = |axle: Axle, fz: f64| {
+            (0..=300)
+                .map(|i| {
+                    let slip = (f64::from(i) * 0.1).to_radians();
+                    self.tyre.wheel_force_n(axle, slip, fz).0.abs() / fz
+                })
+                .fold(0.0, f64::max)
+        };
+        let mu = peak(Axle::Front, wf / 2.0).min(peak(Axle::Rear, wr / 2.0));
+        0.85 * G_MPS2 * mu
+    }
     /// Axle cornering stiffness (both tyres) at static load, N/rad.
     pub fn axle_cornering_stiffness_n_per_rad(&self) -> (f64, f64) {
         use crate::tyre::Axle;

@@ -20,7 +20,12 @@ fn each_run_records_the_tables_channels_for_its_model_and_driver() {
         ("handsim-default-constant-steer", "2dof", false, false),
     ] {
         let out = run(preset);
-        let want: Vec<&str> = channels::for_run(by_name(model).unwrap().caps, path, yaw)
+        let kind = channels::RunKind {
+            path,
+            yaw_control: yaw,
+            speed_plan: false,
+        };
+        let want: Vec<&str> = channels::for_run(by_name(model).unwrap().caps, kind)
             .iter()
             .map(|c| c.name)
             .collect();

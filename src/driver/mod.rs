@@ -5,7 +5,14 @@
 //! vehicle; the yaw controller's reference car is `reference_car`.
 pub mod fuzzy_pilot;
 pub mod open_loop;
+pub mod path_follower;
+pub mod preview;
+pub mod pure_pursuit;
 pub mod reference_car;
+pub mod reference_path;
+pub mod speed_pi;
+pub mod speed_plan;
+pub mod stanley;
 pub mod targets;
 pub use fuzzy_pilot::{FuzzyPilot, FuzzyPilotDriver};
 
@@ -47,12 +54,19 @@ pub trait Driver: Send {
 }
 
 /// The path drivers (`driver.kind`) with their labels.
-pub const KINDS: &[(&str, &str)] = &[("fuzzy_pilot", "Fuzzy Pilot (thesis ch. 5)")];
+pub const KINDS: &[(&str, &str)] = &[
+    ("fuzzy_pilot", "Fuzzy Pilot (thesis ch. 5)"),
+    ("pure_pursuit", "pure pursuit (Coulter 1992)"),
+    ("stanley", "Stanley (Hoffmann et al. 2007)"),
+    ("preview", "single-point preview (MacAdam 1981)"),
+];
 
-/// The path driver of a scenario: a new driver is a module, an entry in `KINDS` and an arm here.
+/// The path driver of a scenario on path `path_m` (the start and the targets): a new driver is
+/// a module, an entry in `KINDS` and an arm here.
 pub fn build(
     cfg: &DriverCfg,
     vehicle: &crate::vehicle::Vehicle,
+    path_m: &[[f64; 2]],
     speed_mps: f64,
     dt_s: f64,
 ) -> Box<dyn Driver> {
@@ -60,5 +74,12 @@ pub fn build(
         DriverKind::FuzzyPilot(f) => {
             Box::new(FuzzyPilotDriver::new(cfg, f, vehicle, speed_mps, dt_s))
         }
+        DriverKind::Geometric(g) => Box::new(path_follower::PathFollower::new(
+            cfg,
+            g,
+            vehicle,
+            path_m,
+            g.holds_speed,
+        )),
     }
 }

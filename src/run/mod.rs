@@ -6,13 +6,15 @@
 
 mod path;
 mod summary;
+pub mod tracking;
 
 use crate::channels::{self, Channel, Sample};
 use crate::driver::open_loop::OpenLoop;
+use crate::driver::speed_plan::SpeedPlan;
 use crate::driver::targets::PilotInputs;
 use crate::driver::{Controls, Driver, Observation};
 use crate::math as m;
-use crate::models::{Aux, BodyState, State, IPHI, IPSI, IU, NX};
+use crate::models::{Aux, BodyState, State, IPHI, IPSI, IU, IX, IY, NX};
 use crate::results::{Columns, Recorder, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
 use crate::solver::Integrator;
@@ -84,12 +86,19 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
     let mut driver: Option<Box<dyn Driver>> = sc
         .driver
         .as_ref()
-        .map(|d| crate::driver::build(d, &sc.vehicle, sc.speed_mps, sc.output_dt_s));
+        .map(|d| crate::driver::build(d, &sc.vehicle, &sc.path_m, sc.speed_mps, sc.output_dt_s));
+    let mut plan = sc.driver.as_ref().and_then(|d| {
+        d.speed_plan
+            .map(|p| SpeedPlan::new(&p, &sc.path_m, d.path_shape, sc.speed_mps))
+    });
     let open_loop = OpenLoop::new(sc, v, caps.wheels);
     let chans = channels::for_run(
         caps,
-        path,
-        driver.as_ref().is_some_and(|d| d.reference().is_some()),
+        channels::RunKind {
+            path,
+            yaw_control: driver.as_ref().is_some_and(|d| d.reference().is_some()),
+            speed_plan: plan.is_some(),
+        },
     );
     let end_chans = END_CHANNELS.map(|n| channels::by_name(n).expect("an end-value channel"));
     let n_steps = (sc.duration_s / sc.output_dt_s).round() as usize;
@@ -103,6 +112,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
     x[IU] = sc.speed_mps;
     let mut integ = start_integrator(sc, x);
     let mut progress = PathProgress::new(sc);
+    let mut tracking = tracking::Tracking::default();
     let mut tally = Tally {
         end_reason: "time_limit",
         ..Default::default()
@@ -126,13 +136,22 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
             _ => None,
         };
         tally.completed_path = progress.completed;
+        let at_sample = step.is_multiple_of(steps_per_sample);
+        let target_speed_mps = plan
+            .as_mut()
+            .map_or(sc.speed_mps, |p| p.speed_at([x[IX], x[IY]]));
+        if plan.is_some() && !caps.speed && at_sample && g_now.is_some() {
+            // a model without a speed state drives the planned speed as given
+            x[IU] = target_speed_mps;
+            integ.start(t, x);
+        }
         let closed_steer_rad = decide(
             driver.as_mut(),
             &DecideCtx {
                 x: &x,
                 target: g_now,
-                at_sample: step.is_multiple_of(steps_per_sample),
-                target_speed_mps: sc.speed_mps,
+                at_sample,
+                target_speed_mps,
                 steering_ratio: v.steering_ratio,
             },
             &mut controls,
@@ -140,6 +159,9 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
             &mut tally,
             &mut integ,
         );
+        if driver.is_some() && at_sample && g_now.is_some() {
+            tracking.steer(t, controls.swa_deg);
+        }
         if let Some((th, p)) = open_loop.schedule_at(t) {
             // recorded in the throttle and brake channels
             controls.throttle = th;
@@ -159,6 +181,9 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         // the first stage of the next step, if the integration stands at t
         integ.offer_derivative(t, dx);
         progress.record(&sc.path_m, step, &x);
+        if path {
+            tracking.pose(&sc.path_m, [x[IX], x[IY]], x[IPSI]);
+        }
         let beta = BodyState::from_vector(&x).sideslip_rad();
         let sample = Sample {
             t_s: t,
@@ -172,6 +197,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
             target_index: progress.target,
             x_ref: driver.as_ref().and_then(|d| d.reference()),
             sideslip_rad: beta,
+            target_speed_mps,
         };
         record(&mut rec, &chans, &end_chans, &sample, &mut tally);
         tally_sample(&mut tally, &aux, &x, beta, &controls, has_brakes);
@@ -219,6 +245,9 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
     let columns = rec.finish();
     let solver = summary::solver_summary(sc, &integ.stats);
     let mut summary = summary::summarise(sc, v, &tally, &progress, solver);
+    if path {
+        summary.add_tracking(&tracking.metrics());
+    }
     summary.solver.run_time_ms = clock_ms() - t_start;
     RunOutput { columns, summary }
 }

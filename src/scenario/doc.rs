@@ -141,6 +141,7 @@ pub fn scenario_markdown() -> String {
             channels::When::Always => "always",
             channels::When::Path => "path runs",
             channels::When::YawControl => "with yaw control",
+            channels::When::SpeedPlan => "with a speed plan",
         };
         out.push_str(&format!(
             "| `{}` | {} | {} | {} | {} |\n",

@@ -1,6 +1,7 @@
 //! `driver`: the Fuzzy Pilot of path runs, with its speed and yaw-rate control.
 
 use super::reader::{Obj, Reader};
+use crate::driver::reference_path::PathShape;
 use crate::fuzzy::{fis::problems_to_string, Fis};
 use crate::presets;
 
@@ -38,6 +39,47 @@ pub struct DriverCfg {
     pub wrap_error2: bool,
     pub error2_sign: f64,
     pub target_advance: TargetAdvance,
+    /// the reference path the geometric laws follow and the speed plan reads
+    pub path_shape: PathShape,
+    /// absent: the speed to hold is `speed_kmh`
+    pub speed_plan: Option<SpeedPlanCfg>,
+}
+
+/// `driver.speed_plan`: the speed along the path from its curvature.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpeedPlanCfg {
+    pub max_kmh: f64,
+    pub lat_acc_max_mps2: f64,
+    pub accel_max_mps2: f64,
+    pub decel_max_mps2: f64,
+}
+
+/// A geometric steering law with what the laws share.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GeometricCfg {
+    pub law: SteeringLawCfg,
+    pub steering_rate_limit_degps: f64,
+    /// the PI speed controller (models with speed as a state)
+    pub speed_gain_per_s: f64,
+    pub speed_integral_gain_per_s2: f64,
+    /// the model has speed as a state: the PI sets throttle and brakes
+    pub holds_speed: bool,
+}
+
+/// The geometric steering laws and their own parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SteeringLawCfg {
+    PurePursuit {
+        lookahead_m: f64,
+        lookahead_gain_s: f64,
+    },
+    Stanley {
+        gain_per_s: f64,
+        softening_speed_mps: f64,
+    },
+    Preview {
+        preview_time_s: f64,
+    },
 }
 
 /// When the driver moves on to the next target (`driver.target_advance`).
@@ -54,6 +96,7 @@ pub enum TargetAdvance {
 #[derive(Clone, Debug)]
 pub enum DriverKind {
     FuzzyPilot(FuzzyPilotCfg),
+    Geometric(GeometricCfg),
 }
 
 impl DriverCfg {
@@ -61,12 +104,14 @@ impl DriverCfg {
     pub fn yaw_control(&self) -> bool {
         match &self.kind {
             DriverKind::FuzzyPilot(f) => f.yaw_control,
+            DriverKind::Geometric(_) => false,
         }
     }
     /// Whether the driver sets throttle and brakes at all.
     pub fn uses_brakes(&self) -> bool {
         match &self.kind {
             DriverKind::FuzzyPilot(f) => f.speed_control || f.yaw_control,
+            DriverKind::Geometric(g) => g.holds_speed,
         }
     }
 }
@@ -116,7 +161,12 @@ fn load_fis(r: &mut Reader, spec: &str) -> Option<(Fis, String)> {
 
 /// The driver of a path run; `output_dt_s` is the scenario's output step (the sample time is
 /// a whole multiple of it).
-pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option<DriverCfg> {
+pub(super) fn parse(
+    r: &mut Reader,
+    d: &Obj,
+    output_dt_s: Option<f64>,
+    lat_acc_default: f64,
+) -> Option<DriverCfg> {
     let kind = r.choice(d, "kind");
     r.unknown_keys(d, |k| {
         let applies = k
@@ -154,9 +204,14 @@ pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option
         "crossing" => TargetAdvance::Crossing,
         _ => TargetAdvance::Behind,
     });
+    let shape = r.choice(d, "path_shape").map(|s| match s {
+        "polyline" => PathShape::Polyline,
+        _ => PathShape::Spline,
+    });
+    let plan = speed_plan(r, d, lat_acc_default);
     let kind = match kind? {
         "fuzzy_pilot" => DriverKind::FuzzyPilot(fuzzy_pilot(r, d)?),
-        k => unreachable!("driver.kind {k} is in the schema but not parsed"),
+        k => DriverKind::Geometric(geometric(r, d, k)?),
     };
     Some(DriverCfg {
         kind,
@@ -167,6 +222,81 @@ pub(super) fn parse(r: &mut Reader, d: &Obj, output_dt_s: Option<f64>) -> Option
         wrap_error2: wrap?,
         error2_sign: sign?,
         target_advance: advance?,
+        path_shape: shape?,
+        speed_plan: plan?,
+    })
+}
+
+/// `driver.speed_plan`, if the driver has one; `lat_acc_default` is the limit derived from the
+/// tyres.
+fn speed_plan(r: &mut Reader, d: &Obj, lat_acc_default: f64) -> Option<Option<SpeedPlanCfg>> {
+    if !d.has("speed_plan") {
+        return Some(None);
+    }
+    let map = r.object(d, "speed_plan")?;
+    let p = Obj {
+        shown: "driver.speed_plan",
+        schema: "driver.speed_plan",
+        map,
+    };
+    r.unknown_keys(&p, |_| Ok(()));
+    let max = r.num(&p, "max_kmh");
+    let lat = if p.has("lat_acc_max_mps2") {
+        r.num(&p, "lat_acc_max_mps2")
+    } else {
+        Some(lat_acc_default)
+    };
+    let accel = r.num(&p, "accel_max_mps2");
+    let decel = r.num(&p, "decel_max_mps2");
+    Some(Some(SpeedPlanCfg {
+        max_kmh: max?,
+        lat_acc_max_mps2: lat?,
+        accel_max_mps2: accel?,
+        decel_max_mps2: decel?,
+    }))
+}
+
+/// A geometric law's keys (`kind` is its `driver.kind`).
+fn geometric(r: &mut Reader, d: &Obj, kind: &str) -> Option<GeometricCfg> {
+    let law = match kind {
+        "pure_pursuit" => {
+            let (l, k) = (r.num(d, "lookahead_m"), r.num(d, "lookahead_gain_s"));
+            SteeringLawCfg::PurePursuit {
+                lookahead_m: l?,
+                lookahead_gain_s: k?,
+            }
+        }
+        "stanley" => {
+            let (k, ks) = (
+                r.num(d, "cross_track_gain_per_s"),
+                r.num(d, "softening_speed_mps"),
+            );
+            SteeringLawCfg::Stanley {
+                gain_per_s: k?,
+                softening_speed_mps: ks?,
+            }
+        }
+        "preview" => SteeringLawCfg::Preview {
+            preview_time_s: r.num(d, "preview_time_s")?,
+        },
+        k => unreachable!("driver.kind {k} is in the schema but not parsed"),
+    };
+    let rate = r.num(d, "steering_rate_limit_degps");
+    let holds_speed = r.speed_state;
+    let (kp, ki) = if holds_speed {
+        (
+            r.num(d, "speed_gain_per_s"),
+            r.num(d, "speed_integral_gain_per_s2"),
+        )
+    } else {
+        (Some(0.0), Some(0.0))
+    };
+    Some(GeometricCfg {
+        law,
+        steering_rate_limit_degps: rate?,
+        speed_gain_per_s: kp?,
+        speed_integral_gain_per_s2: ki?,
+        holds_speed,
     })
 }
 

@@ -14,8 +14,8 @@ pub mod schema;
 mod vehicle;
 
 pub use driver::{
-    DriverCfg, DriverKind, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, TargetAdvance,
-    YawErrorUnit,
+    DriverCfg, DriverKind, FuzzyPilotCfg, GeometricCfg, NoRule, OutputMode, SpeedErrorUnit,
+    SpeedPlanCfg, SteeringLawCfg, TargetAdvance, YawErrorUnit,
 };
 pub use manoeuvre::Manoeuvre;
 
@@ -202,6 +202,7 @@ impl Scenario {
         let mut r = Reader {
             problems: Vec::new(),
             rolls: spec.is_some_and(|m| m.caps.roll),
+            speed_state: spec.is_some_and(|m| m.caps.speed),
             model: spec.map_or("", |m| m.name),
         };
         let built = build(&mut r, &top);
@@ -268,7 +269,8 @@ fn build(r: &mut Reader, top: &Obj) -> Option<Scenario> {
     let driver = match (is_path, top.has("driver")) {
         (true, _) => {
             let d = child(r, top, "driver", &empty);
-            driver::parse(r, &d, output_dt_s)
+            let lat_acc = vehicle.as_ref().map_or(8.0, |v| v.lateral_acc_limit_mps2());
+            driver::parse(r, &d, output_dt_s, lat_acc)
         }
         (false, true) if parsed.is_some() => {
             r.bad("driver is only used with manoeuvre.kind \"path\"");

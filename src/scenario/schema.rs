@@ -200,6 +200,15 @@ const FUZZY_4: &[(&str, &[&str])] = &[
 const LINEAR: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["linear"])];
 const TABLE: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["table"])];
 const MAGIC: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["magic_formula"])];
+const GEOMETRIC: &[(&str, &[&str])] = &[
+    ("manoeuvre.kind", &["path"]),
+    ("driver.kind", &["pure_pursuit", "stanley", "preview"]),
+];
+const GEOMETRIC_4: &[(&str, &[&str])] = &[
+    ("manoeuvre.kind", &["path"]),
+    ("driver.kind", &["pure_pursuit", "stanley", "preview"]),
+    ("model", &["4dof"]),
+];
 const DOPRI: &[(&str, &[&str])] = &[("solver.method", &["dopri5", "ode45"])];
 
 /// A form group's name and the function that lists its keys.
@@ -677,6 +686,21 @@ fn driver_keys() -> Vec<Key> {
         Key::new("driver.yaw_control", Boolean, "Yaw-rate control by braking (4DOF)", "fuzzy single-wheel braking toward the yaw rate of a 2DOF neutral-steer reference car (ch. 7.3.2); needs a system with input YawError").default(IfAbsent::Boolean(false)).when(FUZZY_4),
         Key::new("driver.yaw_error_unit", Choice, "YawError unit", "the unit of the yaw-rate error fed to the system; D2's break points (±0.02-0.1) make sense in rad/s").default(IfAbsent::Text("rad_per_s")).when(FUZZY_4)
             .options(&[("rad_per_s", "rad/s"), ("deg_per_s", "deg/s")]),
+        Key::new("driver.path_shape", Choice, "Reference path", "the path through the start and the targets that the geometric laws follow and the speed plan reads its curvature from: a cubic spline through every point (leaving the start along +x), or the straight segments").default(IfAbsent::Text("spline")).when(PATH)
+            .options(&[("spline", "cubic spline through the points"), ("polyline", "straight segments")]),
+        Key::new("driver.steering_rate_limit_degps", Number, "Steering-rate limit", "the fastest the law turns the steering wheel; the default is the top of ISO 7401's step-input rate range (200-500 deg/s), a rate a driver reaches").unit("deg/s").def(500.0).above(0.0).when(GEOMETRIC),
+        Key::new("driver.lookahead_m", Number, "Look-ahead Ld0", "pure pursuit's look-ahead at standstill: Ld = Ld0 + k·U from the rear axle").unit("m").def(2.0).above(0.0).at_most(100.0).when(&[("manoeuvre.kind", &["path"]), ("driver.kind", &["pure_pursuit"])]),
+        Key::new("driver.lookahead_gain_s", Number, "Look-ahead gain k", "pure pursuit's look-ahead per speed: Ld = Ld0 + k·U").unit("s").def(0.6).within(0.0, 10.0).when(&[("manoeuvre.kind", &["path"]), ("driver.kind", &["pure_pursuit"])]),
+        Key::new("driver.cross_track_gain_per_s", Number, "Cross-track gain k", "Stanley's gain on the front axle's cross-track error: δ = θe + atan(k·e / (ks + U))").unit("1/s").def(1.0).above(0.0).at_most(100.0).when(&[("manoeuvre.kind", &["path"]), ("driver.kind", &["stanley"])]),
+        Key::new("driver.softening_speed_mps", Number, "Softening speed ks", "Stanley's softening speed, which keeps the law defined at low speed (Hoffmann et al. 2007)").unit("m/s").def(1.0).above(0.0).at_most(100.0).when(&[("manoeuvre.kind", &["path"]), ("driver.kind", &["stanley"])]),
+        Key::new("driver.preview_time_s", Number, "Preview time Tp", "how far ahead the preview driver looks, in time; the gain comes from the car's linear bicycle model").unit("s").def(0.8).within(0.05, 5.0).when(&[("manoeuvre.kind", &["path"]), ("driver.kind", &["preview"])]),
+        Key::new("driver.speed_gain_per_s", Number, "Speed gain", "the geometric laws' PI speed controller (4DOF): acceleration asked per m/s of speed error").unit("1/s").def(1.0).within(0.0, 100.0).when(GEOMETRIC_4),
+        Key::new("driver.speed_integral_gain_per_s2", Number, "Speed integral gain", "the PI's integral gain: acceleration asked per m of accumulated speed error").unit("1/s²").def(0.2).within(0.0, 100.0).when(GEOMETRIC_4),
+        Key::new("driver.speed_plan", Object, "Speed plan", "the driver slows for corners and speeds up after them, up to max_kmh; absent: it holds speed_kmh. In 4DOF the speed goes through the drive and brake models (the Fuzzy Pilot's fuzzy speed control, the other laws' PI); in 2DOF, which has no speed state, the planned speed is imposed on U at every driver sample").when(PATH),
+        Key::new("driver.speed_plan.max_kmh", Number, "Top speed", "the planned speed is at most this").unit("km/h").required().above(0.0).at_most(400.0).when(PATH),
+        Key::new("driver.speed_plan.lat_acc_max_mps2", Number, "Lateral-acceleration limit", "the planned speed is at most sqrt(this / |κ|) on the reference path's curvature κ").unit("m/s²").default(IfAbsent::Derived("0.85 × g × the tyres' peak lateral friction (the lower axle's peak force over its static load); 8 m/s² for linear tyres")).above(0.0).at_most(50.0).when(PATH),
+        Key::new("driver.speed_plan.accel_max_mps2", Number, "Acceleration limit", "the planned speed rises at most this fast along the path").unit("m/s²").def(2.0).above(0.0).at_most(30.0).when(PATH),
+        Key::new("driver.speed_plan.decel_max_mps2", Number, "Braking limit", "the planned speed falls at most this fast along the path (braking before a corner)").unit("m/s²").def(4.0).above(0.0).at_most(30.0).when(PATH),
         Key::new("driver.speed_error_unit", Choice, "SpeedError unit", "SpeedError = U − U_target in this unit").default(IfAbsent::Text("m_per_s")).when(FUZZY_4)
             .options(&[("m_per_s", "m/s"), ("km_per_h", "km/h"), ("fraction", "fraction of the target")]),
     ]

@@ -69,7 +69,8 @@ mod tests {
             wheelbase_m: 2.5,
         };
         let d = law.road_wheel_angle_rad(&c, &path);
-        let want = (2.5 / 100.0 + k) * (2.0 * -1.0 / 0.64);
+        // the previewed point is 1 m to the right: y_path = -1
+        let want = (2.5 / 100.0 + k) * (-2.0 / 0.64);
         assert!((d - want).abs() < 1e-12, "{d} vs {want}");
         // turning at the rate that keeps it on a circle through the previewed point: with
         // V = 0 and r = U κ, y = U r Tp² / 2 and the demand is ay = U r = U² κ

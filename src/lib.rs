@@ -16,6 +16,7 @@
 #[doc(hidden)] // the loop the native and wasm benchmarks time
 pub mod bench;
 pub mod channels;
+pub mod compare;
 pub mod driver;
 pub mod fuzzy;
 pub mod math;

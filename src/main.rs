@@ -18,6 +18,8 @@ use std::time::Instant;
 const USAGE: &str = "usage:
   handsim run SCENARIO.json [--set KEY=VALUE]... [--out RUN.csv] [--summary]
   handsim sweep SCENARIO.json --vary KEY=START:STOP:STEP [--set KEY=VALUE]... [--jobs N]
+  handsim compare SCENARIO.json [--drivers KIND,KIND,...] [--set KEY=VALUE]...
+                                                  (default: every driver.kind)
   handsim fis eval SYSTEM.fis [--points N]        (CSV on stdin: header = input names)
   handsim fis check SYSTEM.fis
   handsim fis surface SYSTEM.fis --x IN1 --y IN2 [--fix IN=VALUE]... [--grid N] [--points N]
@@ -55,6 +57,7 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
     match args.first().map(String::as_str) {
         Some("run") => cmd_run(&args[1..]),
         Some("sweep") => cmd_sweep(&args[1..]),
+        Some("compare") => cmd_compare(&args[1..]),
         Some("fis") => match args.get(1).map(String::as_str) {
             Some("eval") => cmd_fis_eval(&args[2..]),
             Some("check") => cmd_fis_check(&args[2..]),
@@ -191,6 +194,55 @@ fn cmd_run(args: &[String]) -> Result<(), Fail> {
             println!("warning: {w}");
         }
     }
+    Ok(())
+}
+
+/// `handsim compare`: the scenario with each driver, one CSV row of summary keys per driver.
+fn cmd_compare(args: &[String]) -> Result<(), Fail> {
+    let (pos, flags) = parse_flags(args, &["--set", "--drivers"], &[])?;
+    let [path] = pos.as_slice() else {
+        return Err(Fail(format!(
+            "compare needs exactly one SCENARIO.json\n{USAGE}"
+        )));
+    };
+    let text = read_text(path, "scenarios")?;
+    let known: Vec<&str> = handsim_core::driver::KINDS.iter().map(|k| k.0).collect();
+    let kinds: Vec<String> = match flags.iter().rfind(|f| f.0 == "--drivers") {
+        Some((_, list)) => list.split(',').map(|k| k.trim().to_string()).collect(),
+        None => known.iter().map(|k| k.to_string()).collect(),
+    };
+    let unknown: Vec<&String> = kinds
+        .iter()
+        .filter(|k| !known.contains(&k.as_str()))
+        .collect();
+    if !unknown.is_empty() || kinds.is_empty() {
+        return Err(Fail(format!(
+            "--drivers expects a comma-separated list of {}, got '{}'",
+            known.join(", "),
+            kinds.join(",")
+        )));
+    }
+    let sets: Vec<String> = flags
+        .iter()
+        .filter(|f| f.0 == "--set")
+        .map(|f| f.1.clone())
+        .collect();
+    // every scenario is checked before the first run
+    let scenarios = kinds
+        .iter()
+        .map(|k| handsim_core::compare::scenario_for(&text, &sets, k))
+        .collect::<Result<Vec<_>, _>>()?;
+    let clk = clock();
+    let outs: Vec<_> = scenarios
+        .iter()
+        .map(|sc| run_keeping(sc, &clk, Keep::Summary))
+        .collect();
+    let rows: Vec<(&str, &handsim_core::results::Summary)> = kinds
+        .iter()
+        .zip(&outs)
+        .map(|(k, o)| (k.as_str(), &o.summary))
+        .collect();
+    print!("{}", handsim_core::compare::csv(&rows));
     Ok(())
 }
 

@@ -40,6 +40,17 @@ pub fn sweep_point_summary(scenario_json: &str, key: &str, value: f64) -> Result
     js_sys::JSON::parse(&summary)
 }
 
+/// The scenario with `driver.kind = kind` and without the driver keys of other laws, as JSON
+/// (`compare::with_driver`: what `handsim compare` runs for that driver).
+#[wasm_bindgen]
+pub fn scenario_for_driver(scenario_json: &str, kind: &str) -> Result<String, JsValue> {
+    let js_err = |m: String| JsValue::from(js_sys::Error::new(&m));
+    let root: serde_json::Value = serde_json::from_str(scenario_json)
+        .map_err(|e| js_err(format!("scenario is not valid JSON: {e}")))?;
+    let v = crate::compare::with_driver(root, kind).map_err(|e| js_err(e.0))?;
+    Ok(v.to_string())
+}
+
 fn run_to_js(scenario_json: &str) -> Result<JsValue, JsValue> {
     let out = crate::run_json_keeping(scenario_json, &[], &now_ms, Keep::Channels)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;

@@ -6,6 +6,7 @@ import { PlotPanel, CHANNELS, setChannelTable } from './plots.js';
 import { RUN_COLORS, RUN_DASHES, UI } from './ui.js';
 import { Track } from './track.js';
 import { renderParams, getPath, setPath, setSchema, schemaKey, schemaAll, applies } from './params.js';
+import { renderKindPicker, chosenKinds, renderTable, compareCsv } from './drivers.js';
 import { decodeHash, shareUrl } from './share.js';
 import { FuzzyPanel } from './fuzzy-panel.js';
 import { LESSONS } from './lessons.js';
@@ -99,7 +100,7 @@ function onParamsChanged(scenario, errors, key) {
     app.scenario.name = `${app.baseName} — changed: ${[...app.edited.values()].join(', ')}`;
     $('scenario-name').textContent = app.scenario.name;
   }
-  if (['model', 'manoeuvre.kind', 'vehicle.tyre.kind'].includes(key)) {
+  if (['model', 'manoeuvre.kind', 'vehicle.tyre.kind', 'driver.kind'].includes(key) || schemaKey(key)?.switch) {
     renderParams($('params'), app.scenario, onParamsChanged);
     const pts = app.scenario.manoeuvre?.kind === 'path' ? app.scenario.manoeuvre.points_m : null;
     track.setScenario(pts, app.scenario.vehicle, app.scenario.driver?.hit_radius_m ?? 1);
@@ -167,6 +168,10 @@ function relabel() {
   app.runs.forEach((r, k) => {
     r.color = RUN_COLORS[k % RUN_COLORS.length];
     r.dash = RUN_DASHES[k % RUN_DASHES.length];
+    if (r.driverLabel) {
+      r.label = `run ${r.n}: ${r.driverLabel}`;
+      return;
+    }
     if (k === 0) {
       r.label = `run ${r.n}: ${r.scenario.name || 'scenario'}`;
       return;
@@ -241,6 +246,8 @@ const GLOSSARY = {
   'Understeer gradient': 'How much more steer (degrees) the car needs per g of lateral acceleration: > 0 understeer, < 0 oversteer.',
   'Steady yaw gain r/δ': 'Yaw rate per radian of road-wheel steer once the car turns steadily.',
   'Max lat. acc.': 'The largest sideways acceleration of the run.',
+  'Cross-track error': 'How far the car (its centre of gravity) was from the straight lines through the start and the targets: RMS over the run, and the largest.',
+  'Steering rate': 'How fast the steering wheel was turned, RMS over the driver\'s samples: the steering effort. A jumpy driver has a high figure.',
   'Solver': "The integrator's steps and the time the run took in the core.",
 };
 // what a warning means and what to do about it
@@ -301,6 +308,8 @@ function showSummary(run) {
   rows.push(['Steer characteristic', `${s.steer_characteristic} (linear K ${s.understeer_gradient_linear_deg_per_g.toFixed(3)} deg/g)`]);
   if (s.characteristic_speed_kmh) rows.push(['Characteristic speed', `${s.characteristic_speed_kmh.toFixed(1)} km/h`]);
   if (s.critical_speed_kmh) rows.push(['Critical speed', `${s.critical_speed_kmh.toFixed(1)} km/h`]);
+  if (s.cross_track_rms_m !== undefined) rows.push(['Cross-track error', `${s.cross_track_rms_m.toFixed(2)} m RMS, ${s.cross_track_max_m.toFixed(2)} m max`]);
+  if (s.steer_rate_rms_degps !== undefined) rows.push(['Steering rate', `${s.steer_rate_rms_degps.toFixed(0)} deg/s RMS`]);
   rows.push(['Max lat. acc.', `${s.max_lat_acc_mps2.toFixed(2)} m/s²`]);
   if (s.max_roll_deg) rows.push(['Max roll', `${s.max_roll_deg.toFixed(2)} deg`]);
   if (s.max_brake_pressure_mpa !== undefined) rows.push(['Max brake pressure', `${s.max_brake_pressure_mpa.toFixed(2)} MPa`]);
@@ -495,6 +504,42 @@ function defaultSweepRange() {
   $('sweep-step').value = top > 100 ? 10 : 5;
 }
 
+// ------------------------------------------------------------------ drivers
+/** The scenario with every chosen driver: the runs replace the overlaid ones, one per driver. */
+async function runCompare() {
+  if (app.scenario.manoeuvre?.kind !== 'path') return setStatus('compare drivers: the manoeuvre must be a path (drivers steer through targets)', 'error');
+  if (app.fieldErrors.length) return setStatus(`fix the parameters: ${app.fieldErrors[0]}`, 'error');
+  const kinds = chosenKinds($('compare-kinds'));
+  if (!kinds.length) return setStatus('compare drivers: tick at least one driver', 'error');
+  const bar = $('compare-progress');
+  bar.value = 0;
+  setStatus('running');
+  try {
+    const res = await bridge.request('compare', { scenario: JSON.stringify(app.scenario), kinds }, { onProgress: (p) => (bar.value = p) });
+    bar.value = 1;
+    const labels = new Map(schemaKey('driver.kind').options.map((o) => [o.value, o.label]));
+    app.runs = res.runs.map((r) => {
+      const run = new Run(r, JSON.parse(r.scenario), ++app.runCounter);
+      run.driverLabel = labels.get(r.kind) ?? r.kind;
+      run.kind = r.kind;
+      return run;
+    });
+    relabel();
+    showError('');
+    drawRuns();
+    showSummary(latest());
+    setTime(latest().tEnd);
+    window.handsimStats.runsDrawn += app.runs.length;
+    app.compareRows = app.runs.map((r) => ({ kind: r.kind, label: r.driverLabel, color: r.color, dash: r.dash, summary: r.summary }));
+    renderTable($('compare-out'), app.compareRows);
+    $('compare-csv').disabled = false;
+    setStatus('done');
+  } catch (e) {
+    showError(e.message);
+    setStatus(e.message, 'error');
+  }
+}
+
 async function runSweep() {
   const key = $('sweep-key').value.trim();
   const a = Number($('sweep-start').value);
@@ -650,12 +695,17 @@ async function setupStep(st) {
 
 // ------------------------------------------------------------------ views
 function showView(name) {
-  for (const v of ['plots', 'fuzzy', 'sweep']) {
+  for (const v of VIEWS) {
     $(`view-${v}`).hidden = v !== name;
     $(`tab-${v}`).setAttribute('aria-selected', String(v === name));
     $(`tab-${v}`).tabIndex = v === name ? 0 : -1;
   }
   if (name === 'plots') plots.resize();
+  if (name === 'drivers' && !$('compare-kinds').querySelector('input')) {
+    const legend = $('compare-kinds').querySelector('legend');
+    renderKindPicker($('compare-kinds'), schemaKey('driver.kind'));
+    $('compare-kinds').prepend(legend);
+  }
   if (name === 'sweep') {
     fillSweepKeys();
     defaultSweepRange();
@@ -856,7 +906,9 @@ $('clear-runs').onclick = () => {
   drawRuns();
   clearSummary();
 };
-const VIEWS = ['plots', 'fuzzy', 'sweep'];
+$('compare-run').onclick = runCompare;
+$('compare-csv').onclick = () => app.compareRows && download('handsim-compare.csv', compareCsv(app.compareRows), 'text/csv');
+const VIEWS = ['plots', 'fuzzy', 'sweep', 'drivers'];
 for (const v of VIEWS) $(`tab-${v}`).onclick = () => showView(v);
 // the ARIA tab pattern: arrows move between the tabs (and select), Home and End go to the ends
 document.querySelector('.tabs').addEventListener('keydown', (e) => {

@@ -35,12 +35,20 @@ export function setPath(obj, key, value) {
   else cur[parts[parts.length - 1]] = value;
 }
 
-/** Whether a key's `when` conditions hold in the scenario (a condition key left out takes its default). */
-export function applies(k, s) {
-  return Object.entries(k.when ?? {}).every(([p, vs]) => {
+/** Whether a key's `when` conditions hold in the scenario (a condition key left out takes its
+ * default), and the switch objects it sits in are switched on. */
+export function applies(k, s, key) {
+  const when = Object.entries(k.when ?? {}).every(([p, vs]) => {
     const v = getPath(s, p) ?? SCHEMA[p]?.default;
     return vs.includes(v);
   });
+  if (!when || key === undefined) return when;
+  const parts = key.split('.');
+  for (let i = 1; i < parts.length; i++) {
+    const parent = parts.slice(0, i).join('.');
+    if (SCHEMA[parent]?.switch && getPath(s, parent) === undefined) return false;
+  }
+  return true;
 }
 
 function rangeText(k) {
@@ -74,7 +82,12 @@ function choices(k) {
 
 function fieldFor(k, cur) {
   let input;
-  if (k.type === 'boolean' && k.default !== null) {
+  if (k.switch) {
+    // on: the object is there (its required keys filled in); off: it is left out
+    input = document.createElement('input');
+    input.type = 'checkbox';
+    input.checked = cur !== undefined;
+  } else if (k.type === 'boolean' && k.default !== null) {
     input = document.createElement('input');
     input.type = 'checkbox';
     input.checked = cur === undefined ? !!k.default : !!cur;
@@ -118,6 +131,7 @@ function fieldFor(k, cur) {
 
 /** The value a field's input holds, for the scenario (undefined: leave the key out). */
 function valueOf(k, input) {
+  if (k.switch) return input.checked ? {} : undefined;
   if (input.type === 'checkbox') return input.checked;
   const v = input.value;
   if (v === '' || v === '__inline__') return undefined;
@@ -133,8 +147,8 @@ export function renderParams(root, scenario, onChange) {
   const errors = new Map();
   const groups = new Map();
   for (const [key, k] of Object.entries(SCHEMA)) {
-    if (!EDITABLE.has(k.type) || key.includes('[') || key === 'vehicle') continue;
-    if (!applies(k, scenario)) continue;
+    if (!(EDITABLE.has(k.type) || k.switch) || key.includes('[') || key === 'vehicle') continue;
+    if (!applies(k, scenario, key)) continue;
     if (!groups.has(k.group)) groups.set(k.group, []);
     groups.get(k.group).push([key, k]);
   }
@@ -180,6 +194,7 @@ export function renderParams(root, scenario, onChange) {
         errors.delete(key);
         if (input.value === '__inline__') return;
         setPath(scenario, key, valueOf(k, input));
+        if (k.switch && input.checked) fillRequired(scenario, key + '.');
         fixup(scenario, key);
         onChange(scenario, [...errors.values()], key);
       };
@@ -223,8 +238,9 @@ function fixup(s, key) {
     for (const c of ['camber_stiffness_front_n_per_rad', 'camber_stiffness_rear_n_per_rad']) if (t[c] !== undefined) s.vehicle.tyre[c] = t[c];
     fillRequired(s, 'vehicle.tyre.');
   }
-  if (key === 'model' && s.driver) {
-    // the driver's 4dof keys (speed and yaw control) are refused by the 2dof model
+  if ((key === 'model' || key === 'driver.kind') && s.driver) {
+    // keys that do not apply any more are refused by the core: the driver's 4dof keys (speed
+    // and yaw control) with the 2dof model, a law's own keys with another law
     for (const [k2, k] of Object.entries(SCHEMA)) if (k2.startsWith('driver.') && !applies(k, s)) setPath(s, k2, undefined);
   }
   if (s.driver && Object.keys(s.driver).length === 0) delete s.driver;

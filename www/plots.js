@@ -25,6 +25,12 @@ function axis(label, size) {
   return { label, size: size * UI.scale, font: font(11), labelFont: font(12, 'bold'), grid, ticks: grid, stroke: UI.projector ? '#000' : '#495057' };
 }
 
+// plotted channel -> the channel of what the driver aims at, drawn with it
+const AIMS = {
+  yaw_rate_degps: { channel: 'yaw_rate_ref_degps', label: 'reference' },
+  speed_kmh: { channel: 'speed_plan_kmh', label: 'planned' },
+};
+
 export class PlotPanel {
   /** container: element; onScrub(t) when the user moves the cursor over a plot */
   constructor(container, { onScrub }) {
@@ -65,12 +71,13 @@ export class PlotPanel {
       data.push(padded(r.col(ch)));
       series.push({ label: r.label, stroke: r.color, dash: r.dash, width: UI.scale * (r === this.runs[this.runs.length - 1] ? 2 : 1.25) });
     }
-    // with yaw control, the yaw rate plot also shows what the controller aims at: the latest
-    // run's reference yaw rate, thin and grey
+    // a plot also shows what the driver aims at, thin and grey, from the latest run: the
+    // reference yaw rate with yaw control, the planned speed with a speed plan
     const latest = runs[runs.length - 1];
-    if (ch === 'yaw_rate_degps' && latest?.names.includes('yaw_rate_ref_degps')) {
-      data.push(padded(latest.col('yaw_rate_ref_degps')));
-      series.push({ label: `reference (run ${latest.n})`, stroke: '#495057', dash: [4, 3], width: UI.scale });
+    const aim = AIMS[ch];
+    if (aim && latest?.names.includes(aim.channel)) {
+      data.push(padded(latest.col(aim.channel)));
+      series.push({ label: `${aim.label} (run ${latest.n})`, stroke: '#495057', dash: [4, 3], width: UI.scale });
     }
     return { data, series };
   }

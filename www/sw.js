@@ -13,6 +13,7 @@ const FILES = [
   'www/style.css',
   'www/icon.svg',
   'www/bridge.js',
+  'www/drivers.js',
   'www/fuzzy-panel.js',
   'www/lessons.js',
   'www/main.js',

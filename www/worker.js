@@ -25,6 +25,27 @@ const handlers = {
     const workerMs = performance.now() - t0;
     return [{ names: out.names, columns: out.columns, summary: out.summary, worker_ms: workerMs }, out.transfer];
   },
+  // the scenario with each driver (the core swaps the law as handsim compare does); progress
+  // after each run, every run's columns transferred in the one reply
+  async compare(msg) {
+    const runs = [];
+    const transfer = [];
+    for (let i = 0; i < msg.kinds.length; i++) {
+      const kind = msg.kinds[i];
+      let scenario, res;
+      try {
+        scenario = core.scenario_for_driver(msg.scenario, kind);
+        res = core.run_scenario(scenario);
+      } catch (e) {
+        throw new Error(`${kind}: ${e.message ?? e}`);
+      }
+      const out = columnsOut(res);
+      runs.push({ kind, scenario, names: out.names, columns: out.columns, summary: out.summary });
+      transfer.push(...out.transfer);
+      self.postMessage({ id: msg.id, progress: (i + 1) / msg.kinds.length });
+    }
+    return [{ runs }, transfer];
+  },
   async validate(msg) {
     return [{ error: core.validate_scenario(msg.scenario) ?? null }, []];
   },

@@ -81,6 +81,8 @@ pub struct Key {
     pub suggested: Option<f64>,
     /// a default that depends on the model: (model name, value)
     pub default_by_model: &'static [(&'static str, &'static str)],
+    /// an object whose presence switches a feature on (the page shows it as a checkbox)
+    pub switch: bool,
     pub description: &'static str,
 }
 
@@ -100,6 +102,7 @@ impl Key {
             when: &[],
             suggested: None,
             default_by_model: &[],
+            switch: false,
             description,
         }
     }
@@ -146,6 +149,10 @@ impl Key {
     }
     fn by_model(mut self, d: &'static [(&'static str, &'static str)]) -> Key {
         self.default_by_model = d;
+        self
+    }
+    fn switch(mut self) -> Key {
+        self.switch = true;
         self
     }
     fn suggest(mut self, v: f64) -> Key {
@@ -696,8 +703,8 @@ fn driver_keys() -> Vec<Key> {
         Key::new("driver.preview_time_s", Number, "Preview time Tp", "how far ahead the preview driver looks, in time; the gain comes from the car's linear bicycle model").unit("s").def(0.8).within(0.05, 5.0).when(&[("manoeuvre.kind", &["path"]), ("driver.kind", &["preview"])]),
         Key::new("driver.speed_gain_per_s", Number, "Speed gain", "the geometric laws' PI speed controller (4DOF): acceleration asked per m/s of speed error").unit("1/s").def(1.0).within(0.0, 100.0).when(GEOMETRIC_4),
         Key::new("driver.speed_integral_gain_per_s2", Number, "Speed integral gain", "the PI's integral gain: acceleration asked per m of accumulated speed error").unit("1/s²").def(0.2).within(0.0, 100.0).when(GEOMETRIC_4),
-        Key::new("driver.speed_plan", Object, "Speed plan", "the driver slows for corners and speeds up after them, up to max_kmh; absent: it holds speed_kmh. In 4DOF the speed goes through the drive and brake models (the Fuzzy Pilot's fuzzy speed control, the other laws' PI); in 2DOF, which has no speed state, the planned speed is imposed on U at every driver sample").when(PATH),
-        Key::new("driver.speed_plan.max_kmh", Number, "Top speed", "the planned speed is at most this").unit("km/h").required().above(0.0).at_most(400.0).when(PATH),
+        Key::new("driver.speed_plan", Object, "Speed plan", "the driver slows for corners and speeds up after them, up to max_kmh; absent: it holds speed_kmh. In 4DOF the speed goes through the drive and brake models (the Fuzzy Pilot's fuzzy speed control, the other laws' PI); in 2DOF, which has no speed state, the planned speed is imposed on U at every driver sample").when(PATH).switch(),
+        Key::new("driver.speed_plan.max_kmh", Number, "Top speed", "the planned speed is at most this").unit("km/h").required().suggest(60.0).above(0.0).at_most(400.0).when(PATH),
         Key::new("driver.speed_plan.lat_acc_max_mps2", Number, "Lateral-acceleration limit", "the planned speed is at most sqrt(this / |κ|) on the reference path's curvature κ").unit("m/s²").default(IfAbsent::Derived("0.85 × g × the tyres' peak lateral friction (the lower axle's peak force over its static load); 8 m/s² for linear tyres")).above(0.0).at_most(50.0).when(PATH),
         Key::new("driver.speed_plan.accel_max_mps2", Number, "Acceleration limit", "the planned speed rises at most this fast along the path").unit("m/s²").def(2.0).above(0.0).at_most(30.0).when(PATH),
         Key::new("driver.speed_plan.decel_max_mps2", Number, "Braking limit", "the planned speed falls at most this fast along the path (braking before a corner)").unit("m/s²").def(4.0).above(0.0).at_most(30.0).when(PATH),
@@ -848,6 +855,9 @@ impl Schema {
         }
         if let Some(v) = k.max {
             m.insert("max".into(), json!(v));
+        }
+        if k.switch {
+            m.insert("switch".into(), json!(true));
         }
         if let Ty::Preset(kind) = k.ty {
             m.insert("preset_kind".into(), json!(kind));

@@ -4,7 +4,8 @@
 //! pure pursuit), so that any path scenario can be compared as it is.
 
 use crate::results::{format_float, Summary};
-use crate::scenario::{apply_set, schema::schema, Scenario, ScenarioError};
+use crate::scenario::schema::{schema, IfAbsent};
+use crate::scenario::{apply_set, Scenario, ScenarioError};
 use serde_json::Value;
 
 /// The scenario object `root` with `driver.kind = kind`, without the driver keys that do not
@@ -14,16 +15,40 @@ pub fn with_driver(mut root: Value, kind: &str) -> Result<Value, ScenarioError> 
         return Err(ScenarioError("scenario must be a JSON object".into()));
     }
     apply_set(&mut root, &format!("driver.kind={kind}"))?;
-    if let Some(d) = root.get_mut("driver").and_then(Value::as_object_mut) {
-        d.retain(|name, _| {
-            schema().get(&format!("driver.{name}")).is_none_or(|k| {
-                k.when
-                    .iter()
-                    .all(|(p, vs)| *p != "driver.kind" || vs.contains(&kind))
-            })
-        });
-    }
+    prune_driver(&mut root);
     Ok(root)
+}
+
+/// Drops the driver keys whose schema conditions (`when`: the law, the model, the manoeuvre)
+/// do not hold in `root`, a condition key left out taking its default: what a switch of the
+/// law or the model leaves behind.
+pub fn prune_driver(root: &mut Value) {
+    let value_of = |path: &str| -> Option<String> {
+        match root.pointer(&format!("/{}", path.replace('.', "/"))) {
+            Some(Value::String(s)) => Some(s.clone()),
+            Some(v) => Some(v.to_string()),
+            None => match schema().get(path)?.default {
+                IfAbsent::Text(t) => Some(t.to_string()),
+                _ => None,
+            },
+        }
+    };
+    let applies = |name: &str| {
+        schema().get(&format!("driver.{name}")).is_none_or(|k| {
+            k.when
+                .iter()
+                .all(|(p, vs)| value_of(p).is_some_and(|v| vs.contains(&v.as_str())))
+        })
+    };
+    let dropped: Vec<String> = match root.get("driver").and_then(Value::as_object) {
+        Some(d) => d.keys().filter(|n| !applies(n)).cloned().collect(),
+        None => return,
+    };
+    if let Some(d) = root.get_mut("driver").and_then(Value::as_object_mut) {
+        for name in dropped {
+            d.remove(&name);
+        }
+    }
 }
 
 /// The scenario of one driver of a comparison, from scenario JSON text and its `--set`
@@ -99,17 +124,25 @@ mod tests {
 
     #[test]
     fn switching_the_law_drops_the_keys_of_other_laws_only() {
-        let root = json!({"driver": {"fis": "yaw-control", "yaw_control": true, "hit_radius_m": 2,
-                                      "lookahead_m": 3}});
+        let root = json!({"model": "4dof", "manoeuvre": {"kind": "path"},
+                          "driver": {"fis": "yaw-control", "yaw_control": true, "hit_radius_m": 2,
+                                     "lookahead_m": 3}});
         let v = with_driver(root.clone(), "pure_pursuit").unwrap();
         assert_eq!(
             v["driver"],
             json!({"kind": "pure_pursuit", "hit_radius_m": 2, "lookahead_m": 3})
         );
-        let v = with_driver(root, "fuzzy_pilot").unwrap();
+        let mut v = with_driver(root, "fuzzy_pilot").unwrap();
         assert_eq!(
             v["driver"],
             json!({"kind": "fuzzy_pilot", "fis": "yaw-control", "yaw_control": true, "hit_radius_m": 2})
+        );
+        // the 2dof model has no yaw control
+        v["model"] = json!("2dof");
+        prune_driver(&mut v);
+        assert_eq!(
+            v["driver"],
+            json!({"kind": "fuzzy_pilot", "fis": "yaw-control", "hit_radius_m": 2})
         );
     }
 

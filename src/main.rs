@@ -5,6 +5,7 @@
 //! and a hand parser keeps the error messages in the contract's form ("--vary expects
 //! KEY=START:STOP:STEP, got ...") and the binary free of a large dependency.
 
+mod driver_report;
 mod report;
 
 use handsim_core::fuzzy::{fis::problems_to_string, Engine, Fis};
@@ -28,6 +29,7 @@ const USAGE: &str = "usage:
   handsim channels                                (the output channels as JSON)
   handsim docs [OUT.md]                           (regenerates docs/scenario.md)
   handsim report [OUT.md]                         (regenerates docs/reproduction.md)
+  handsim report drivers [OUT.md]                 (regenerates docs/driver-comparison.md)
 A preset name (e.g. fs-table-5-1-45kmh-2dof) may stand for SCENARIO.json.";
 
 struct Fail(String);
@@ -64,6 +66,16 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
             Some("surface") => cmd_fis_surface(&args[2..]),
             _ => Err(Fail(format!("fis needs eval, check or surface\n{USAGE}"))),
         },
+        Some("report") if args.get(1).is_some_and(|a| a == "drivers") => {
+            let md = driver_report::drivers_markdown()?;
+            let path = args
+                .get(2)
+                .cloned()
+                .unwrap_or_else(|| "docs/driver-comparison.md".into());
+            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
+            println!("wrote {path}");
+            Ok(())
+        }
         Some("report") => {
             let md = report::reproduction_markdown()?;
             let path = args

@@ -11,3 +11,19 @@ fn docs_scenario_md_equals_what_the_schema_writes() {
         "docs/scenario.md differs from the schema: run `handsim docs` (cargo run --release -- docs)"
     );
 }
+
+#[path = "../src/driver_report.rs"]
+mod driver_report;
+
+/// docs/driver-comparison.md is computed from runs: it must equal what `handsim report drivers`
+/// writes now (a change of a law or its defaults shows here until the table is regenerated).
+#[test]
+fn driver_comparison_md_equals_what_the_runs_give() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/driver-comparison.md");
+    let file = std::fs::read_to_string(path).unwrap();
+    let want = driver_report::drivers_markdown().unwrap();
+    assert!(
+        file == want,
+        "docs/driver-comparison.md differs from the runs: run `handsim report drivers`"
+    );
+}

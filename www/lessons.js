@@ -76,4 +76,31 @@ export const LESSONS = [
       },
     ],
   },
+  {
+    id: 'drivers',
+    title: '4. Why a fuzzy driver?',
+    readMore: 'Thesis ch. 5 and 9; docs/drivers.md (the laws, their sources and defaults) and docs/driver-comparison.md.',
+    steps: [
+      {
+        text: 'Run the Fuzzy Pilot on the Formula Student path at 45 km/h.',
+        setup: { preset: 'fs-table-5-1-45kmh-2dof', plots: ['swa_deg', 'yaw_rate_degps', 'lat_acc_mps2', 'speed_kmh'] },
+        see: 'Every target is hit, but the steering wheel jumps by tens of degrees from one sample to the next (the steering-wheel plot): the summary\'s Steering rate is several hundred deg/s RMS. The pilot knows no path between the targets, only the angles and the distance to the next two.',
+      },
+      {
+        text: 'Compare the drivers on the same car, targets and speed (Drivers tab).',
+        setup: { preset: 'fs-table-5-1-45kmh-2dof', view: 'drivers', compare: true },
+        see: 'Pure pursuit, Stanley and the preview driver, which follow a smooth curve through the targets, also hit all seven, drive a shorter path in less time and steer with about a tenth of the Fuzzy Pilot\'s steering rate. What they need and the pilot does not: a path between the targets and (the preview driver) a model of the car.',
+      },
+      {
+        text: 'Compare them again at 55 km/h.',
+        setup: { preset: 'fs-table-5-1-45kmh-2dof', set: { speed_kmh: 55 }, view: 'drivers', compare: true },
+        see: 'Now every driver misses at least one target by more than 1 m: at a constant speed the corners are too sharp for this car whoever steers. No law rescues a speed the tyres cannot carry.',
+      },
+      {
+        text: 'Let Stanley plan its speed: slow for the corners, up to 60 km/h between them.',
+        setup: { preset: 'fs-table-5-1-45kmh-2dof', set: { 'driver.kind': 'stanley', 'driver.speed_plan': { max_kmh: 60 } }, plots: ['speed_kmh', 'lat_acc_mps2', 'swa_deg', 'yaw_rate_degps'] },
+        see: 'All seven targets are hit and the path takes less time than at a constant 45 km/h (the thesis\'s Fuzzy Pilot: 22.66 s): the speed plot shows the planned speed (grey) falling before each corner. The thesis\'s future work asked for exactly this: a driver that also uses the brakes and the throttle.',
+      },
+    ],
+  },
 ];

@@ -681,6 +681,7 @@ async function setupStep(st) {
   }
   showView(s.view ?? 'plots');
   await runNow();
+  if (s.compare) await runCompare();
   if (s.sweep) {
     const vchar = latest()?.summary?.characteristic_speed_kmh;
     const to = s.sweep.to === 'characteristic' ? Math.ceil((1.5 * vchar) / s.sweep.step) * s.sweep.step : s.sweep.to;

@@ -96,6 +96,33 @@ test('lesson 3: yaw control brakes single wheels at a fraction of the maximum; t
   assert.deepEqual(errors, []);
 });
 
+test('lesson 4: the Fuzzy Pilot steers hard; the other laws hit all targets with less effort at 45, all drivers miss at 55; Stanley with a speed plan beats 45 km/h', async () => {
+  const { page, errors } = await openPage(env.browser, env.srv.url);
+  await waitStatus(page, 'ready');
+  const s1 = await step(page, 4, 1);
+  assert.equal(s1.targets_reached, 7);
+  assert.ok(s1.steer_rate_rms_degps > 300, `${s1.steer_rate_rms_degps}`);
+  const rows = async () => page.evaluate(() => window.handsim.app.compareRows.map((r) => ({ kind: r.kind, s: r.summary })));
+  await step(page, 4, 2);
+  const at45 = await rows();
+  assert.deepEqual(at45.map((r) => r.kind), ['fuzzy_pilot', 'pure_pursuit', 'stanley', 'preview']);
+  const fp = at45[0].s;
+  for (const { kind, s } of at45.slice(1)) {
+    assert.equal(s.targets_reached, 7, kind);
+    assert.ok(s.time_s < fp.time_s && s.distance_m < fp.distance_m, `${kind}: ${s.time_s} s, ${s.distance_m} m`);
+    assert.ok(s.steer_rate_rms_degps < 0.2 * fp.steer_rate_rms_degps, `${kind}: ${s.steer_rate_rms_degps} deg/s`);
+  }
+  await shot(page, 'lesson-4-compare.png');
+  await step(page, 4, 3);
+  for (const { kind, s } of await rows()) assert.ok(s.targets_reached < s.targets_total, `${kind} at 55 km/h: ${s.miss_m}`);
+  const s4 = await step(page, 4, 4);
+  assert.equal(s4.targets_reached, 7, JSON.stringify(s4.miss_m));
+  assert.ok(s4.time_s < 22.66 && s4.time_s < fp.time_s, `${s4.time_s}`);
+  const plan = await page.evaluate(() => Array.from(window.handsim.app.runs.at(-1).col('speed_plan_kmh')));
+  assert.ok(Math.min(...plan) < 45 && Math.max(...plan) > 55, `planned ${Math.min(...plan)}-${Math.max(...plan)} km/h`);
+  assert.deepEqual(errors, []);
+});
+
 test('with a lesson open at 1366x768 the summary can be scrolled into view', async () => {
   const { page, errors } = await openPage(env.browser, env.srv.url, { width: 1366, height: 768 });
   await waitStatus(page, 'ready');

@@ -112,7 +112,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
     x[IU] = sc.speed_mps;
     let mut integ = start_integrator(sc, x);
     let mut progress = PathProgress::new(sc);
-    let mut tracking = tracking::Tracking::default();
+    let mut tracking = tracking::Tracking::new(&sc.path_m);
     let mut tally = Tally {
         end_reason: "time_limit",
         ..Default::default()
@@ -182,7 +182,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         integ.offer_derivative(t, dx);
         progress.record(&sc.path_m, step, &x);
         if path {
-            tracking.pose(&sc.path_m, [x[IX], x[IY]], x[IPSI]);
+            tracking.pose([x[IX], x[IY]], x[IPSI]);
         }
         let beta = BodyState::from_vector(&x).sideslip_rad();
         let sample = Sample {

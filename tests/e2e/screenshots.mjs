@@ -70,6 +70,16 @@ try {
   await pg.waitForFunction(() => window.handsim.lastSweep && document.querySelector('[data-testid=status]').textContent === 'done');
   await pg.screenshot({ path: path.join(out, 'sweep.png') });
   await pg.close();
+
+  // the Drivers tab: the default scenario with every steering law
+  pg = await page(1366, 768);
+  await pg.click('[data-testid=run]');
+  await waitStatus(pg, 'done');
+  await pg.click('[data-testid=tab-drivers]');
+  await pg.click('[data-testid=compare-run]');
+  await pg.waitForFunction(() => document.querySelector('[data-testid=compare-table]') && document.querySelector('[data-testid=status]').textContent === 'done');
+  await pg.screenshot({ path: path.join(out, 'drivers.png') });
+  await pg.close();
   if (problems.length) console.error('console errors:', problems);
   console.log(`screenshots in ${out}`);
 } finally {

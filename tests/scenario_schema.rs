@@ -68,6 +68,42 @@ fn a_key_of_another_manoeuvre_is_refused_by_name() {
     );
 }
 
+#[test]
+fn a_laws_keys_and_a_speed_plans_problems_are_all_named() {
+    // another law's key, and two problems inside the speed plan
+    let mut s = preset("fs-table-5-1-45kmh-2dof");
+    set(&mut s, "driver.cross_track_gain_per_s", json!(2));
+    set(
+        &mut s,
+        "driver.speed_plan",
+        json!({"max_kmh": -5, "top": 1}),
+    );
+    let p = problems(s);
+    let want = [
+        "driver.cross_track_gain_per_s does not apply to driver.kind \"fuzzy_pilot\"",
+        "driver.speed_plan.top is not a known key",
+        "driver.speed_plan.max_kmh must be > 0 and <= 400, got -5",
+    ];
+    for w in want {
+        assert!(p.iter().any(|m| m.starts_with(w)), "{w}: {p:?}");
+    }
+    assert_eq!(p.len(), want.len(), "{p:?}");
+    // the 4DOF Fuzzy Pilot follows a plan with its fuzzy speed control only
+    let mut s = preset("fs-table-5-1-45kmh-4dof");
+    set(&mut s, "driver.speed_control", json!(false));
+    set(&mut s, "driver.speed_plan", json!({"max_kmh": 60}));
+    let p = problems(s);
+    assert!(
+        p.len() == 1 && p[0].starts_with("driver.speed_plan needs driver.speed_control"),
+        "{p:?}"
+    );
+    // the same plan with pure pursuit, whose PI holds the speed, is fine
+    let mut s = preset("fs-table-5-1-45kmh-4dof");
+    set(&mut s, "driver.kind", json!("pure_pursuit"));
+    set(&mut s, "driver.speed_plan", json!({"max_kmh": 60}));
+    assert_eq!(problems(s), Vec::<String>::new());
+}
+
 /// Whether a key's `when` conditions hold in `s`.
 fn applies(k: &Key, s: &Value) -> bool {
     k.when.iter().all(|(p, vs)| {

@@ -213,6 +213,11 @@ pub(super) fn parse(
         "fuzzy_pilot" => DriverKind::FuzzyPilot(fuzzy_pilot(r, d)?),
         k => DriverKind::Geometric(geometric(r, d, k)?),
     };
+    if let (Some(Some(_)), DriverKind::FuzzyPilot(f)) = (&plan, &kind) {
+        if r.speed_state && !f.speed_control {
+            r.bad(format!("driver.speed_plan needs driver.speed_control with the Fuzzy Pilot in {}: its fuzzy speed control follows the plan (turn it on, with a system that has SpeedError and Throttle; {} is the system now)", r.model, f.fis_name));
+        }
+    }
     Some(DriverCfg {
         kind,
         sample_time_s: sample?,

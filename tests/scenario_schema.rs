@@ -125,6 +125,9 @@ fn base_for(k: &Key) -> Value {
             ("vehicle.tyre.kind", "magic_formula") => {
                 s["vehicle"]["tyre"] = json!({"kind": "magic_formula", "magic_formula": {}})
             }
+            ("vehicle.tyre.kind", "table") => {
+                s["vehicle"]["tyre"] = json!({"kind": "table", "table": "avon"})
+            }
             ("vehicle.tyre.kind", kind) => s["vehicle"]["tyre"] = json!({ "kind": kind }),
             (p, v) => set(&mut s, p, json!(v)),
         }
@@ -245,4 +248,29 @@ fn the_schema_json_has_the_contract_fields_for_every_key() {
         .map(|x| x["value"].as_str().unwrap())
         .collect();
     assert_eq!(tyres, presets::names("tyres"));
+}
+
+/// `vehicle.tyre.scale_front` multiplies the front table's forces: at the first sample (slip =
+/// steer, the car not yet turning) the front force is 0.9 times the unscaled one, to rounding
+/// (the table interpolates linearly in its values); a rear scale leaves it as it is.
+#[test]
+fn a_tyre_scale_multiplies_the_tables_forces() {
+    let first = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let text = presets::get("scenarios", "handsim-default-constant-steer").unwrap();
+        let mut v: Value = serde_json::from_str(text).unwrap();
+        set(
+            &mut v,
+            "vehicle.tyre",
+            json!({"kind": "table", "table": "avon"}),
+        );
+        set(&mut v, "duration_s", json!(0.1));
+        let o = handsim_core::run_json(&v.to_string(), &sets, &|| 0.0).unwrap();
+        o.columns.get("fy_front_n").unwrap()[0]
+    };
+    let f = first(&[]);
+    assert!(f.abs() > 100.0, "{f}");
+    let scaled = first(&["vehicle.tyre.scale_front=0.9"]);
+    assert!((scaled / f - 0.9).abs() < 1e-12, "{scaled} vs {f}");
+    assert_eq!(first(&["vehicle.tyre.scale_rear=0.8"]), f);
 }

@@ -621,6 +621,8 @@ fn tyre_keys() -> Vec<Key> {
         Key::new("vehicle.tyre.cornering_stiffness_rear_n_per_rad", Number, "Cornering stiffness rear axle", "per axle (both tyres together)").unit("N/rad").required().above(0.0).suggest(60000.0).when(LINEAR),
         Key::new("vehicle.tyre.table", Preset("tyres"), "Tyre table", "a preset under presets/tyres/ or a table object (docs/scenario.md, Tyre tables)").required().when(TABLE),
         Key::new("vehicle.tyre.table_rear", Preset("tyres"), "Rear tyre table", "a different table for the rear axle (absent: the same as the front)").when(TABLE),
+        Key::new("vehicle.tyre.scale_front", Number, "Front tyre scale", "multiplies the front table's forces and moments: a tyre as much stiffer and grippier (tolerances, wear, another compound)").def(1.0).above(0.0).at_most(5.0).when(TABLE),
+        Key::new("vehicle.tyre.scale_rear", Number, "Rear tyre scale", "multiplies the rear table's forces and moments").def(1.0).above(0.0).at_most(5.0).when(TABLE),
         Key::new("vehicle.tyre.symmetry", Choice, "Table symmetry", "\"odd\" uses (T(α) − T(−α))/2 so that Fy(0) = 0 and left and right mirror").default(IfAbsent::Text("odd")).when(TABLE)
             .options(&[("odd", "odd part"), ("as_printed", "as printed")]),
         Key::new("vehicle.tyre.aligning_moment", Boolean, "Aligning moments (yaw equation)", "add every tyre's table aligning moment to the yaw equation (C5's algnmof); needs a table with aligning_moment_nm").default(IfAbsent::Boolean(false)).when(TABLE),

@@ -7,7 +7,8 @@ use crate::tyre::{MagicFormula, Tyre, TyreTable, TyreTableFile, G_MPS2};
 use crate::vehicle::{axle_roll, rocker_n_phi_m, AxleRoll, DriveModel, RearRollLaw, Vehicle};
 use serde_json::Value;
 
-fn tyre_table(r: &mut Reader, v: &Value, key: &str, odd: bool) -> Option<TyreTable> {
+/// The table at `v` (a preset name or an object), its forces and moments times `scale`.
+fn tyre_table(r: &mut Reader, v: &Value, key: &str, odd: bool, scale: f64) -> Option<TyreTable> {
     let value = match v {
         Value::String(name) => match presets::get("tyres", name) {
             Some(text) => match serde_json::from_str::<Value>(text) {
@@ -34,13 +35,20 @@ fn tyre_table(r: &mut Reader, v: &Value, key: &str, odd: bool) -> Option<TyreTab
             return None;
         }
     };
-    let file: TyreTableFile = match super::from_value(value, key) {
+    let mut file: TyreTableFile = match super::from_value(value, key) {
         Ok(f) => f,
         Err(e) => {
             r.bad(e.0);
             return None;
         }
     };
+    if scale != 1.0 {
+        let times = |rows: &mut Vec<Vec<f64>>| rows.iter_mut().flatten().for_each(|x| *x *= scale);
+        times(&mut file.values);
+        if let Some(m) = file.aligning_moment_nm.as_mut() {
+            times(m);
+        }
+    }
     match TyreTable::from_file(&file, odd) {
         Ok(t) => Some(t),
         Err(e) => {
@@ -77,10 +85,12 @@ fn build_tyre(r: &mut Reader, t: &Obj) -> Option<Tyre> {
                 r.bad("vehicle.tyre.table is required for a table tyre");
                 return None;
             };
-            let front = tyre_table(r, v, "vehicle.tyre.table", odd);
+            let (scale_f, scale_r) = (r.num(t, "scale_front")?, r.num(t, "scale_rear")?);
+            let front = tyre_table(r, v, "vehicle.tyre.table", odd, scale_f);
             let rear = match t.get("table_rear") {
-                Some(v) => tyre_table(r, v, "vehicle.tyre.table_rear", odd),
-                None => front.clone(),
+                Some(v) => tyre_table(r, v, "vehicle.tyre.table_rear", odd, scale_r),
+                None if scale_r == scale_f => front.clone(),
+                None => tyre_table(r, v, "vehicle.tyre.table", odd, scale_r),
             };
             let (mut front, mut rear) = (front?, rear?);
             if r.flag(t, "aligning_moment")? {

@@ -19,6 +19,7 @@ pub mod channels;
 pub mod compare;
 pub mod driver;
 pub mod fuzzy;
+pub mod handling;
 pub mod math;
 pub mod models;
 pub mod presets;

@@ -19,6 +19,9 @@ use std::time::Instant;
 const USAGE: &str = "usage:
   handsim run SCENARIO.json [--set KEY=VALUE]... [--out RUN.csv] [--summary]
   handsim sweep SCENARIO.json --vary KEY=START:STOP:STEP [--set KEY=VALUE]... [--jobs N]
+  handsim test NAME SCENARIO.json [--set KEY=VALUE]... [--param KEY=VALUE]... [--out DIR]
+                                                  (NAME: iso4138-constant-radius, iso7401-step,
+                                                  iso7401-frequency, iso3888-1, iso3888-2, sine-with-dwell)
   handsim compare SCENARIO.json [--drivers KIND,KIND,...] [--set KEY=VALUE]...
                                                   (default: every driver.kind)
   handsim fis eval SYSTEM.fis [--points N]        (CSV on stdin: header = input names)
@@ -60,6 +63,7 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
         Some("run") => cmd_run(&args[1..]),
         Some("sweep") => cmd_sweep(&args[1..]),
         Some("compare") => cmd_compare(&args[1..]),
+        Some("test") => cmd_test(&args[1..]),
         Some("fis") => match args.get(1).map(String::as_str) {
             Some("eval") => cmd_fis_eval(&args[2..]),
             Some("check") => cmd_fis_check(&args[2..]),
@@ -206,6 +210,54 @@ fn cmd_run(args: &[String]) -> Result<(), Fail> {
             println!("warning: {w}");
         }
     }
+    Ok(())
+}
+
+/// `handsim test`: a standard handling test on the scenario's vehicle and model; one JSON
+/// object on stdout, and with `--out` every run's channels as CSV in DIR.
+fn cmd_test(args: &[String]) -> Result<(), Fail> {
+    let (pos, flags) = parse_flags(args, &["--set", "--param", "--out"], &[])?;
+    let [name, path] = pos.as_slice() else {
+        return Err(Fail(format!(
+            "test needs a test NAME and one SCENARIO.json\n{USAGE}"
+        )));
+    };
+    let text = read_text(path, "scenarios")?;
+    let sets: Vec<String> = flags
+        .iter()
+        .filter(|f| f.0 == "--set")
+        .map(|f| f.1.clone())
+        .collect();
+    let params = flags
+        .iter()
+        .filter(|f| f.0 == "--param")
+        .map(|(_, kv)| {
+            let bad = || Fail(format!("--param expects KEY=NUMBER, got '{kv}'"));
+            let (k, v) = kv.split_once('=').ok_or_else(bad)?;
+            let v: f64 = v.trim().parse().map_err(|_| bad())?;
+            Ok((k.trim().to_string(), v))
+        })
+        .collect::<Result<Vec<_>, Fail>>()?;
+    let outcome = handsim_core::handling::run_test(name, &text, &sets, &params)?;
+    if let Some((_, dir)) = flags.iter().rfind(|f| f.0 == "--out") {
+        std::fs::create_dir_all(dir).map_err(|e| Fail(format!("cannot create {dir}: {e}")))?;
+        for (i, (label, run)) in outcome.runs.iter().enumerate() {
+            let file: String = label
+                .chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() || c == '.' || c == '-' {
+                        c
+                    } else {
+                        '_'
+                    }
+                })
+                .collect();
+            let p = std::path::Path::new(dir).join(format!("{:02}-{file}.csv", i + 1));
+            std::fs::write(&p, run.columns.to_csv())
+                .map_err(|e| Fail(format!("cannot write {}: {e}", p.display())))?;
+        }
+    }
+    println!("{}", outcome.to_json());
     Ok(())
 }
 

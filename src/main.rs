@@ -7,6 +7,7 @@
 
 mod driver_report;
 mod report;
+mod test_report;
 
 use handsim_core::fuzzy::{fis::problems_to_string, Engine, Fis};
 use handsim_core::results::format_float;
@@ -33,6 +34,7 @@ const USAGE: &str = "usage:
   handsim docs [OUT.md]                           (regenerates docs/scenario.md)
   handsim report [OUT.md]                         (regenerates docs/reproduction.md)
   handsim report drivers [OUT.md]                 (regenerates docs/driver-comparison.md)
+  handsim report tests [OUT.md]                   (regenerates docs/tests.md)
 A preset name (e.g. fs-table-5-1-45kmh-2dof) may stand for SCENARIO.json.";
 
 struct Fail(String);
@@ -70,6 +72,16 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
             Some("surface") => cmd_fis_surface(&args[2..]),
             _ => Err(Fail(format!("fis needs eval, check or surface\n{USAGE}"))),
         },
+        Some("report") if args.get(1).is_some_and(|a| a == "tests") => {
+            let md = test_report::tests_markdown()?;
+            let path = args
+                .get(2)
+                .cloned()
+                .unwrap_or_else(|| "docs/tests.md".into());
+            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
+            println!("wrote {path}");
+            Ok(())
+        }
         Some("report") if args.get(1).is_some_and(|a| a == "drivers") => {
             let md = driver_report::drivers_markdown()?;
             let path = args

@@ -27,3 +27,19 @@ fn driver_comparison_md_equals_what_the_runs_give() {
         "docs/driver-comparison.md differs from the runs: run `handsim report drivers`"
     );
 }
+
+#[path = "../src/test_report.rs"]
+mod test_report;
+
+/// docs/tests.md is computed from the tests' runs: it must equal what `handsim report tests`
+/// writes now.
+#[test]
+fn tests_md_equals_what_the_runs_give() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/tests.md");
+    let file = std::fs::read_to_string(path).unwrap();
+    let want = test_report::tests_markdown().unwrap();
+    assert!(
+        file == want,
+        "docs/tests.md differs from the runs: run `handsim report tests`"
+    );
+}

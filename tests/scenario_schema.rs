@@ -274,3 +274,25 @@ fn a_tyre_scale_multiplies_the_tables_forces() {
     assert!((scaled / f - 0.9).abs() < 1e-12, "{scaled} vs {f}");
     assert_eq!(first(&["vehicle.tyre.scale_rear=0.8"]), f);
 }
+
+/// `esc` brakes under an open-loop steer in 4DOF only, and never on a path.
+#[test]
+fn esc_is_for_open_loop_4dof_runs() {
+    let mut s = preset("carsimed-constant-steer-40kmh");
+    set(&mut s, "esc", json!({}));
+    assert_eq!(problems(s.clone()), Vec::<String>::new());
+    set(&mut s, "model", json!("2dof"));
+    assert!(problems(s)
+        .iter()
+        .any(|p| p.starts_with("esc needs the 4dof model")));
+    let mut s = preset("fs-table-5-1-45kmh-4dof");
+    set(&mut s, "esc", json!({}));
+    assert!(problems(s)
+        .iter()
+        .any(|p| p.starts_with("esc is for open-loop manoeuvres")));
+    let mut s = preset("carsimed-constant-steer-40kmh");
+    set(&mut s, "esc", json!({"fis": "path-2dof"}));
+    assert!(problems(s)
+        .iter()
+        .any(|p| p.contains("needs input YawError")));
+}

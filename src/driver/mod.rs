@@ -3,6 +3,7 @@
 //! their sample instants and set the controls (`Driver`), held until the next sample. The Fuzzy
 //! Pilot and its speed and yaw-rate controller (ch. 5, 7) adapt the general fuzzy engine to the
 //! vehicle; the yaw controller's reference car is `reference_car`.
+pub mod esc;
 pub mod fuzzy_pilot;
 pub mod open_loop;
 pub mod path_follower;

@@ -208,6 +208,7 @@ pub(super) fn run(base: &Base, p: &mut Params, variant: Variant) -> Result<Outco
         5.0,
     )?;
     let search_to = p.get("search_to_kmh", 0.0, 0.0, 300.0)?;
+    let search_from = p.get("search_from_kmh", 30.0, 1.0, 300.0)?;
     let search_step = p.get("search_step_kmh", 2.5, 0.5, 50.0)?;
     let driver = base
         .driver
@@ -231,11 +232,11 @@ pub(super) fn run(base: &Base, p: &mut Params, variant: Variant) -> Result<Outco
     metrics.insert("cones".into(), json!(cones(&g)));
     metrics.insert("cones_hit_index".into(), json!(hit));
     let mut runs = vec![(format!("{speed} km/h"), o)];
-    // the highest entry speed up to which every run passes, on a grid from the test speed
-    if search_to > speed {
-        let mut best = if clean { Some(speed) } else { None };
-        let mut s = speed + search_step;
-        while clean && s <= search_to + 1e-9 {
+    // the highest entry speed up to which every run passes, on a grid from `search_from`
+    if search_to > 0.0 {
+        let mut best = None;
+        let mut s = search_from;
+        while s <= search_to + 1e-9 {
             let (o, _, ok) = drive(base, variant, width, s, &driver)?;
             runs.push((format!("search {s} km/h"), o));
             if !ok {

@@ -169,10 +169,16 @@ impl Base {
         for s in sets {
             apply_set(&mut root, s).map_err(|e| e.0)?;
         }
+        // the driver (the path tests drive with it) is checked where a test uses it: an
+        // open-loop scenario may carry one for them
+        let driver = root.as_object_mut().and_then(|o| o.remove("driver"));
+        if root.pointer("/manoeuvre/kind").and_then(Value::as_str) == Some("path") {
+            // a path scenario without its driver is still a path scenario
+            root["driver"] = json!({});
+        }
         let sc = Scenario::from_value(root.clone()).map_err(|e| e.0)?;
         // an assignment resolves a vehicle preset's name into its object, which the tests keep
         apply_set(&mut root, &format!("model={}", sc.model.name)).map_err(|e| e.0)?;
-        let driver = root.get("driver").cloned();
         Ok(Base {
             vehicle: sc.vehicle.clone(),
             model: sc.model.name,
@@ -182,7 +188,7 @@ impl Base {
         })
     }
 
-    /// The base with the test's manoeuvre: no driver, speed schedule or pulses of the base.
+    /// The base with the test's manoeuvre: no driver, speed schedule, pulses or ESC of the base.
     pub fn scenario(
         &self,
         name: &str,
@@ -192,10 +198,36 @@ impl Base {
         output_dt_s: f64,
         driver: Option<Value>,
     ) -> Result<Scenario, String> {
+        self.scenario_with(
+            name,
+            manoeuvre,
+            speed_kmh,
+            duration_s,
+            output_dt_s,
+            driver,
+            None,
+        )
+    }
+
+    /// `scenario` with an `esc` object (yaw-rate control under the open-loop steer).
+    #[allow(clippy::too_many_arguments)]
+    pub fn scenario_with(
+        &self,
+        name: &str,
+        manoeuvre: Value,
+        speed_kmh: f64,
+        duration_s: f64,
+        output_dt_s: f64,
+        driver: Option<Value>,
+        esc: Option<Value>,
+    ) -> Result<Scenario, String> {
         let mut root = self.root.clone();
         let o = root.as_object_mut().expect("an object");
-        for k in ["driver", "speed_schedule", "wheel_pulses", "notes"] {
+        for k in ["driver", "speed_schedule", "wheel_pulses", "notes", "esc"] {
             o.remove(k);
+        }
+        if let Some(e) = esc {
+            o.insert("esc".into(), e);
         }
         o.insert("name".into(), json!(name));
         o.insert("manoeuvre".into(), manoeuvre);

@@ -85,6 +85,14 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
     let slow_rate = p.get("slow_steer_degps", 13.5, 1.0, 100.0)?;
     let max_k = p.get("max_multiple", 6.5, 1.5, 20.0)?;
     let max_swa = p.get("max_swa_deg", 270.0, 10.0, 1080.0)?;
+    // the thesis's yaw-rate controller as the ESC (4DOF): 1 on, 0 off
+    let esc_on = p.get("esc", 0.0, 0.0, 1.0)? >= 0.5;
+    if esc_on && base.model != "4dof" {
+        return Err(format!(
+            "--param esc=1 needs the 4dof model (the ESC brakes single wheels), got {}",
+            base.model
+        ));
+    }
     let mut runs = Vec::new();
     // A: the slowly increasing steer to 0.3 g
     let end = 40.0;
@@ -120,13 +128,14 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
             })
             .collect();
         let m = json!({"kind": "steer_table", "points": pts});
-        let sc = base.scenario(
+        let sc = base.scenario_with(
             &format!("sine with dwell {amp:.1} deg at {speed} km/h"),
             m,
             speed,
             end_t,
             0.005,
             None,
+            esc_on.then(|| json!({})),
         )?;
         let o: RunOutput = simulate(&sc);
         let f = figures(
@@ -135,7 +144,13 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
             col(&o, "y_m"),
             BOS_S,
         );
-        series.push((k, amp, f, o.summary.lost_control));
+        series.push((
+            k,
+            amp,
+            f,
+            o.summary.lost_control,
+            o.summary.max_brake_pressure_mpa,
+        ));
         runs.push((format!("{:.2} A", amp / a), o));
         if amp >= max_swa - 1e-9 || k >= max_k - 1e-9 {
             break;
@@ -148,7 +163,7 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
     let mut lat_at_5a = f64::INFINITY;
     let light = base.vehicle.mass_kg <= 3500.0;
     let mut rows = Vec::new();
-    for (k, amp, f, lost) in &series {
+    for (k, amp, f, lost, brake) in &series {
         let Some(f) = f else {
             rows.push(
                 json!({"multiple": k, "swa_deg": num(*amp), "lost_control": lost, "figures": null}),
@@ -182,7 +197,8 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
         }
         rows.push(json!({"multiple": k, "swa_deg": num(*amp), "lost_control": lost, "yaw_rate_peak_degps": num(f.yaw_rate_peak_degps),
                          "yaw_rate_ratio_1s_pct": num(f.ratio_1s_pct), "yaw_rate_ratio_175s_pct": num(f.ratio_175s_pct),
-                         "lateral_displacement_107s_m": num(f.lateral_displacement_107s_m)}));
+                         "lateral_displacement_107s_m": num(f.lateral_displacement_107s_m),
+                         "max_brake_pressure_mpa": brake.map_or(Value::Null, num)}));
     }
     let mut metrics = Map::new();
     metrics.insert("amplitude_a_deg".into(), num(a));
@@ -190,6 +206,7 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
     metrics.insert("yaw_rate_ratio_175s_pct".into(), num(worst_175));
     metrics.insert("lateral_displacement_107s_m".into(), num(lat_at_5a));
     metrics.insert("entry_speed_kmh".into(), num(speed));
+    metrics.insert("esc".into(), json!(esc_on));
     metrics.insert("series".into(), Value::Array(rows));
     let pass = criteria.iter().all(|c| c.pass);
     Ok(Outcome {

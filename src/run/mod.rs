@@ -91,12 +91,16 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         d.speed_plan
             .map(|p| SpeedPlan::new(&p, &sc.path_m, d.path_shape, sc.speed_mps))
     });
+    let mut esc = sc
+        .esc
+        .as_ref()
+        .map(|e| crate::driver::esc::Esc::new(e, &sc.vehicle, sc.speed_mps, sc.output_dt_s));
     let open_loop = OpenLoop::new(sc, v, caps.wheels);
     let chans = channels::for_run(
         caps,
         channels::RunKind {
             path,
-            yaw_control: driver.as_ref().is_some_and(|d| d.reference().is_some()),
+            yaw_control: esc.is_some() || driver.as_ref().is_some_and(|d| d.reference().is_some()),
             speed_plan: plan.is_some(),
         },
     );
@@ -124,7 +128,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         .as_ref()
         .map_or(1, |d| (d.sample_time_s / sc.output_dt_s).round() as usize);
     let breaks = open_loop.breaks_s();
-    let has_brakes = sc.driver.as_ref().is_some_and(|d| d.uses_brakes());
+    let has_brakes = esc.is_some() || sc.driver.as_ref().is_some_and(|d| d.uses_brakes());
     let mut step = 0usize;
     loop {
         let t = step as f64 * sc.output_dt_s;
@@ -162,6 +166,10 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         if driver.is_some() && at_sample && g_now.is_some() {
             tracking.steer(t, controls.swa_deg);
         }
+        if let Some(e) = esc.as_mut() {
+            controls.brake_mpa = e.brakes_mpa(&x);
+            integ.inputs_changed();
+        }
         if let Some((th, p)) = open_loop.schedule_at(t) {
             // recorded in the throttle and brake channels
             controls.throttle = th;
@@ -195,7 +203,10 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
             vehicle: v,
             geometry: geometry.as_ref().unwrap_or(&NO_GEOMETRY),
             target_index: progress.target,
-            x_ref: driver.as_ref().and_then(|d| d.reference()),
+            x_ref: driver
+                .as_ref()
+                .and_then(|d| d.reference())
+                .or(esc.as_ref().map(|e| e.reference())),
             sideslip_rad: beta,
             target_speed_mps,
         };
@@ -211,9 +222,13 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         let next_sample = (step / steps_per_sample + 1) * steps_per_sample;
         let stops = Stops {
             t1,
-            controller_s: driver
-                .as_ref()
-                .map_or(f64::INFINITY, |_| next_sample as f64 * sc.output_dt_s),
+            controller_s: if esc.is_some() {
+                t1
+            } else {
+                driver
+                    .as_ref()
+                    .map_or(f64::INFINITY, |_| next_sample as f64 * sc.output_dt_s)
+            },
             end_s: n_steps as f64 * sc.output_dt_s,
             breaks: &breaks,
             budget: 20_000 + 1_000 * step as u64,
@@ -239,6 +254,9 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         }
         if let Some(d) = driver.as_mut() {
             d.advance(t, t1, closed_steer_rad.unwrap_or(0.0));
+        }
+        if let Some(e) = esc.as_mut() {
+            e.advance(t, t1, u_now.steer_rad);
         }
         step += 1;
     }

@@ -146,7 +146,7 @@ pub fn summarise(
     let [t_end, r_end_degps, ay_end, steer_end_deg, speed_end_kmh] = tally.end_values;
     let hit_radius = sc.driver.as_ref().map_or(1.0, |d| d.hit_radius_m);
     let targets_reached = miss.iter().filter(|m| **m <= hit_radius).count();
-    let has_brakes = sc.driver.as_ref().is_some_and(|d| d.uses_brakes());
+    let has_brakes = sc.esc.is_some() || sc.driver.as_ref().is_some_and(|d| d.uses_brakes());
     // the linear car's understeer gradient and its characteristic or critical speed
     let k_lin = v.understeer_gradient_rad_per_mps2();
     let l = v.wheelbase_m();

@@ -134,7 +134,7 @@ pub struct FuzzyPilotCfg {
 }
 
 /// A fuzzy system by preset name, or its `.fis` text.
-fn load_fis(r: &mut Reader, spec: &str) -> Option<(Fis, String)> {
+pub(super) fn load_fis(r: &mut Reader, spec: &str) -> Option<(Fis, String)> {
     let (text, name) = if spec.contains("[System]") {
         (spec.to_string(), "inline".to_string())
     } else {
@@ -387,5 +387,26 @@ fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
         yaw_error_unit: yaw_error_unit?,
         speed_error_unit: speed_error_unit?,
         incremental_rate_per_s: rate?,
+    })
+}
+
+/// `esc`: yaw-rate control by braking under an open-loop steer (4DOF).
+pub(super) fn esc(r: &mut Reader, e: &Obj) -> Option<crate::driver::esc::EscCfg> {
+    r.unknown_keys(e, |_| Ok(()));
+    let spec = r.text(e, "fis")?;
+    let (fis, name) = load_fis(r, &spec)?;
+    let has = |n: &str| fis.input_index(n).is_some() || fis.output_index(n).is_some();
+    if !["YawError", "Pbif", "Pbir", "Pbof", "Pbor"]
+        .iter()
+        .all(|n| has(n))
+    {
+        r.bad(format!(
+            "esc.fis ({name}) needs input YawError and outputs Pbif, Pbir, Pbof, Pbor"
+        ));
+        return None;
+    }
+    Some(crate::driver::esc::EscCfg {
+        fis: std::sync::Arc::new(fis),
+        fis_name: name,
     })
 }

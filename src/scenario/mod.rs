@@ -64,6 +64,8 @@ pub struct Scenario {
     /// for `Manoeuvre::Path`: start point, then the targets
     pub path_m: Vec<[f64; 2]>,
     pub driver: Option<DriverCfg>,
+    /// yaw-rate control by braking under an open-loop steer
+    pub esc: Option<crate::driver::esc::EscCfg>,
     pub solver: crate::solver::Method,
     pub max_step_s: f64,
     pub limits: Limits,
@@ -278,6 +280,23 @@ fn build(r: &mut Reader, top: &Obj) -> Option<Scenario> {
         }
         (false, _) => None,
     };
+    let esc = match (top.has("esc"), is_path, four) {
+        (false, _, _) => None,
+        (true, true, _) => {
+            r.bad(
+                "esc is for open-loop manoeuvres; on a path it is the driver's driver.yaw_control",
+            );
+            None
+        }
+        (true, false, false) => {
+            r.bad("esc needs the 4dof model (it brakes single wheels)");
+            None
+        }
+        (true, false, true) => {
+            let e = child(r, top, "esc", &empty);
+            driver::esc(r, &e)
+        }
+    };
     let s = child(r, top, "solver", &empty);
     let (solver, max_step_s) = solver(r, &s);
     let l = child(r, top, "limits", &empty);
@@ -300,6 +319,7 @@ fn build(r: &mut Reader, top: &Obj) -> Option<Scenario> {
         steer_table: parsed.steer_table,
         path_m: parsed.path_m,
         driver,
+        esc,
         solver: solver?,
         max_step_s: max_step_s?,
         limits: limits?,

@@ -51,6 +51,72 @@ pub fn scenario_for_driver(scenario_json: &str, kind: &str) -> Result<String, Js
     Ok(v.to_string())
 }
 
+/// The standard handling tests as JSON: [{name, label}].
+#[wasm_bindgen]
+pub fn handling_tests() -> String {
+    let list: Vec<serde_json::Value> = crate::handling::TESTS
+        .iter()
+        .map(|(n, l)| serde_json::json!({"name": n, "label": l}))
+        .collect();
+    serde_json::Value::Array(list).to_string()
+}
+
+/// Runs standard test `name` (`handsim test`) on the scenario with `params_json` ({key:
+/// number}); returns {outcome: the CLI's JSON object, runs: [{label, names, columns}]} with
+/// the channels the test's plots draw.
+#[wasm_bindgen]
+pub fn handling_test(
+    name: &str,
+    scenario_json: &str,
+    params_json: &str,
+) -> Result<JsValue, JsValue> {
+    let js_err = |m: String| JsValue::from(js_sys::Error::new(&m));
+    let params: serde_json::Map<String, serde_json::Value> = serde_json::from_str(params_json)
+        .map_err(|e| js_err(format!("test parameters are not a JSON object: {e}")))?;
+    let params: Vec<(String, f64)> = params
+        .into_iter()
+        .map(|(k, v)| {
+            v.as_f64()
+                .map(|x| (k.clone(), x))
+                .ok_or_else(|| js_err(format!("test parameter {k} must be a number, got {v}")))
+        })
+        .collect::<Result<_, _>>()?;
+    let out = crate::handling::run_test(name, scenario_json, &[], &params).map_err(js_err)?;
+    let obj = js_sys::Object::new();
+    set(
+        &obj,
+        "outcome",
+        &js_sys::JSON::parse(&out.to_json().to_string())?,
+    )?;
+    let runs = js_sys::Array::new();
+    const PLOTTED: [&str; 7] = [
+        "t_s",
+        "x_m",
+        "y_m",
+        "yaw_deg",
+        "yaw_rate_degps",
+        "lat_acc_mps2",
+        "steer_deg",
+    ];
+    for (label, run) in &out.runs {
+        let r = js_sys::Object::new();
+        set(&r, "label", &JsValue::from_str(label))?;
+        let names = js_sys::Array::new();
+        let cols = js_sys::Array::new();
+        for n in PLOTTED {
+            if let Some(c) = run.columns.get(n) {
+                names.push(&JsValue::from_str(n));
+                cols.push(&js_sys::Float64Array::from(c));
+            }
+        }
+        set(&r, "names", &names)?;
+        set(&r, "columns", &cols)?;
+        runs.push(&r);
+    }
+    set(&obj, "runs", &runs)?;
+    Ok(obj.into())
+}
+
 fn run_to_js(scenario_json: &str) -> Result<JsValue, JsValue> {
     let out = crate::run_json_keeping(scenario_json, &[], &now_ms, Keep::Channels)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;

@@ -103,4 +103,31 @@ export const LESSONS = [
       },
     ],
   },
+  {
+    id: 'tests',
+    title: '5. Understeer gradient and transient response',
+    readMore: 'ISO 4138, ISO 7401; docs/tests.md (the definitions as this page runs them).',
+    steps: [
+      {
+        text: 'Run the steady-state circle test (ISO 4138) on the CarSimEd car: the speed rises run by run on a 40 m circle.',
+        setup: { preset: 'carsimed-constant-steer-40kmh', view: 'tests', test: 'iso4138-constant-radius' },
+        see: 'The understeer gradient is about 1 deg/g: the car needs more steer the harder it corners (understeer), and its characteristic speed is about 140 km/h. It holds the circle up to about 6.7 m/s², where the steer in the handling diagram bends upward.',
+      },
+      {
+        text: 'Step the steering at 80 km/h (ISO 7401), sized for 4 m/s².',
+        setup: { preset: 'carsimed-constant-steer-40kmh', set: { speed_kmh: 80 }, view: 'tests', test: 'iso7401-step' },
+        see: 'The yaw rate reaches 90 % of its steady value about a quarter of a second after the steer\'s midpoint and overshoots by about 10 %; the lateral acceleration takes about twice as long.',
+      },
+      {
+        text: 'Measure the frequency response at 80 km/h: one sine steer per frequency from 0.1 to 2 Hz.',
+        setup: { preset: 'carsimed-constant-steer-40kmh', set: { speed_kmh: 80 }, view: 'tests', test: 'iso7401-frequency' },
+        see: 'The yaw-rate gain is nearly flat up to 0.3 Hz and falls to about three quarters of it at 1 Hz, where the yaw rate lags the steer by about 50°.',
+      },
+      {
+        text: 'Make the rear tyres 15 % weaker (Tyre → Rear tyre scale 0.85) and step the steering again.',
+        setup: { preset: 'carsimed-constant-steer-40kmh', set: { speed_kmh: 80, 'vehicle.tyre.scale_rear': 0.85 }, view: 'tests', test: 'iso7401-step' },
+        see: 'With less grip at the rear the car no longer understeers: the steady yaw-rate gain rises by about 40 %, the same steer turns it much more, and the yaw rate takes about twice as long to settle.',
+      },
+    ],
+  },
 ];

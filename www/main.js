@@ -7,6 +7,7 @@ import { RUN_COLORS, RUN_DASHES, UI } from './ui.js';
 import { Track } from './track.js';
 import { renderParams, getPath, setPath, setSchema, schemaKey, schemaAll, applies } from './params.js';
 import { renderKindPicker, chosenKinds, renderTable, compareCsv } from './drivers.js';
+import { TestsPanel } from './tests-panel.js';
 import { decodeHash, shareUrl } from './share.js';
 import { FuzzyPanel } from './fuzzy-panel.js';
 import { LESSONS } from './lessons.js';
@@ -682,6 +683,11 @@ async function setupStep(st) {
   showView(s.view ?? 'plots');
   await runNow();
   if (s.compare) await runCompare();
+  if (s.test) {
+    app.testsPanel.pick.value = s.test;
+    app.testsPanel.esc.box.checked = !!s.esc;
+    await app.testsPanel.runOne(s.test);
+  }
   if (s.sweep) {
     const vchar = latest()?.summary?.characteristic_speed_kmh;
     const to = s.sweep.to === 'characteristic' ? Math.ceil((1.5 * vchar) / s.sweep.step) * s.sweep.step : s.sweep.to;
@@ -702,6 +708,9 @@ function showView(name) {
     $(`tab-${v}`).tabIndex = v === name ? 0 : -1;
   }
   if (name === 'plots') plots.resize();
+  if (name === 'tests' && !app.testsPanel) {
+    app.testsPanel = new TestsPanel($('view-tests'), bridge, { tests: app.tests, scenario: () => app.scenario, status: setStatus });
+  }
   if (name === 'drivers' && !$('compare-kinds').querySelector('input')) {
     const legend = $('compare-kinds').querySelector('legend');
     renderKindPicker($('compare-kinds'), schemaKey('driver.kind'));
@@ -776,6 +785,7 @@ async function boot() {
     const core = await bridge.request('presets', {});
     app.presets = core.presets;
     app.pilotVariables = core.pilotVariables;
+    app.tests = core.tests;
     setSchema(core.schema);
     plots.defaultMaxBrake = core.schema['vehicle.max_brake_pressure_mpa'].default;
     setChannelTable(core.channels);
@@ -909,7 +919,7 @@ $('clear-runs').onclick = () => {
 };
 $('compare-run').onclick = runCompare;
 $('compare-csv').onclick = () => app.compareRows && download('handsim-compare.csv', compareCsv(app.compareRows), 'text/csv');
-const VIEWS = ['plots', 'fuzzy', 'sweep', 'drivers'];
+const VIEWS = ['plots', 'fuzzy', 'sweep', 'drivers', 'tests'];
 for (const v of VIEWS) $(`tab-${v}`).onclick = () => showView(v);
 // the ARIA tab pattern: arrows move between the tabs (and select), Home and End go to the ends
 document.querySelector('.tabs').addEventListener('keydown', (e) => {
@@ -944,7 +954,7 @@ window.handsimTrack = {
     return { x: r.left + x, y: r.top + y };
   },
 };
-window.handsim = { app, bridge, track, plots, CHANNELS, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep };
+window.handsim = { app, bridge, track, plots, CHANNELS, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep, showView };
 boot();
 // works offline after one visit (a failure to register costs nothing but that)
 if ('serviceWorker' in navigator) navigator.serviceWorker.register('sw.js').catch(() => {});

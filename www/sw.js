@@ -20,6 +20,7 @@ const FILES = [
   'www/params.js',
   'www/plots.js',
   'www/share.js',
+  'www/tests-panel.js',
   'www/track.js',
   'www/ui.js',
   'www/worker.js',

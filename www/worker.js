@@ -46,6 +46,12 @@ const handlers = {
     }
     return [{ runs }, transfer];
   },
+  // a standard handling test: the core's outcome and the plotted channels of its runs
+  async handlingTest(msg) {
+    const res = core.handling_test(msg.name, msg.scenario, JSON.stringify(msg.params ?? {}));
+    const transfer = res.runs.flatMap((r) => r.columns.map((c) => c.buffer));
+    return [{ outcome: res.outcome, runs: res.runs.map((r) => ({ label: r.label, names: r.names, columns: r.columns })) }, transfer];
+  },
   async validate(msg) {
     return [{ error: core.validate_scenario(msg.scenario) ?? null }, []];
   },
@@ -74,7 +80,7 @@ const handlers = {
       for (const n of core.preset_names(k)) out[k][n] = core.preset(k, n);
     }
     // and what the core knows of its formats: the page renders its forms and plots from them
-    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotVariables: JSON.parse(core.pilot_variables()) }, []];
+    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotVariables: JSON.parse(core.pilot_variables()), tests: JSON.parse(core.handling_tests()) }, []];
   },
   // benchmark: ns per 4DOF right-hand-side evaluation, timed in the core
   async benchRhs(msg) {

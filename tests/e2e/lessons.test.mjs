@@ -11,18 +11,22 @@ const summaryOf = async (page) => JSON.parse(await page.getAttribute('[data-test
 /** Opens lesson `n` (its option in the picker), then runs step `k`'s set-up; returns the new
  * run's summary (and waits for the step's sweep, if it has one). */
 async function step(page, n, k) {
-  const before = await page.getAttribute('[data-testid=summary]', 'data-summary');
-  await page.evaluate(() => (window.handsim.lastSweep = null));
+  await page.evaluate(() => {
+    window.handsim.lastSweep = null;
+    window.handsim.lastTests = null;
+    document.querySelector('[data-testid=summary]').dataset.summary = '';
+  });
   if (k === 1) await page.selectOption('[data-testid=lessons]', { index: n });
   else await page.click(`[data-testid=lesson-setup-${k}]`);
-  // a new summary, and the step done (its sweep too)
+  const setup = await page.evaluate(([n, k]) => window.handsim.LESSONS[n - 1].steps[k - 1].setup, [n, k]);
+  // a new summary, and the step done (its sweep or test too)
   await page.waitForFunction(
-    ([prev, sweep]) => {
+    ([sweep, test]) => {
       const s = document.querySelector('[data-testid=summary]').dataset.summary;
       const done = document.querySelector('[data-testid=status]').textContent === 'done';
-      return s && s !== prev && done && (!sweep || window.handsim.lastSweep);
+      return s && done && (!sweep || window.handsim.lastSweep) && (!test || window.handsim.lastTests);
     },
-    [before, await page.evaluate(([n, k]) => !!window.handsim.LESSONS[n - 1].steps[k - 1].setup.sweep, [n, k])],
+    [!!setup.sweep, !!setup.test],
     { timeout: 60000 },
   );
   return summaryOf(page);
@@ -120,6 +124,36 @@ test('lesson 4: the Fuzzy Pilot steers hard; the other laws hit all targets with
   assert.ok(s4.time_s < 22.66 && s4.time_s < fp.time_s, `${s4.time_s}`);
   const plan = await page.evaluate(() => Array.from(window.handsim.app.runs.at(-1).col('speed_plan_kmh')));
   assert.ok(Math.min(...plan) < 45 && Math.max(...plan) > 55, `planned ${Math.min(...plan)}-${Math.max(...plan)} km/h`);
+  assert.deepEqual(errors, []);
+});
+
+test('lesson 5: understeer about 1 deg/g, step response a quarter second with 10 % overshoot, 50 deg lag at 1 Hz, weaker rear tyres turn more', async () => {
+  const { page, errors } = await openPage(env.browser, env.srv.url);
+  await waitStatus(page, 'ready');
+  const metrics = () => page.evaluate(() => window.handsim.lastTests.results[0].outcome.metrics);
+  await step(page, 5, 1);
+  const m1 = await metrics();
+  assert.ok(m1.understeer_gradient_deg_per_g > 0.8 && m1.understeer_gradient_deg_per_g < 1.25, `${m1.understeer_gradient_deg_per_g}`);
+  assert.ok(Math.abs(m1.characteristic_speed_kmh - 140) < 10 && Math.abs(m1.max_lat_acc_mps2 - 6.7) < 0.3, JSON.stringify(m1).slice(0, 200));
+  await step(page, 5, 2);
+  const m2 = await metrics();
+  assert.ok(m2.yaw_rate_response_time_s > 0.2 && m2.yaw_rate_response_time_s < 0.32, `${m2.yaw_rate_response_time_s}`);
+  assert.ok(m2.yaw_rate_overshoot_pct > 7 && m2.yaw_rate_overshoot_pct < 13, `${m2.yaw_rate_overshoot_pct}`);
+  const ratio = m2.lat_acc_response_time_s / m2.yaw_rate_response_time_s;
+  assert.ok(ratio > 1.6 && ratio < 2.4, `${ratio}`);
+  await step(page, 5, 3);
+  const m3 = await metrics();
+  const b = m3.bode;
+  const g = (hz) => b.find((p) => p.hz === hz).yaw_rate_gain_per_s;
+  assert.ok(g(0.3) / g(0.1) > 0.97 && Math.abs(g(1.0) / g(0.1) - 0.75) < 0.05, `${g(0.3) / g(0.1)} ${g(1.0) / g(0.1)}`);
+  assert.ok(Math.abs(m3.yaw_rate_phase_1hz_deg + 50) < 5, `${m3.yaw_rate_phase_1hz_deg}`);
+  await shot(page, 'lesson-5-bode.png');
+  await step(page, 5, 4);
+  const m4 = await metrics();
+  const rise = m4.yaw_rate_gain_ss_per_s / m2.yaw_rate_gain_ss_per_s;
+  assert.ok(rise > 1.3 && rise < 1.5, `${rise}`);
+  const slower = m4.yaw_rate_response_time_s / m2.yaw_rate_response_time_s;
+  assert.ok(slower > 1.7 && slower < 2.3, `${slower}`);
   assert.deepEqual(errors, []);
 });
 

@@ -28,6 +28,7 @@ pub mod run;
 pub mod scenario;
 pub mod solver;
 pub mod sweep;
+pub mod tune;
 pub mod tyre;
 pub mod vehicle;
 #[cfg(target_arch = "wasm32")]

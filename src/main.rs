@@ -23,6 +23,9 @@ const USAGE: &str = "usage:
   handsim test NAME SCENARIO.json [--set KEY=VALUE]... [--param KEY=VALUE]... [--out DIR]
                                                   (NAME: iso4138-constant-radius, iso7401-step,
                                                   iso7401-frequency, iso3888-1, iso3888-2, sine-with-dwell)
+  handsim tune SCENARIO.json [SCENARIO.json...] --out TUNED.fis [--fis START] [--budget N]
+              [--seed S] [--weights] [--no-mfs] [--set KEY=VALUE]...
+                                                  (tunes the Fuzzy Pilot's system on the scenarios)
   handsim compare SCENARIO.json [--drivers KIND,KIND,...] [--set KEY=VALUE]...
                                                   (default: every driver.kind)
   handsim fis eval SYSTEM.fis [--points N]        (CSV on stdin: header = input names)
@@ -66,6 +69,7 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
         Some("sweep") => cmd_sweep(&args[1..]),
         Some("compare") => cmd_compare(&args[1..]),
         Some("test") => cmd_test(&args[1..]),
+        Some("tune") => cmd_tune(&args[1..]),
         Some("fis") => match args.get(1).map(String::as_str) {
             Some("eval") => cmd_fis_eval(&args[2..]),
             Some("check") => cmd_fis_check(&args[2..]),
@@ -270,6 +274,116 @@ fn cmd_test(args: &[String]) -> Result<(), Fail> {
         }
     }
     println!("{}", outcome.to_json());
+    Ok(())
+}
+
+/// `handsim tune`: differential evolution over the Fuzzy Pilot's system on the scenarios'
+/// closed-loop cost; writes the best system and prints `{cost_start, cost_best, evaluations,
+/// seed}`. The population of each generation runs on all cores.
+fn cmd_tune(args: &[String]) -> Result<(), Fail> {
+    use handsim_core::tune::{
+        check_scenarios, differential_evolution, drive_cost, Encoding, TuneOptions,
+    };
+    let (pos, flags) = parse_flags(
+        args,
+        &["--set", "--out", "--fis", "--budget", "--seed"],
+        &["--weights", "--no-mfs"],
+    )?;
+    if pos.is_empty() {
+        return Err(Fail(format!(
+            "tune needs at least one SCENARIO.json\n{USAGE}"
+        )));
+    }
+    let out = flags
+        .iter()
+        .rfind(|f| f.0 == "--out")
+        .map(|f| f.1.clone())
+        .ok_or_else(|| Fail("tune needs --out TUNED.fis".into()))?;
+    let sets: Vec<String> = flags
+        .iter()
+        .filter(|f| f.0 == "--set")
+        .map(|f| f.1.clone())
+        .collect();
+    let mut scenarios = Vec::new();
+    for p in &pos {
+        let mut these = sets.clone();
+        if let Some((_, start)) = flags.iter().rfind(|f| f.0 == "--fis") {
+            let text = read_text(start, "fis")?;
+            these.push(format!("driver.fis={}", serde_json::Value::from(text)));
+        }
+        let text = read_text(p, "scenarios")?;
+        scenarios.push(
+            handsim_core::scenario::Scenario::from_json(&text, &these)
+                .map_err(|e| Fail(format!("{p}: {}", e.0)))?,
+        );
+    }
+    check_scenarios(&scenarios, &pos)?;
+    let start = match scenarios[0].driver.as_ref().map(|d| &d.kind) {
+        Some(handsim_core::scenario::DriverKind::FuzzyPilot(f)) => (*f.fis).clone(),
+        _ => unreachable!("checked"),
+    };
+    let budget = whole_flag(&flags, "--budget", 1, 10_000_000, 600)?;
+    let seed = whole_flag(&flags, "--seed", 0, usize::MAX, 1)? as u64;
+    let opts = TuneOptions {
+        budget,
+        seed,
+        membership_functions: !flags.iter().any(|f| f.0 == "--no-mfs"),
+        rule_weights: flags.iter().any(|f| f.0 == "--weights"),
+        population: 0,
+    };
+    let enc = Encoding::new(&start, &opts);
+    if enc.dim() == 0 {
+        return Err(Fail("nothing to tune: --no-mfs without --weights".into()));
+    }
+    let cores = std::thread::available_parallelism().map_or(1, |j| j.get());
+    let costs = |pts: &[Vec<f64>]| -> Vec<f64> {
+        let chunk = pts.len().div_ceil(cores).max(1);
+        std::thread::scope(|s| {
+            let handles: Vec<_> = pts
+                .chunks(chunk)
+                .map(|c| {
+                    let (enc, scenarios) = (&enc, &scenarios);
+                    s.spawn(move || {
+                        c.iter()
+                            .map(|x| drive_cost(&enc.decode(x), scenarios))
+                            .collect::<Vec<_>>()
+                    })
+                })
+                .collect();
+            handles
+                .into_iter()
+                .flat_map(|h| h.join().expect("a cost thread"))
+                .collect()
+        })
+    };
+    let t0 = Instant::now();
+    let mut progress = |evals: usize, best: f64| {
+        eprintln!("handsim tune: {evals} evaluations, best cost {best:.3}")
+    };
+    let tuned = differential_evolution(
+        &enc.start(),
+        &enc.lower,
+        &enc.upper,
+        &enc.spread,
+        &opts,
+        &costs,
+        &mut progress,
+    );
+    let mut fis = enc.decode(&tuned.best);
+    fis.name = format!("{}-tuned", start.name);
+    std::fs::write(&out, fis.to_fis_string())
+        .map_err(|e| Fail(format!("cannot write {out}: {e}")))?;
+    println!(
+        "{}",
+        serde_json::json!({
+            "cost_start": tuned.cost_start,
+            "cost_best": tuned.cost_best,
+            "evaluations": tuned.evaluations,
+            "seed": seed,
+            "seconds": t0.elapsed().as_secs_f64(),
+            "parameters": enc.dim(),
+        })
+    );
     Ok(())
 }
 

@@ -1,0 +1,431 @@
+//! Tuning a fuzzy system by a derivative-free search (`handsim tune`): the membership
+//! functions' parameters (each function's break points kept in order) and optionally the rule
+//! weights form one vector; differential evolution (DE/rand/1/bin, Storn and Price 1997)
+//! searches it against a cost the caller gives, usually closed-loop (`drive_cost`).
+//!
+//! Written here: DE is thirty lines, and the optimisation crates at hand bring threads or
+//! randomness sources that do not build for the page's wasm32 target. Its random numbers come
+//! from a seeded SplitMix64, so that a seed reproduces a tuning exactly.
+
+use crate::fuzzy::fis::Fis;
+use crate::fuzzy::terms::MembershipFn;
+use crate::run::{run_keeping, Keep};
+use crate::scenario::{DriverKind, Scenario};
+use std::sync::Arc;
+
+/// What is tuned, and how hard.
+#[derive(Clone, Copy, Debug)]
+pub struct TuneOptions {
+    /// cost evaluations at most (the starting system counts as one)
+    pub budget: usize,
+    pub seed: u64,
+    pub membership_functions: bool,
+    pub rule_weights: bool,
+    /// population size; 0: 10 + 2·√dimension, at most 40
+    pub population: usize,
+}
+
+/// A system's tunable numbers: where each comes from and its bounds.
+#[derive(Clone, Debug)]
+pub struct Encoding {
+    template: Fis,
+    /// (variable index counting inputs then outputs, term index, parameter index) or a rule
+    slots: Vec<Slot>,
+    pub lower: Vec<f64>,
+    pub upper: Vec<f64>,
+    /// how far the first population spreads each number: a tenth of the typical gap between
+    /// its variable's break points (a variable's range can be far wider than where its terms
+    /// are), 0.1 for a weight
+    pub spread: Vec<f64>,
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Slot {
+    Mf {
+        var: usize,
+        term: usize,
+        param: usize,
+    },
+    Weight {
+        rule: usize,
+    },
+}
+
+/// The MATLAB types whose parameters are break points in increasing order.
+const ORDERED: [&str; 3] = ["trimf", "trapmf", "pimf"];
+
+impl Encoding {
+    pub fn new(fis: &Fis, opts: &TuneOptions) -> Encoding {
+        let mut e = Encoding {
+            template: fis.clone(),
+            slots: Vec::new(),
+            lower: Vec::new(),
+            upper: Vec::new(),
+            spread: Vec::new(),
+        };
+        if opts.membership_functions {
+            for (vi, v) in fis.inputs.iter().chain(&fis.outputs).enumerate() {
+                let w = v.range[1] - v.range[0];
+                let gap = typical_gap(v).unwrap_or(w / 10.0);
+                for (ti, t) in v.terms.iter().enumerate() {
+                    let (_, p) = t.mf.to_matlab();
+                    for pi in 0..p.len() {
+                        e.slots.push(Slot::Mf {
+                            var: vi,
+                            term: ti,
+                            param: pi,
+                        });
+                        // a term may reach a range's width beyond it (a shoulder)
+                        e.lower.push(v.range[0] - w);
+                        e.upper.push(v.range[1] + w);
+                        e.spread.push(0.1 * gap);
+                    }
+                }
+            }
+        }
+        if opts.rule_weights {
+            for ri in 0..fis.rules.len() {
+                e.slots.push(Slot::Weight { rule: ri });
+                e.lower.push(0.0);
+                e.upper.push(1.0);
+                e.spread.push(0.1);
+            }
+        }
+        e
+    }
+
+    pub fn dim(&self) -> usize {
+        self.slots.len()
+    }
+
+    /// The template's own numbers.
+    pub fn start(&self) -> Vec<f64> {
+        let vars: Vec<_> = self
+            .template
+            .inputs
+            .iter()
+            .chain(&self.template.outputs)
+            .collect();
+        self.slots
+            .iter()
+            .map(|s| match *s {
+                Slot::Mf { var, term, param } => vars[var].terms[term].mf.to_matlab().1[param],
+                Slot::Weight { rule } => self.template.rules[rule].weight,
+            })
+            .collect()
+    }
+
+    /// The system with the numbers `x`: each ordered function's break points sorted, widths
+    /// and spreads kept positive.
+    pub fn decode(&self, x: &[f64]) -> Fis {
+        let mut f = self.template.clone();
+        let n_in = f.inputs.len();
+        let mut params: Vec<Vec<Vec<f64>>> = f
+            .inputs
+            .iter()
+            .chain(&f.outputs)
+            .map(|v| v.terms.iter().map(|t| t.mf.to_matlab().1).collect())
+            .collect();
+        for (s, &v) in self.slots.iter().zip(x) {
+            match *s {
+                Slot::Mf { var, term, param } => params[var][term][param] = v,
+                Slot::Weight { rule } => f.rules[rule].weight = v.clamp(0.0, 1.0),
+            }
+        }
+        for (vi, var) in f.inputs.iter_mut().chain(f.outputs.iter_mut()).enumerate() {
+            for (ti, t) in var.terms.iter_mut().enumerate() {
+                let (kind, _) = t.mf.to_matlab();
+                let mut p = std::mem::take(&mut params[vi][ti]);
+                if ORDERED.contains(&kind) {
+                    p.sort_by(f64::total_cmp);
+                }
+                // the width-like parameters of the smooth functions stay positive
+                let positive: &[usize] = match kind {
+                    "gaussmf" => &[0],
+                    "gauss2mf" => &[0, 2],
+                    "gbellmf" => &[0, 1],
+                    _ => &[],
+                };
+                for &i in positive {
+                    p[i] = p[i].abs().max(1e-9);
+                }
+                if let Ok(mf) = MembershipFn::from_matlab(kind, &p, n_in) {
+                    t.mf = mf;
+                }
+            }
+        }
+        f
+    }
+}
+
+/// The median gap between a variable's distinct break points (None for fewer than two).
+fn typical_gap(v: &crate::fuzzy::fis::Variable) -> Option<f64> {
+    let mut pts: Vec<f64> = v
+        .terms
+        .iter()
+        .flat_map(|t| t.mf.to_matlab().1)
+        .filter(|x| x.is_finite())
+        .collect();
+    pts.sort_by(f64::total_cmp);
+    pts.dedup();
+    let mut gaps: Vec<f64> = pts
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|g| *g > 0.0)
+        .collect();
+    gaps.sort_by(f64::total_cmp);
+    gaps.get(gaps.len() / 2).copied()
+}
+
+/// SplitMix64 (Steele, Lea, Flood 2014): a seeded stream of uniform numbers.
+struct Rng(u64);
+impl Rng {
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// uniform in [0, 1)
+    fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.unit() * n as f64) as usize % n.max(1)
+    }
+}
+
+/// What a tuning found.
+#[derive(Clone, Debug)]
+pub struct Tuned {
+    pub best: Vec<f64>,
+    pub cost_start: f64,
+    pub cost_best: f64,
+    pub evaluations: usize,
+}
+
+/// Differential evolution from `x0` within the bounds, the first population scattered by
+/// `spread` around it; `costs` evaluates a batch of points (in parallel if it likes);
+/// `progress(evaluations, best cost)` after every generation.
+pub fn differential_evolution(
+    x0: &[f64],
+    lower: &[f64],
+    upper: &[f64],
+    spread: &[f64],
+    opts: &TuneOptions,
+    costs: &dyn Fn(&[Vec<f64>]) -> Vec<f64>,
+    progress: &mut dyn FnMut(usize, f64),
+) -> Tuned {
+    let d = x0.len();
+    let np = if opts.population > 0 {
+        opts.population
+    } else {
+        (10 + 2 * (d as f64).sqrt() as usize).min(40)
+    }
+    .max(4);
+    let mut rng = Rng(opts.seed);
+    // the start and points scattered around it
+    let mut pop = vec![x0.to_vec()];
+    while pop.len() < np {
+        pop.push(
+            (0..d)
+                .map(|j| (x0[j] + spread[j] * (2.0 * rng.unit() - 1.0)).clamp(lower[j], upper[j]))
+                .collect(),
+        );
+    }
+    let budget = opts.budget.max(1);
+    pop.truncate(budget.min(np));
+    let mut cost = costs(&pop);
+    let mut evals = pop.len();
+    let cost_start = cost[0];
+    let (f_weight, crossover) = (0.6, 0.9);
+    progress(evals, cost.iter().cloned().fold(f64::INFINITY, f64::min));
+    while evals < budget && pop.len() >= 4 {
+        let n = pop.len().min(budget - evals);
+        let trials: Vec<Vec<f64>> = (0..n)
+            .map(|i| {
+                let pick = |rng: &mut Rng, not: &[usize]| loop {
+                    let k = rng.below(pop.len());
+                    if !not.contains(&k) {
+                        return k;
+                    }
+                };
+                let a = pick(&mut rng, &[i]);
+                let b = pick(&mut rng, &[i, a]);
+                let c = pick(&mut rng, &[i, a, b]);
+                let forced = rng.below(d);
+                (0..d)
+                    .map(|j| {
+                        if j == forced || rng.unit() < crossover {
+                            (pop[a][j] + f_weight * (pop[b][j] - pop[c][j]))
+                                .clamp(lower[j], upper[j])
+                        } else {
+                            pop[i][j]
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let tc = costs(&trials);
+        evals += n;
+        for (i, (t, c)) in trials.into_iter().zip(tc).enumerate() {
+            if c <= cost[i] {
+                pop[i] = t;
+                cost[i] = c;
+            }
+        }
+        progress(evals, cost.iter().cloned().fold(f64::INFINITY, f64::min));
+    }
+    let (bi, &cost_best) = cost
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.total_cmp(b.1))
+        .expect("a population");
+    Tuned {
+        best: pop[bi].clone(),
+        cost_start,
+        cost_best,
+        evaluations: evals,
+    }
+}
+
+/// Penalty per metre of miss beyond the hit radius, s/m.
+pub const MISS_PENALTY_S_PER_M: f64 = 10.0;
+/// Penalty for a run that loses control or does not finish the path, s.
+pub const UNFINISHED_PENALTY_S: f64 = 1000.0;
+
+/// The closed-loop cost of driving `scenarios` (path runs with the Fuzzy Pilot) with `fis`:
+/// for each, the time to complete, plus `MISS_PENALTY_S_PER_M` per metre of every miss beyond
+/// the hit radius, plus `UNFINISHED_PENALTY_S` if the run loses control or ends before the
+/// last target.
+pub fn drive_cost(fis: &Fis, scenarios: &[Scenario]) -> f64 {
+    let shared = Arc::new(fis.clone());
+    scenarios
+        .iter()
+        .map(|base| {
+            let mut sc = base.clone();
+            if let Some(DriverKind::FuzzyPilot(f)) = sc.driver.as_mut().map(|d| &mut d.kind) {
+                f.fis = shared.clone();
+            }
+            let s = run_keeping(&sc, &|| 0.0, Keep::Summary).summary;
+            let hit = sc.driver.as_ref().map_or(1.0, |d| d.hit_radius_m);
+            let misses: f64 = s.miss_m.iter().map(|m| (m - hit).max(0.0)).sum();
+            let unfinished = s.lost_control || !s.completed;
+            s.time_s
+                + MISS_PENALTY_S_PER_M * misses
+                + if unfinished {
+                    UNFINISHED_PENALTY_S
+                } else {
+                    0.0
+                }
+        })
+        .sum()
+}
+
+/// Checks that every scenario is a path driven by the Fuzzy Pilot (what `drive_cost` tunes).
+pub fn check_scenarios(scenarios: &[Scenario], names: &[String]) -> Result<(), String> {
+    for (sc, n) in scenarios.iter().zip(names) {
+        match sc.driver.as_ref().map(|d| &d.kind) {
+            Some(DriverKind::FuzzyPilot(_)) => {}
+            _ => return Err(format!("{n}: tuning needs a path scenario driven by the Fuzzy Pilot (driver.kind \"fuzzy_pilot\")")),
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A Sugeno system fitted to the line y = 2x + 1 on [0, 1]: one rule, a linear output
+    /// term y = p x + q; the tuner finds p = 2, q = 1 to 1e-6, and a seed repeats itself.
+    #[test]
+    fn finds_a_sugeno_line() {
+        let text = "[System]\nName='line'\nType='sugeno'\nVersion=2.0\nNumInputs=1\nNumOutputs=1\nNumRules=1\nAndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtaver'\n\n[Input1]\nName='x'\nRange=[0 1]\nNumMFs=1\nMF1='all':'trapmf',[-1 -0.5 1.5 2]\n\n[Output1]\nName='y'\nRange=[0 4]\nNumMFs=1\nMF1='line':'linear',[0.3 0.2]\n\n[Rules]\n1, 1 (1) : 1\n";
+        let fis = Fis::parse(text).unwrap();
+        let mut e = Encoding::new(
+            &fis,
+            &TuneOptions {
+                budget: 0,
+                seed: 0,
+                membership_functions: true,
+                rule_weights: false,
+                population: 0,
+            },
+        );
+        // tune the output's two coefficients only: the input's trapezoid stays put
+        let keep: Vec<usize> = (0..e.dim())
+            .filter(|&i| matches!(e.slots[i], Slot::Mf { var: 1, .. }))
+            .collect();
+        e.slots = keep.iter().map(|&i| e.slots[i]).collect();
+        e.lower = vec![-10.0; 2];
+        e.upper = vec![10.0; 2];
+        e.spread = vec![1.0; 2];
+        let xs: Vec<f64> = (0..=20).map(|i| f64::from(i) / 20.0).collect();
+        let cost = |x: &[f64]| {
+            let mut eng = crate::fuzzy::Engine::new(e.decode(x), 101).unwrap();
+            xs.iter()
+                .map(|&v| {
+                    let mut y = [0.0];
+                    eng.eval(&[v], &mut y);
+                    (y[0] - (2.0 * v + 1.0)).powi(2)
+                })
+                .sum::<f64>()
+        };
+        let batch = |pts: &[Vec<f64>]| pts.iter().map(|p| cost(p)).collect::<Vec<_>>();
+        let opts = TuneOptions {
+            budget: 4000,
+            seed: 7,
+            membership_functions: true,
+            rule_weights: false,
+            population: 12,
+        };
+        let run = || {
+            differential_evolution(
+                &e.start(),
+                &e.lower,
+                &e.upper,
+                &e.spread,
+                &opts,
+                &batch,
+                &mut |_, _| {},
+            )
+        };
+        let t = run();
+        assert!(
+            (t.best[0] - 2.0).abs() < 1e-6 && (t.best[1] - 1.0).abs() < 1e-6,
+            "{:?}",
+            t.best
+        );
+        assert!(t.cost_best <= t.cost_start && t.evaluations <= 4000);
+        assert_eq!(run().best, t.best);
+    }
+
+    #[test]
+    fn decode_keeps_break_points_in_order_and_round_trips() {
+        let fis = Fis::parse(crate::presets::get("fis", "path-2dof").unwrap()).unwrap();
+        let e = Encoding::new(
+            &fis,
+            &TuneOptions {
+                budget: 0,
+                seed: 0,
+                membership_functions: true,
+                rule_weights: true,
+                population: 0,
+            },
+        );
+        assert_eq!(e.decode(&e.start()), fis);
+        let mut x = e.start();
+        x.reverse();
+        let f = e.decode(&x);
+        for v in f.inputs.iter().chain(&f.outputs) {
+            for t in &v.terms {
+                let (kind, p) = t.mf.to_matlab();
+                if ORDERED.contains(&kind) {
+                    assert!(p.windows(2).all(|w| w[0] <= w[1]), "{kind} {p:?}");
+                }
+            }
+        }
+    }
+}

@@ -161,6 +161,8 @@ pub struct Summary {
     pub max_lat_acc_mps2: f64,
     pub max_roll_deg: f64,
     pub max_sideslip_deg: f64,
+    /// largest |yaw rate| of the run, deg/s
+    pub max_yaw_rate_degps: f64,
     pub no_rule_steps: u64,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub max_brake_pressure_mpa: Option<f64>,

@@ -16,11 +16,22 @@ fn the_tuned_pilot_hits_every_target_up_to_55kmh_where_d1_misses() {
     let d1 = presets::get("fis", "path-2dof").unwrap();
     for v in ["45", "50", "55"] {
         let s = run(&format!("fs-table-5-1-{v}kmh-2dof"), tuned);
-        assert!(s.completed && s.targets_reached == 7 && s.miss_m.iter().all(|m| *m <= 1.0), "{v} km/h: {:?}", s.miss_m);
+        assert!(
+            s.completed && s.targets_reached == 7 && s.miss_m.iter().all(|m| *m <= 1.0),
+            "{v} km/h: {:?}",
+            s.miss_m
+        );
     }
     let d1_55 = run("fs-table-5-1-55kmh-2dof", d1);
-    assert!(d1_55.targets_reached < 7, "D1 at 55 km/h: {:?}", d1_55.miss_m);
+    assert!(
+        d1_55.targets_reached < 7,
+        "D1 at 55 km/h: {:?}",
+        d1_55.miss_m
+    );
     // faster than D1 at 45 km/h
-    let (t, d) = (run("fs-table-5-1-45kmh-2dof", tuned).time_s, run("fs-table-5-1-45kmh-2dof", d1).time_s);
+    let (t, d) = (
+        run("fs-table-5-1-45kmh-2dof", tuned).time_s,
+        run("fs-table-5-1-45kmh-2dof", d1).time_s,
+    );
     assert!(t < 0.985 * d, "{t} vs {d}");
 }

@@ -39,7 +39,7 @@ export const LESSONS = [
         see: 'Every target is hit: the car passes within 1 m of each (the summary\'s misses), and the targets are drawn as filled circles.',
       },
       {
-        text: 'Drive the same path at 55 km/h.',
+        text: 'Drive the same path at 55 km/h. (Or slide the Speed slider beside the field from 30 to 55 km/h: the car re-drives as you slide.)',
         setup: { preset: 'fs-table-5-1-30kmh-2dof', set: { speed_kmh: 55, duration_s: 40 } },
         see: 'Two targets are missed by more than 1 m and the path driven is longer than at 30 km/h: the pilot turns late and runs wide.',
       },

@@ -80,7 +80,7 @@ function loadScenario(s, { run = false } = {}) {
   app.baseName = app.scenario.name || 'custom scenario';
   app.edited = new Map();
   $('scenario-name').textContent = app.baseName;
-  renderParams($('params'), app.scenario, onParamsChanged);
+  renderParams($('params'), app.scenario, onParamsChanged, liveSet);
   const pts = app.scenario.manoeuvre?.kind === 'path' ? app.scenario.manoeuvre.points_m : null;
   track.setScenario(pts, app.scenario.vehicle, app.scenario.driver?.hit_radius_m ?? 1);
   track.resetView();
@@ -89,6 +89,8 @@ function loadScenario(s, { run = false } = {}) {
 
 function onParamsChanged(scenario, errors, key) {
   app.fieldErrors = errors;
+  // a slider's release commits its value: its late live reply must not draw over the run
+  app.dragging = false;
   if (errors.length) {
     setStatus(`fix the parameters: ${errors[0]}`, 'error');
     return;
@@ -102,7 +104,7 @@ function onParamsChanged(scenario, errors, key) {
     $('scenario-name').textContent = app.scenario.name;
   }
   if (['model', 'manoeuvre.kind', 'vehicle.tyre.kind', 'driver.kind'].includes(key) || schemaKey(key)?.switch) {
-    renderParams($('params'), app.scenario, onParamsChanged);
+    renderParams($('params'), app.scenario, onParamsChanged, liveSet);
     const pts = app.scenario.manoeuvre?.kind === 'path' ? app.scenario.manoeuvre.points_m : null;
     track.setScenario(pts, app.scenario.vehicle, app.scenario.driver?.hit_radius_m ?? 1);
   }
@@ -214,7 +216,20 @@ function drawRuns() {
     sw.className = 'swatch';
     sw.style.borderTop = `${Math.round(3 * UI.scale)}px ${r.dash.length ? (r.dash[0] > 4 ? 'dashed' : 'dotted') : 'solid'} ${r.color}`;
     const txt = document.createElement('span');
-    txt.textContent = r.label;
+    txt.textContent = r === app.reference ? `${r.label} — reference` : r.label;
+    if (r === app.reference) li.className = 'reference';
+    const pin = document.createElement('button');
+    pin.className = 'small';
+    pin.dataset.testid = `pin-run-${r.n}`;
+    pin.textContent = r === app.reference ? 'unpin' : 'pin';
+    pin.title = r === app.reference ? 'Stop comparing with this run' : 'Pin this run as the reference: the summary compares every later run with it';
+    pin.setAttribute('aria-label', `${r === app.reference ? 'Unpin' : 'Pin'} run ${r.n} as the reference`);
+    pin.onclick = () => {
+      app.reference = app.reference === r ? null : r;
+      drawRuns();
+      const last = app.runs[app.runs.length - 1];
+      if (last) showSummary(last);
+    };
     const x = document.createElement('button');
     x.textContent = '×';
     x.className = 'small';
@@ -222,11 +237,12 @@ function drawRuns() {
     x.setAttribute('aria-label', `Remove run ${r.n}`);
     x.onclick = () => {
       app.runs = app.runs.filter((q) => q !== r);
+      if (app.reference === r) app.reference = null;
       relabel();
       drawRuns();
       if (app.runs.length) showSummary(app.runs[app.runs.length - 1]);
     };
-    li.append(sw, txt, x);
+    li.append(sw, txt, pin, x);
     legend.append(li);
   }
   $('run-count').textContent = `${app.runs.length} of ${MAX_RUNS} runs shown`;
@@ -336,6 +352,45 @@ function showSummary(run) {
     warn.append(li);
   }
   el.replaceChildren(tbl, warn);
+  if (app.reference && app.reference !== run && app.runs.includes(app.reference)) el.prepend(referenceTable(run.summary, app.reference));
+}
+
+/** This run's figures beside the pinned reference's, with the differences. */
+function referenceTable(s, ref) {
+  const r = ref.summary;
+  const worst = (q) => (q.miss_m?.length ? Math.max(...q.miss_m) : undefined);
+  const rows = [
+    ['Time', 's', s.time_s, r.time_s, 2],
+    ['Distance driven', 'm', s.distance_m, r.distance_m, 2],
+    ['Targets hit', '', s.targets_total ? s.targets_reached : undefined, r.targets_total ? r.targets_reached : undefined, 0],
+    ['Worst miss', 'm', worst(s), worst(r), 2],
+    ['Peak yaw rate', 'deg/s', s.max_yaw_rate_degps, r.max_yaw_rate_degps, 2],
+    ['Peak lat. acc.', 'm/s²', s.max_lat_acc_mps2, r.max_lat_acc_mps2, 2],
+  ].filter((q) => q[2] !== undefined && q[3] !== undefined);
+  const t = document.createElement('table');
+  t.className = 'reference-diff';
+  t.dataset.testid = 'reference-diff';
+  const head = document.createElement('tr');
+  for (const h of ['', 'this run', `reference (run ${ref.n})`, 'difference']) {
+    const th = document.createElement('th');
+    th.textContent = h;
+    head.append(th);
+  }
+  t.append(head);
+  for (const [name, unit, a, b, d] of rows) {
+    const tr = document.createElement('tr');
+    const diff = a - b;
+    tr.dataset.key = name;
+    tr.dataset.diff = String(diff);
+    const cells = [unit ? `${name} (${unit})` : name, a.toFixed(d), b.toFixed(d), `${diff > 0 ? '+' : ''}${diff.toFixed(d)}`];
+    cells.forEach((c, i) => {
+      const td = document.createElement(i ? 'td' : 'th');
+      td.textContent = c;
+      tr.append(td);
+    });
+    t.append(tr);
+  }
+  return t;
 }
 
 // ------------------------------------------------------------------ animation
@@ -440,7 +495,7 @@ function fileLoader(input, apply) {
     if (!f) return;
     try {
       apply(await f.text(), f.name);
-      renderParams($('params'), app.scenario, onParamsChanged);
+      renderParams($('params'), app.scenario, onParamsChanged, liveSet);
       runNow();
     } catch (e) {
       showError(`${f.name}: ${e.message}`);
@@ -753,10 +808,21 @@ const track = new Track($('track'), {
 /** While a target is dragged: the scenario re-runs with the target where the pointer is, and the
  * track redraws that path and its misses (a newer position supersedes a queued run; the running
  * one finishes). The plots and the summary follow on release. */
-async function liveRun(pts) {
-  app.dragging = true;
+function liveRun(pts) {
   const sc = structuredClone(app.scenario);
   sc.manoeuvre.points_m = pts.map((p) => [...p]);
+  return liveRunScenario(sc);
+}
+
+/** While a slider moves: the scenario re-runs with the slider's value, as a drag does. */
+function liveSet(key, value) {
+  const sc = structuredClone(app.scenario);
+  setPath(sc, key, value);
+  return liveRunScenario(sc);
+}
+
+async function liveRunScenario(sc) {
+  app.dragging = true;
   try {
     const t0 = performance.now();
     const msg = await bridge.run(sc);
@@ -771,6 +837,8 @@ async function liveRun(pts) {
     window.handsimStats.lastRunMs = msg.worker_ms;
     window.handsimStats.lastDrawMs = performance.now() - tReply;
     app.lastLiveMs = performance.now() - t0;
+    // move (or slide) to path drawn, for the benchmark
+    (app.liveLatencies ??= []).push(app.lastLiveMs);
   } catch (e) {
     if (!e.superseded) setStatus(e.message, 'error');
   }
@@ -913,6 +981,7 @@ $('sweep-run').onclick = runSweep;
 $('sweep-key').oninput = showSweepKeyLabel;
 $('clear-runs').onclick = () => {
   app.runs = [];
+  app.reference = null;
   app.runCounter = 0;
   drawRuns();
   clearSummary();

@@ -141,8 +141,24 @@ function valueOf(k, input) {
   return v;
 }
 
-/** Renders the forms for `scenario` into `root`; onChange(scenario, errors, key) after each edit. */
-export function renderParams(root, scenario, onChange) {
+/** The range a number's slider spans: the schema's bounds, or where a bound is missing, out
+ * to twice the larger of the value and the default (at least 1). */
+export function sliderRange(k, value) {
+  const ref = Math.max(Math.abs(Number(value) || 0), Math.abs(Number(k.default) || 0), 1);
+  let lo = k.min ?? (k.max !== undefined && k.max <= 0 ? -2 * ref : 0);
+  let hi = k.max ?? 2 * ref + (k.min !== undefined && k.min > 0 ? k.min : 0);
+  if (k.max === undefined && k.min !== undefined && k.min < 0) lo = Math.max(k.min, -2 * ref);
+  if (hi - lo > 1e6) hi = lo + 2 * ref;
+  const span = hi - lo;
+  // a power of ten, some 400 steps or more over the range (a slider snaps to min + k·step)
+  const step = k.type === 'integer' ? Math.max(1, 10 ** Math.floor(Math.log10(span / 400))) : 10 ** Math.floor(Math.log10(span / 400));
+  if (k.min_exclusive) lo += step;
+  return { lo, hi, step };
+}
+
+/** Renders the forms for `scenario` into `root`; onChange(scenario, errors, key) after each edit,
+ * onLive(key, value) while a slider moves (the value not yet committed). */
+export function renderParams(root, scenario, onChange, onLive = () => {}) {
   root.replaceChildren();
   const errors = new Map();
   const groups = new Map();
@@ -203,7 +219,36 @@ export function renderParams(root, scenario, onChange) {
       // again when it runs, and the page shows its message too)
       if (isNum && input.value !== '') check();
       if (isNum) input.addEventListener('input', check);
-      row.append(label, input, unit, err);
+      row.append(label, input, unit);
+      if (isNum) {
+        // a slider over the schema's range: the car re-drives live while it moves, and the
+        // value is committed (a new run) on release
+        const cur = input.value !== '' ? Number(input.value) : k.default ?? k.suggested ?? 0;
+        const { lo, hi, step } = sliderRange(k, cur);
+        const slider = document.createElement('input');
+        slider.type = 'range';
+        slider.className = 'slider';
+        slider.min = String(lo);
+        slider.max = String(hi);
+        slider.step = String(step);
+        slider.value = String(Number.isFinite(cur) ? cur : lo);
+        slider.dataset.sliderFor = key;
+        slider.setAttribute('aria-label', `${k.label} (${k.unit || 'value'}), slider`);
+        slider.addEventListener('input', () => {
+          input.value = slider.value;
+          check();
+          onLive(key, Number(slider.value));
+        });
+        slider.addEventListener('change', () => {
+          input.value = slider.value;
+          commit();
+        });
+        input.addEventListener('change', () => {
+          if (input.value !== '' && Number.isFinite(Number(input.value))) slider.value = input.value;
+        });
+        row.append(slider);
+      }
+      row.append(err);
       fs.append(row);
     }
     root.append(fs);

@@ -14,7 +14,7 @@ use crate::driver::speed_plan::SpeedPlan;
 use crate::driver::targets::PilotInputs;
 use crate::driver::{Controls, Driver, Observation};
 use crate::math as m;
-use crate::models::{Aux, BodyState, State, IPHI, IPSI, IU, IX, IY, NX};
+use crate::models::{Aux, BodyState, State, IPHI, IPSI, IR, IU, IX, IY, NX};
 use crate::results::{Columns, Recorder, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
 use crate::solver::Integrator;
@@ -65,6 +65,7 @@ pub struct Tally {
     pub max_lat_acc_mps2: f64,
     pub max_roll_deg: f64,
     pub max_sideslip_deg: f64,
+    pub max_yaw_rate_degps: f64,
     pub max_brake_mpa: f64,
     /// the END_CHANNELS of the last row recorded, and the number of rows
     pub end_values: [f64; 5],
@@ -363,6 +364,7 @@ fn tally_sample(
     tally.max_lat_acc_mps2 = tally.max_lat_acc_mps2.max(aux.lat_acc_mps2.abs());
     tally.max_roll_deg = tally.max_roll_deg.max(x[IPHI].abs().to_degrees());
     tally.max_sideslip_deg = tally.max_sideslip_deg.max(beta.abs().to_degrees());
+    tally.max_yaw_rate_degps = tally.max_yaw_rate_degps.max(x[IR].abs().to_degrees());
     if has_brakes {
         tally.max_brake_mpa = tally
             .max_brake_mpa

@@ -167,6 +167,7 @@ pub fn summarise(
         max_lat_acc_mps2: tally.max_lat_acc_mps2,
         max_roll_deg: tally.max_roll_deg,
         max_sideslip_deg: tally.max_sideslip_deg,
+        max_yaw_rate_degps: tally.max_yaw_rate_degps,
         no_rule_steps: tally.no_rule_steps,
         max_brake_pressure_mpa: has_brakes.then_some(tally.max_brake_mpa),
         understeer_gradient_linear_deg_per_g: deg_per_g(k_lin),

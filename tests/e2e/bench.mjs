@@ -175,6 +175,75 @@ try {
     console.log(`drop to drawn, FS 4DOF 45 km/h, ${label} (${rows.length}): median ${medOf(rows, 'ms').toFixed(1)} ms (min ${ms[0].toFixed(1)}, max ${ms[ms.length - 1].toFixed(1)}); in the worker ${medOf(rows, 'worker_ms').toFixed(1)} ms, request to reply ${medOf(rows, 'reply_ms').toFixed(1)} ms, drawing ${medOf(rows, 'draw_ms').toFixed(1)} ms (plots ${medOf(rows, 'plots_ms').toFixed(1)}, track ${medOf(rows, 'track_ms').toFixed(1)})`);
   }
   for (const m of memory) console.log(`memory, ${m}`);
+
+  // live what-if: a 2 s drag of target 2 with the pointer moving at 60 events per second, and
+  // the speed slider slid at 60 events per second; 3 drags per model, medians over the drags
+  const pct = (v, q) => [...v].sort((a, b) => a - b)[Math.min(v.length - 1, Math.floor(q * v.length))];
+  for (const model of ['2dof', '4dof']) {
+    const s2 = { ...JSON.parse(fs.readFileSync(path.join(ROOT, `presets/scenarios/fs-table-5-1-45kmh-${model}.json`), 'utf8')) };
+    const { page: p3 } = await openPage(browser, `${srv.url}#s=${b64url(s2)}`);
+    await waitStatus(p3, 'done');
+    const rates = [];
+    const lat = [];
+    for (let d = 0; d < 3; d++) {
+      const pos = await p3.evaluate(() => {
+        const t = window.handsim.track;
+        const [x, y] = t.toScreen(t.points[2]);
+        const r = t.canvas.getBoundingClientRect();
+        window.handsim.app.liveLatencies = [];
+        return { x: r.left + x, y: r.top + y, drawn: window.handsimStats.runsDrawn };
+      });
+      await p3.mouse.move(pos.x, pos.y);
+      await p3.mouse.down();
+      // the moves are paced inside the page (a round trip to the browser per move takes longer
+      // than a sixtieth of a second); the press and the release are real
+      const during = await p3.evaluate(async ({ x, y }) => {
+        const cv = window.handsim.track.canvas;
+        const t0 = performance.now();
+        let latest = null;
+        for (let i = 1; i <= 120; i++) {
+          latest = { clientX: x + 30 * Math.sin(i / 19), clientY: y + 20 * Math.sin(i / 13) };
+          cv.dispatchEvent(new PointerEvent('pointermove', { ...latest, bubbles: true, pointerId: 1, buttons: 1, pointerType: 'mouse' }));
+          const wait = t0 + i * (1000 / 60) - performance.now();
+          if (wait > 0) await new Promise((res) => setTimeout(res, wait));
+        }
+        return { secs: (performance.now() - t0) / 1000, drawn: window.handsimStats.runsDrawn, lat: window.handsim.app.liveLatencies, latest };
+      }, pos);
+      const secs = during.secs;
+      await p3.mouse.move(during.latest.clientX, during.latest.clientY);
+      await p3.mouse.up();
+      await waitStatus(p3, 'done');
+      rates.push((during.drawn - pos.drawn) / secs);
+      lat.push(...during.lat);
+    }
+    console.log(`live drag, FS ${model.toUpperCase()} 45 km/h, 2 s at 60 moves/s: median ${med(rates).toFixed(1)} path redraws per second (of ${rates.map((r) => r.toFixed(1)).join(', ')}); move to path drawn median ${med(lat).toFixed(1)} ms, p95 ${pct(lat, 0.95).toFixed(1)} ms (${lat.length} paths)`);
+    // the speed slider, 40 to 50 km/h and back, 2 s at 60 events per second
+    const slide = [];
+    const slat = [];
+    for (let d = 0; d < 3; d++) {
+      const r = await p3.evaluate(async () => {
+        const sl = document.querySelector('[data-slider-for=speed_kmh]');
+        window.handsim.app.liveLatencies = [];
+        const before = window.handsimStats.runsDrawn;
+        const t0 = performance.now();
+        for (let i = 1; i <= 120; i++) {
+          sl.value = String(45 + 5 * Math.sin(i / 10));
+          sl.dispatchEvent(new Event('input'));
+          const wait = t0 + i * (1000 / 60) - performance.now();
+          if (wait > 0) await new Promise((res) => setTimeout(res, wait));
+        }
+        const secs = (performance.now() - t0) / 1000;
+        const drawn = window.handsimStats.runsDrawn - before;
+        sl.dispatchEvent(new Event('change'));
+        return { rate: drawn / secs, lat: window.handsim.app.liveLatencies };
+      });
+      await waitStatus(p3, 'done');
+      slide.push(r.rate);
+      slat.push(...r.lat);
+    }
+    console.log(`live slide of the speed, FS ${model.toUpperCase()} 45 km/h, 2 s at 60 events/s: median ${med(slide).toFixed(1)} path redraws per second; slide to path drawn median ${med(slat).toFixed(1)} ms, p95 ${pct(slat, 0.95).toFixed(1)} ms`);
+    await p3.close();
+  }
 } finally {
   await browser.close();
   srv.server.close();

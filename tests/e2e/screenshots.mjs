@@ -32,14 +32,27 @@ async function dragTarget(pg, i, dx, dy) {
 }
 
 try {
-  // the main view at a laptop size: two runs overlaid after dragging target 2
+  // the main view at a laptop size, during a live drag of target 2: the first run, and the car
+  // re-driving the path with the target where the pointer is (the mouse still pressed)
   let pg = await page(1366, 768);
   await pg.click('[data-testid=run]');
   await waitStatus(pg, 'done');
-  await dragTarget(pg, 2, 0, -8);
-  await pg.waitForFunction(() => window.handsim.app.runs.length === 2);
-  await waitStatus(pg, 'done');
-  await pg.screenshot({ path: path.join(out, 'main.png') });
+  {
+    const [from, to] = await pg.evaluate(() => {
+      const [x, y] = window.handsim.app.scenario.manoeuvre.points_m[2];
+      const a = window.handsimTrack.toScreen(x, y);
+      const b = window.handsimTrack.toScreen(x, y - 9);
+      return [[a.x, a.y], [b.x, b.y]];
+    });
+    const drawn = await pg.evaluate(() => window.handsimStats.runsDrawn);
+    await pg.mouse.move(...from);
+    await pg.mouse.down();
+    await pg.mouse.move(...to, { steps: 10 });
+    await pg.waitForFunction((n) => window.handsimStats.runsDrawn > n + 2, drawn);
+    await pg.waitForTimeout(150);
+    await pg.screenshot({ path: path.join(out, 'main.png') });
+    await pg.mouse.up();
+  }
   await pg.close();
 
   // a small classroom laptop, lesson 2 open

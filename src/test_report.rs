@@ -45,9 +45,13 @@ averaged over its last quarter. Metrics: `understeer_gradient_deg_per_g`, the le
 of δ − L·κ against a_y over 0.5 m/s² to `linear_range_mps2` (4 m/s²), with κ = r/U the curvature
 the car drives (a driver's small offset from the circle does not enter); `max_lat_acc_mps2`, the
 largest steady a_y on the circle; `characteristic_speed_kmh` √(L/K) (or `critical_speed_kmh`);
-`handling_diagram`, steer, steering-wheel angle and sideslip against a_y. Deviation: discrete
-speeds rather than a continuous slow speed rise. The constant-steer-angle method is not built.
-Checked: on the linear car the gradient equals m/L (b/C_f − a/C_r) within 0.2 % on a 100 m
+`handling_diagram`, steer, steering-wheel angle and sideslip against a_y. The constant-steer-angle
+method runs too: the steer of the slowest steady state on the circle held open loop at every
+speed of the series (10 s, averaged over the last 2 s), its gradient the same slope
+(`understeer_gradient_constant_steer_deg_per_g`; on a car with linear tyres the two agree, on a
+real tyre they differ, each taken at other operating points). Deviation: discrete speeds rather
+than a continuous slow speed rise.
+Checked: on the linear car both gradients equal m/L (b/C_f − a/C_r) within 0.2 % on a 100 m
 circle (on 40 m the model's cos δ makes it 1 % larger than the closed form, which takes cos δ = 1).
 
 ## iso7401-step: step steer (ISO 7401)

@@ -83,6 +83,12 @@ fn iso4138_understeer_gradient_is_the_linear_cars() {
     let want = linear_car().k().to_degrees() * G_MPS2;
     let got = metric(&o, "understeer_gradient_deg_per_g");
     assert!((got / want - 1.0).abs() < 0.01, "{got} vs {want} deg/g");
+    // and by the constant-steer-angle method
+    let got = metric(&o, "understeer_gradient_constant_steer_deg_per_g");
+    assert!(
+        (got / want - 1.0).abs() < 0.01,
+        "constant steer: {got} vs {want} deg/g"
+    );
 }
 
 #[test]

@@ -22,6 +22,18 @@ pub struct SteadyPoint {
     pub yaw_rate_degps: f64,
 }
 
+/// The understeer gradient of steady states, rad per m/s²: the slope of δ − L κ against a_y,
+/// κ = r / U the curvature the car drives (on a constant radius δ alone varies, at a constant
+/// steer κ alone).
+fn gradient(points: &[&SteadyPoint], l: f64) -> f64 {
+    let ay: Vec<f64> = points.iter().map(|q| q.lat_acc_mps2).collect();
+    let excess: Vec<f64> = points
+        .iter()
+        .map(|q| q.steer_deg.to_radians() - l * q.yaw_rate_degps.to_radians() / (q.speed_kmh / 3.6))
+        .collect();
+    slope(&ay, &excess)
+}
+
 /// The least-squares slope of y on x.
 pub fn slope(x: &[f64], y: &[f64]) -> f64 {
     let n = x.len() as f64;
@@ -101,12 +113,7 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
         return Err(format!("the car held the {radius} m circle at fewer than two speeds in the linear range (up to {linear_hi} m/s²)"));
     }
     let ax: Vec<f64> = lin.iter().map(|q| q.lat_acc_mps2).collect();
-    // δ − L κ, κ = r / U
-    let ackermann_excess: Vec<f64> = lin
-        .iter()
-        .map(|q| q.steer_deg.to_radians() - l * q.yaw_rate_degps.to_radians() / (q.speed_kmh / 3.6))
-        .collect();
-    let k_rad = slope(&ax, &ackermann_excess);
+    let k_rad = gradient(&lin, l);
     let k_deg_g = k_rad.to_degrees() * G_MPS2;
     let max_ay = diagram.iter().map(|q| q.lat_acc_mps2).fold(0.0, f64::max);
     let mut metrics = Map::new();
@@ -122,6 +129,52 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
     } else if k_rad < -1e-9 {
         metrics.insert("critical_speed_kmh".into(), num((-l / k_rad).sqrt() * 3.6));
     }
+    // the constant-steer-angle method: the steer of the slowest steady state on the circle held
+    // at every speed of the series, open loop
+    let delta_deg = diagram[0].steer_deg;
+    let mut steady = Vec::new();
+    for q in &diagram {
+        let m = json!({"kind": "constant_steer", "steer_deg": delta_deg});
+        let sc = base.scenario(
+            &format!(
+                "ISO 4138 constant steer {delta_deg:.3} deg at {:.1} km/h",
+                q.speed_kmh
+            ),
+            m,
+            q.speed_kmh,
+            10.0,
+            0.01,
+            None,
+        )?;
+        let o = simulate(&sc);
+        let t = col(&o, "t_s");
+        let lost = o.summary.lost_control;
+        let mean = |ch: &str| mean_over(t, col(&o, ch), 8.0, 10.0);
+        let p = SteadyPoint {
+            speed_kmh: q.speed_kmh,
+            lat_acc_mps2: mean("lat_acc_mps2"),
+            steer_deg: mean("steer_deg"),
+            swa_deg: mean("swa_deg"),
+            sideslip_deg: mean("sideslip_deg"),
+            yaw_rate_degps: mean("yaw_rate_degps"),
+        };
+        runs.push((format!("constant steer {:.1} km/h", q.speed_kmh), o));
+        if lost {
+            break;
+        }
+        steady.push(p);
+    }
+    let lin_cs: Vec<&SteadyPoint> = steady
+        .iter()
+        .filter(|q| q.lat_acc_mps2.abs() <= linear_hi + 1e-9)
+        .collect();
+    if lin_cs.len() >= 2 {
+        metrics.insert(
+            "understeer_gradient_constant_steer_deg_per_g".into(),
+            num(gradient(&lin_cs, l).to_degrees() * G_MPS2),
+        );
+    }
+    metrics.insert("constant_steer_deg".into(), num(delta_deg));
     metrics.insert(
         "handling_diagram".into(),
         Value::Array(

@@ -199,6 +199,49 @@ fn drive(
     Ok((o, hit, pass))
 }
 
+type Drive = Result<(RunOutput, Vec<usize>, bool), String>;
+
+/// How many runs go at once: the cores natively, one in the page's worker (wasm32 has no
+/// threads; the page runs its tests in a worker already).
+fn parallelism() -> usize {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        1
+    }
+}
+
+/// `drive` at each speed, on threads where there are any.
+fn drive_all(
+    base: &Base,
+    variant: Variant,
+    width: f64,
+    speeds: &[f64],
+    driver: &Value,
+) -> Vec<Drive> {
+    if speeds.len() < 2 || parallelism() < 2 {
+        return speeds
+            .iter()
+            .map(|&s| drive(base, variant, width, s, driver))
+            .collect();
+    }
+    std::thread::scope(|sc| {
+        let hs: Vec<_> = speeds
+            .iter()
+            .map(|&s| sc.spawn(move || drive(base, variant, width, s, driver)))
+            .collect();
+        hs.into_iter()
+            .map(|h| {
+                h.join()
+                    .unwrap_or_else(|_| Err("a search run failed".into()))
+            })
+            .collect()
+    })
+}
+
 pub(super) fn run(base: &Base, p: &mut Params, variant: Variant) -> Result<Outcome, String> {
     let v = &base.vehicle;
     let width = p.get(
@@ -232,18 +275,26 @@ pub(super) fn run(base: &Base, p: &mut Params, variant: Variant) -> Result<Outco
     metrics.insert("cones".into(), json!(cones(&g)));
     metrics.insert("cones_hit_index".into(), json!(hit));
     let mut runs = vec![(format!("{speed} km/h"), o)];
-    // the highest entry speed up to which every run passes, on a grid from `search_from`
+    // the highest entry speed up to which every run passes, on a grid from `search_from`:
+    // the grid's speeds in batches of one per core, until a batch holds a failure
     if search_to > 0.0 {
+        let n = ((search_to - search_from) / search_step + 1e-9).floor() as usize + 1;
+        let speeds: Vec<f64> = (0..n)
+            .map(|i| search_from + i as f64 * search_step)
+            .collect();
         let mut best = None;
-        let mut s = search_from;
-        while s <= search_to + 1e-9 {
-            let (o, _, ok) = drive(base, variant, width, s, &driver)?;
-            runs.push((format!("search {s} km/h"), o));
-            if !ok {
-                break;
+        'grid: for batch in speeds.chunks(parallelism()) {
+            for (s, r) in batch
+                .iter()
+                .zip(drive_all(base, variant, width, batch, &driver))
+            {
+                let (o, _, ok) = r?;
+                runs.push((format!("search {s} km/h"), o));
+                if !ok {
+                    break 'grid;
+                }
+                best = Some(*s);
             }
-            best = Some(s);
-            s += search_step;
         }
         metrics.insert(
             "max_passing_speed_kmh".into(),

@@ -25,7 +25,14 @@ fn set(obj: &js_sys::Object, key: &str, v: &JsValue) -> Result<(), JsValue> {
 /// Runs a scenario. Throws a JS Error with a message a person can act on for bad input.
 #[wasm_bindgen]
 pub fn run_scenario(scenario_json: &str) -> Result<JsValue, JsValue> {
-    run_to_js(scenario_json)
+    run_to_js(scenario_json, Keep::Channels)
+}
+
+/// `run_scenario` with the summary and only the channels that draw the path and the car
+/// (`run::PATH_CHANNELS`): the page's live re-runs while a target or a slider moves.
+#[wasm_bindgen]
+pub fn run_scenario_path(scenario_json: &str) -> Result<JsValue, JsValue> {
+    run_to_js(scenario_json, Keep::Path)
 }
 
 /// The summary of one sweep point (`sweep::point`: the scenario with `key` set to `value`,
@@ -117,8 +124,8 @@ pub fn handling_test(
     Ok(obj.into())
 }
 
-fn run_to_js(scenario_json: &str) -> Result<JsValue, JsValue> {
-    let out = crate::run_json_keeping(scenario_json, &[], &now_ms, Keep::Channels)
+fn run_to_js(scenario_json: &str, keep: Keep) -> Result<JsValue, JsValue> {
+    let out = crate::run_json_keeping(scenario_json, &[], &now_ms, keep)
         .map_err(|e| JsValue::from(js_sys::Error::new(&e.0)))?;
     let obj = js_sys::Object::new();
     let names = js_sys::Array::new();

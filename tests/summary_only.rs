@@ -78,3 +78,31 @@ fn no_steer_no_yaw_gain() {
     assert!(zero.summary.yaw_rate_ss_degps.is_some());
     assert_eq!(zero.summary.yaw_gain_ss_per_s, None);
 }
+
+/// A path-only run (what the page's live re-runs keep) has the full run's summary and the same
+/// path, bit for bit.
+#[test]
+fn path_only_runs_keep_the_summary_and_the_path() {
+    use handsim_core::run::{run_keeping, Keep, PATH_CHANNELS};
+    for preset in [
+        "fs-table-5-1-45kmh-2dof",
+        "yaw-slalom-30kmh-with-yaw-control",
+    ] {
+        let sc = handsim_core::scenario::Scenario::from_json(
+            handsim_core::presets::get("scenarios", preset).unwrap(),
+            &[],
+        )
+        .unwrap();
+        let full = run_keeping(&sc, &|| 0.0, Keep::Channels);
+        let path = run_keeping(&sc, &|| 0.0, Keep::Path);
+        let mut a = full.summary.clone();
+        let mut b = path.summary.clone();
+        a.solver.run_time_ms = 0.0;
+        b.solver.run_time_ms = 0.0;
+        assert_eq!(a, b, "{preset}");
+        assert_eq!(path.columns.names, PATH_CHANNELS.to_vec(), "{preset}");
+        for n in PATH_CHANNELS {
+            assert_eq!(path.columns.get(n), full.columns.get(n), "{preset} {n}");
+        }
+    }
+}

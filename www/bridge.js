@@ -79,7 +79,8 @@ export class SimBridge {
     this.worker.postMessage({ id, type: job.type, ...job.payload });
   }
 
-  run(scenario) {
-    return this.request('run', { scenario: typeof scenario === 'string' ? scenario : JSON.stringify(scenario) });
+  /** A run; `path: true` keeps only the channels that draw the path (a live re-run). */
+  run(scenario, { path = false } = {}) {
+    return this.request('run', { scenario: typeof scenario === 'string' ? scenario : JSON.stringify(scenario), path });
   }
 }

@@ -825,7 +825,7 @@ async function liveRunScenario(sc) {
   app.dragging = true;
   try {
     const t0 = performance.now();
-    const msg = await bridge.run(sc);
+    const msg = await bridge.run(sc, { path: true });
     if (!app.dragging) return; // released meanwhile: the drop's run draws
     const tReply = performance.now();
     const live = new Run(msg, sc, app.runCounter + 1);

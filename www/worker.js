@@ -19,7 +19,8 @@ function columnsOut(res) {
 const handlers = {
   async run(msg) {
     const t0 = performance.now();
-    const res = core.run_scenario(msg.scenario);
+    // a live re-run (a target or a slider moving) keeps the channels that draw the path alone
+    const res = msg.path ? core.run_scenario_path(msg.scenario) : core.run_scenario(msg.scenario);
     const out = columnsOut(res);
     // time in the worker: parse + run + columns out of wasm (the benchmark's breakdown)
     const workerMs = performance.now() - t0;

@@ -34,7 +34,13 @@ pub enum Keep {
     /// the summary alone (`RunOutput::columns` empty): what a sweep reads. The same summary
     /// as with `Channels`, without building, storing and transposing the rows
     Summary,
+    /// the summary and the channels that draw the path and the car (`PATH_CHANNELS`): what
+    /// the page's live re-runs draw while a target or a slider moves
+    Path,
 }
+
+/// The channels `Keep::Path` records.
+pub const PATH_CHANNELS: [&str; 5] = ["t_s", "x_m", "y_m", "yaw_deg", "steer_deg"];
 
 /// The driver's geometry recorded before its first sample.
 const NO_GEOMETRY: PilotInputs = PilotInputs {
@@ -107,8 +113,15 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
     );
     let end_chans = END_CHANNELS.map(|n| channels::by_name(n).expect("an end-value channel"));
     let n_steps = (sc.duration_s / sc.output_dt_s).round() as usize;
+    let chans: Vec<&Channel> = match keep {
+        Keep::Path => chans
+            .into_iter()
+            .filter(|c| PATH_CHANNELS.contains(&c.name))
+            .collect(),
+        _ => chans,
+    };
     let mut rec = match keep {
-        Keep::Channels => {
+        Keep::Channels | Keep::Path => {
             Columns::new(chans.iter().map(|c| c.name).collect(), n_steps + 1).recorder()
         }
         Keep::Summary => Columns::discarding_recorder(),

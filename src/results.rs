@@ -173,6 +173,9 @@ pub struct Summary {
     /// yaw rate over road-wheel steer at the end (1/s), where the steer is not 0
     #[serde(skip_serializing_if = "Option::is_none")]
     pub yaw_gain_ss_per_s: Option<f64>,
+    /// open-loop steady steer runs: the linear bicycle's U / (L + K U²) at the end speed, 1/s
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub yaw_gain_linear_per_s: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub understeer_gradient_deg_per_g: Option<f64>,
     /// from the linearised car at static loads: K = m/L (b/Cf - a/Cr)

@@ -657,18 +657,24 @@ function drawSweep(key, rows) {
         ['Understeer gradient (deg/g)', pick((s) => s.understeer_gradient_deg_per_g ?? null)],
         ['Max sideslip (deg)', pick((s) => s.max_sideslip_deg)],
       ];
+  // the yaw gain beside the linear bicycle's U / (L + K U²), from the core's summary
+  const linear = path ? null : pick((s) => s.yaw_gain_linear_per_s ?? null);
+  const withTheory = linear?.some((v) => v !== null) && $('sweep-theory').checked;
   for (const [label, y] of sets) {
     const cell = document.createElement('div');
     cell.className = 'plot-cell';
     box.append(cell);
     const r = cell.getBoundingClientRect();
+    const theory = withTheory && label.startsWith('Yaw gain');
+    const series = [{ label: keyLabel }, { label, stroke: RUN_COLORS[0], width: 2, points: { show: true, size: 6 } }];
+    if (theory) series.push({ label: 'linear theory U / (L + K U²)', stroke: '#495057', dash: [5, 4], width: 1.5, points: { show: false } });
     sweepPlots.push(new uPlot({
-      width: Math.max(220, r.width), height: 200, legend: { show: false },
+      width: Math.max(220, r.width), height: 200, legend: { show: theory },
       // a flat series still gets an axis that reads (uPlot gives a zero-height range ticks that all show the same number)
       scales: { x: { time: false }, y: { range: (u, lo, hi) => (hi - lo > 1e-3 * Math.max(1e-9, Math.abs(hi)) ? [lo, hi] : [lo - Math.max(1e-3, Math.abs(lo) * 0.05), hi + Math.max(1e-3, Math.abs(hi) * 0.05)]) } },
-      series: [{ label: keyLabel }, { label, stroke: RUN_COLORS[0], width: 2, points: { show: true, size: 6 } }],
+      series,
       axes: [{ label: keyLabel, size: 40 }, { label, size: 64 }],
-    }, [x, y], cell));
+    }, theory ? [x, y, linear] : [x, y], cell));
   }
 }
 
@@ -733,6 +739,7 @@ async function setupStep(st) {
   loadScenario(app.scenario);
   if (s.plots) {
     plots.choices = s.plots.slice(0, 4);
+    plots.means = new Set(s.means ?? []);
     plots.availKey = null;
   }
   showView(s.view ?? 'plots');
@@ -978,6 +985,7 @@ $('play').onclick = togglePlay;
 $('scrub').oninput = () => setTime(Number($('scrub').value));
 $('speed').onchange = () => (app.speed = Number($('speed').value));
 $('sweep-run').onclick = runSweep;
+$('sweep-theory').onchange = () => window.handsim.lastSweep && drawSweep(window.handsim.lastSweep.key, window.handsim.lastSweep.rows);
 $('sweep-key').oninput = showSweepKeyLabel;
 $('clear-runs').onclick = () => {
   app.runs = [];

@@ -25,6 +25,22 @@ function axis(label, size) {
   return { label, size: size * UI.scale, font: font(11), labelFont: font(12, 'bold'), grid, ticks: grid, stroke: UI.projector ? '#000' : '#495057' };
 }
 
+/** The window of a brake plot's mean, s. */
+const MEAN_WINDOW_S = 0.1;
+
+/** The mean of `y` over the `w` seconds ending at each sample (a running sum). */
+function movingMean(t, y, w) {
+  const out = new Float64Array(y.length);
+  let sum = 0;
+  let j = 0;
+  for (let i = 0; i < y.length; i++) {
+    sum += y[i];
+    while (t[i] - t[j] > w - 1e-9 && j < i) sum -= y[j++];
+    out[i] = sum / (i - j + 1);
+  }
+  return out;
+}
+
 // plotted channel -> the channel of what the driver aims at, drawn with it
 const AIMS = {
   yaw_rate_degps: { channel: 'yaw_rate_ref_degps', label: 'reference' },
@@ -42,6 +58,7 @@ export class PlotPanel {
     this.runs = [];
     this.programmatic = false;
     this.xy = { x: 'lat_acc_mps2', y: 'steer_deg' }; // the handling characteristic
+    this.means = new Set(); // the channels drawn as their mean over MEAN_WINDOW_S
   }
 
   setRuns(runs) {
@@ -67,9 +84,10 @@ export class PlotPanel {
       for (let i = 0; i < t.length; i++) col[i] = i < y.length ? y[i] : null;
       return col;
     };
+    const mean = this.means.has(ch);
     for (const r of runs) {
-      data.push(padded(r.col(ch)));
-      series.push({ label: r.label, stroke: r.color, dash: r.dash, width: UI.scale * (r === this.runs[this.runs.length - 1] ? 2 : 1.25) });
+      data.push(padded(mean ? movingMean(r.col('t_s'), r.col(ch), MEAN_WINDOW_S) : r.col(ch)));
+      series.push({ label: mean ? `${r.label} (${MEAN_WINDOW_S} s mean)` : r.label, stroke: r.color, dash: r.dash, width: UI.scale * (r === this.runs[this.runs.length - 1] ? 2 : 1.25) });
     }
     // a plot also shows what the driver aims at, thin and grey, from the latest run: the
     // reference yaw rate with yaw control, the planned speed with a speed plan
@@ -139,6 +157,24 @@ export class PlotPanel {
       const head = document.createElement('div');
       head.className = 'plot-head';
       head.append(sel, png);
+      if (this.brakeMax(ch)) {
+        // a controller that switches the pressure at every sample draws as a solid block: its
+        // mean over a short window shows the level
+        const lab = document.createElement('label');
+        lab.className = 'plot-mean';
+        const box = document.createElement('input');
+        box.type = 'checkbox';
+        box.dataset.testid = `plot-mean-${k}`;
+        box.checked = this.means.has(ch);
+        box.onchange = () => {
+          if (box.checked) this.means.add(ch);
+          else this.means.delete(ch);
+          this.render();
+        };
+        lab.append(box, ` ${MEAN_WINDOW_S} s mean`);
+        lab.title = `Draw the pressure averaged over ${MEAN_WINDOW_S} s (the controller switches it at every sample)`;
+        head.append(lab);
+      }
       // the values at the cursor, one per run (the hover readout)
       const readout = document.createElement('div');
       readout.className = 'plot-readout';

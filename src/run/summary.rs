@@ -197,6 +197,10 @@ pub fn summarise(
         if delta.abs() > 1e-12 {
             s.yaw_gain_ss_per_s = Some(r.to_radians() / delta);
         }
+        // the linear bicycle's steady yaw gain U / (L + K U²) at the end speed: the theory the
+        // gain is read against (its peak is the characteristic speed)
+        let u_end = speed_end_kmh / 3.6;
+        s.yaw_gain_linear_per_s = Some(u_end / (l + k_lin * u_end * u_end));
         if ay.abs() > 1e-6 {
             let u = speed_end_kmh / 3.6;
             s.understeer_gradient_deg_per_g =

@@ -91,8 +91,9 @@ no driver: Stanley) and follows the lanes' centre lines (a point every 5 m or le
 a spline through them). Cones stand along both edges of every gate at most 1 m apart; a cone is
 hit when a tyre's outer edge at the cone's x lies beyond its edge. `cones_hit`, and pass with
 none hit, the last gate passed and control kept. `--param search_to_kmh=V` also finds
-`max_passing_speed_kmh`, the highest entry speed on a `search_step_kmh` (2.5) grid up to which
-every run passes. Deviations: the speed is held (the standards release the throttle at lane 1 in
+`max_passing_speed_kmh`, the highest entry speed on a `search_step_kmh` (2.5) grid from
+`search_from_kmh` (30) up to which every run passes, the runs in batches of one per core; the
+page's Tests tab searches the same grid to 150 km/h on its workers. Deviations: the speed is held (the standards release the throttle at lane 1 in
 3888-2); the cone spacing is ours.
 
 ## sine-with-dwell: the ESC test (FMVSS 126, UN R140 / GTR 8)

@@ -510,12 +510,17 @@ function fileLoader(input, apply) {
 // further core, made at the first sweep), the values dealt round-robin so that a speed sweep's
 // slow low speeds are spread over all; the rows come back in the order of the values.
 let sweepHelpers = null;
-async function sweepOnWorkers(scenarioText, key, values, onProgress = () => {}) {
+/** The page's workers: the main one and up to three helpers (one per further core). */
+function pageWorkers() {
   if (!sweepHelpers) {
     const extra = Math.max(0, Math.min(3, (navigator.hardwareConcurrency || 2) - 1));
     sweepHelpers = Array.from({ length: extra }, () => new SimBridge());
   }
-  const bridges = [bridge, ...sweepHelpers].slice(0, Math.max(1, values.length));
+  return [bridge, ...sweepHelpers];
+}
+
+async function sweepOnWorkers(scenarioText, key, values, onProgress = () => {}) {
+  const bridges = pageWorkers().slice(0, Math.max(1, values.length));
   const k = bridges.length;
   const parts = bridges.map((_, w) => values.filter((_, i) => i % k === w));
   const done = new Array(k).fill(0);
@@ -771,7 +776,7 @@ function showView(name) {
   }
   if (name === 'plots') plots.resize();
   if (name === 'tests' && !app.testsPanel) {
-    app.testsPanel = new TestsPanel($('view-tests'), bridge, { tests: app.tests, scenario: () => app.scenario, status: setStatus });
+    app.testsPanel = new TestsPanel($('view-tests'), bridge, { tests: app.tests, scenario: () => app.scenario, status: setStatus, workers: pageWorkers });
   }
   if (name === 'drivers' && !$('compare-kinds').querySelector('input')) {
     const legend = $('compare-kinds').querySelector('legend');

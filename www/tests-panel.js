@@ -43,12 +43,16 @@ const SHOWN = {
   ],
 };
 
+/** The lane-change speed search's grid: from, to, step (km/h). */
+const SEARCH_KMH = [30, 150, 2.5];
+
 export class TestsPanel {
   /** root: the tab's element; bridge: the worker; tests: [{name, label}] from the core;
    * scenario(): the current scenario object; status(text, kind): the page's status line */
-  constructor(root, bridge, { tests, scenario, status }) {
+  constructor(root, bridge, { tests, scenario, status, workers = () => [bridge] }) {
     this.root = root;
     this.bridge = bridge;
+    this.workers = workers;
     this.tests = tests;
     this.scenario = scenario;
     this.status = status;
@@ -93,12 +97,44 @@ export class TestsPanel {
   params(name) {
     const p = {};
     if (name === 'sine-with-dwell' && this.esc.box.checked) p.esc = 1;
-    if (name.startsWith('iso3888') && this.search.box.checked) p.search_to_kmh = 150;
     return p;
   }
 
   async request(name, params) {
-    return this.bridge.request('handlingTest', { name, scenario: JSON.stringify(this.scenario()), params });
+    const res = await this.bridge.request('handlingTest', { name, scenario: JSON.stringify(this.scenario()), params });
+    if (name.startsWith('iso3888') && this.search.box.checked) {
+      res.outcome.metrics.max_passing_speed_kmh = await this.searchSpeed(name);
+    }
+    return res;
+  }
+
+  /** The highest entry speed up to which the lane change passes at every speed of the grid
+   * (SEARCH_KMH, as `handsim test --param search_to_kmh=150`), the speeds spread over the
+   * page's workers. */
+  async searchSpeed(name) {
+    const [from, to, step] = SEARCH_KMH;
+    const speeds = [];
+    for (let i = 0; from + i * step <= to + 1e-9; i++) speeds.push(from + i * step);
+    const bridges = this.workers();
+    const base = this.scenario();
+    const verdicts = await Promise.all(
+      bridges.map(async (b, w) => {
+        const mine = speeds.filter((_, i) => i % bridges.length === w);
+        const out = [];
+        for (const v of mine) {
+          const res = await b.request('handlingTest', { name, scenario: JSON.stringify({ ...base, speed_kmh: v }), params: {} });
+          out.push([v, res.outcome.pass === true]);
+        }
+        return out;
+      }),
+    );
+    const pass = new Map(verdicts.flat());
+    let best = null;
+    for (const v of speeds) {
+      if (!pass.get(v)) break;
+      best = v;
+    }
+    return best;
   }
 
   async runOne(name) {

@@ -47,6 +47,22 @@ test('the Tests tab runs the step steer and the sine with dwell as handsim test 
   assert.deepEqual(errors, []);
 });
 
+test("the lane change's speed search on the page's workers finds handsim test's highest passing speed", async () => {
+  const scenario = JSON.parse(fs.readFileSync(PRESET, 'utf8'));
+  const { page, errors } = await openPage(env.browser, `${env.srv.url}#s=${b64url(scenario)}`);
+  await waitStatus(page, 'done');
+  await page.click('[data-testid=tab-tests]');
+  await page.check('[data-testid=test-search]');
+  await page.selectOption('[data-testid=test-name]', 'iso3888-1');
+  await page.click('[data-testid=test-run]');
+  await page.waitForFunction(() => window.handsim.lastTests?.results?.[0]?.name === 'iso3888-1' && document.querySelector('[data-testid=status]').textContent === 'done', null, { timeout: 60000 });
+  const got = await page.evaluate(() => window.handsim.lastTests.results[0].outcome.metrics.max_passing_speed_kmh);
+  const want = cliTest('iso3888-1', ['search_to_kmh=150']).metrics.max_passing_speed_kmh;
+  assert.equal(got, want);
+  assert.ok(got > 45, `${got}`);
+  assert.deepEqual(errors, []);
+});
+
 test('Run all gives the scorecard of every test, the sine with dwell with the ESC off and on', async () => {
   const scenario = JSON.parse(fs.readFileSync(PRESET, 'utf8'));
   const { page, errors } = await openPage(env.browser, `${env.srv.url}#s=${b64url(scenario)}`);

@@ -5,7 +5,7 @@
 
 use crate::results::{format_float, Summary};
 use crate::scenario::schema::{schema, IfAbsent};
-use crate::scenario::{apply_set, Scenario, ScenarioError};
+use crate::scenario::{apply_set, root_with_sets, Scenario, ScenarioError};
 use serde_json::Value;
 
 /// The scenario object `root` with `driver.kind = kind`, without the driver keys that do not
@@ -54,15 +54,7 @@ pub fn prune_driver(root: &mut Value) {
 /// The scenario of one driver of a comparison, from scenario JSON text and its `--set`
 /// assignments.
 pub fn scenario_for(text: &str, sets: &[String], kind: &str) -> Result<Scenario, ScenarioError> {
-    let mut root: Value = serde_json::from_str(text)
-        .map_err(|e| ScenarioError(format!("scenario is not valid JSON: {e}")))?;
-    if !root.is_object() {
-        return Err(ScenarioError("scenario must be a JSON object".into()));
-    }
-    for s in sets {
-        apply_set(&mut root, s)?;
-    }
-    Scenario::from_value(with_driver(root, kind)?)
+    Scenario::from_value(with_driver(root_with_sets(text, sets)?, kind)?)
 }
 
 /// The comparison table as CSV: column `driver` first, then every scalar key of the summaries

@@ -182,6 +182,15 @@ fn read_text(path: &str, kind: &str) -> Result<String, Fail> {
     }
 }
 
+/// The `--set KEY=VALUE` assignments among the flags, in order.
+fn set_flags(flags: &[(String, String)]) -> Vec<String> {
+    flags
+        .iter()
+        .filter(|f| f.0 == "--set")
+        .map(|f| f.1.clone())
+        .collect()
+}
+
 fn clock() -> impl Fn() -> f64 {
     let t0 = Instant::now();
     move || t0.elapsed().as_secs_f64() * 1e3
@@ -195,11 +204,7 @@ fn cmd_run(args: &[String]) -> Result<(), Fail> {
         )));
     };
     let text = read_text(path, "scenarios")?;
-    let sets: Vec<String> = flags
-        .iter()
-        .filter(|f| f.0 == "--set")
-        .map(|f| f.1.clone())
-        .collect();
+    let sets = set_flags(&flags);
     let out = handsim_core::run_json(&text, &sets, &clock())?;
     if let Some((_, p)) = flags.iter().find(|f| f.0 == "--out") {
         std::fs::write(p, out.columns.to_csv())
@@ -239,11 +244,7 @@ fn cmd_test(args: &[String]) -> Result<(), Fail> {
         )));
     };
     let text = read_text(path, "scenarios")?;
-    let sets: Vec<String> = flags
-        .iter()
-        .filter(|f| f.0 == "--set")
-        .map(|f| f.1.clone())
-        .collect();
+    let sets = set_flags(&flags);
     let params = flags
         .iter()
         .filter(|f| f.0 == "--param")
@@ -299,11 +300,7 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
         .rfind(|f| f.0 == "--out")
         .map(|f| f.1.clone())
         .ok_or_else(|| Fail("tune needs --out TUNED.fis".into()))?;
-    let sets: Vec<String> = flags
-        .iter()
-        .filter(|f| f.0 == "--set")
-        .map(|f| f.1.clone())
-        .collect();
+    let sets = set_flags(&flags);
     let mut scenarios = Vec::new();
     for p in &pos {
         let mut these = sets.clone();
@@ -412,11 +409,7 @@ fn cmd_compare(args: &[String]) -> Result<(), Fail> {
             kinds.join(",")
         )));
     }
-    let sets: Vec<String> = flags
-        .iter()
-        .filter(|f| f.0 == "--set")
-        .map(|f| f.1.clone())
-        .collect();
+    let sets = set_flags(&flags);
     // every scenario is checked before the first run
     let scenarios = kinds
         .iter()
@@ -470,11 +463,7 @@ fn cmd_sweep(args: &[String]) -> Result<(), Fail> {
     if n > 100_000 {
         return Err(Fail(format!("--vary gives {n} runs; at most 100000")));
     }
-    let sets: Vec<String> = flags
-        .iter()
-        .filter(|f| f.0 == "--set")
-        .map(|f| f.1.clone())
-        .collect();
+    let sets = set_flags(&flags);
     // The runs are independent: spread over the machine's cores (--jobs), every thread taking
     // every k-th value (the slow low speeds of a speed sweep are spread too); rows are printed
     // in order as soon as each is ready, and the first failing run stops the sweep

@@ -1,7 +1,7 @@
 //! One point of a parameter sweep: the base scenario with one key set to a value. The CLI's
 //! `handsim sweep`, the page's Sweep tab and Python run the same points through this.
 
-use crate::scenario::{apply_set, Scenario, ScenarioError, MAX_DURATION_S};
+use crate::scenario::{apply_set, root_with_sets, Scenario, ScenarioError, MAX_DURATION_S};
 use serde_json::Value;
 
 /// The scenario of the sweep point `key = value`, from scenario JSON text and its `--set`
@@ -13,14 +13,7 @@ pub fn point(
     key: &str,
     value: f64,
 ) -> Result<Scenario, ScenarioError> {
-    let mut root: Value = serde_json::from_str(text)
-        .map_err(|e| ScenarioError(format!("scenario is not valid JSON: {e}")))?;
-    if !root.is_object() {
-        return Err(ScenarioError("scenario must be a JSON object".into()));
-    }
-    for s in sets {
-        apply_set(&mut root, s)?;
-    }
+    let mut root = root_with_sets(text, sets)?;
     let base_speed = root.get("speed_kmh").and_then(Value::as_f64);
     let base_duration = root.get("duration_s").and_then(Value::as_f64);
     let is_path = root.pointer("/manoeuvre/kind").and_then(Value::as_str) == Some("path");

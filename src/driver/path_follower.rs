@@ -40,6 +40,23 @@ impl CarPose {
     }
 }
 
+/// A car 2.5 m long between the axles (a = 1, b = 1.5) at a pose, with no lateral velocity or
+/// yaw rate: what the laws' tests steer.
+#[cfg(test)]
+pub(crate) fn test_car(x: f64, y: f64, yaw: f64, u: f64) -> CarPose {
+    CarPose {
+        x_m: x,
+        y_m: y,
+        yaw_rad: yaw,
+        u_mps: u,
+        v_mps: 0.0,
+        yaw_rate_radps: 0.0,
+        a_m: 1.0,
+        b_m: 1.5,
+        wheelbase_m: 2.5,
+    }
+}
+
 /// A steering law: the road-wheel angle it asks for (before the driver's limits).
 pub trait SteeringLaw: Send {
     fn road_wheel_angle_rad(&mut self, car: &CarPose, path: &ReferencePath) -> f64;

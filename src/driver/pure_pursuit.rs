@@ -39,21 +39,8 @@ impl SteeringLaw for PurePursuit {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::driver::path_follower::test_car as car;
     use crate::driver::reference_path::PathShape;
-
-    fn car(x: f64, y: f64, yaw: f64, u: f64) -> CarPose {
-        CarPose {
-            x_m: x,
-            y_m: y,
-            yaw_rad: yaw,
-            u_mps: u,
-            v_mps: 0.0,
-            yaw_rate_radps: 0.0,
-            a_m: 1.0,
-            b_m: 1.5,
-            wheelbase_m: 2.5,
-        }
-    }
 
     /// Heading along a straight path 1 m to its right: the goal on the path at Ld from the rear
     /// axle is 1 m to the left, sin α = 1/Ld, so δ = atan(2 L / Ld²).

@@ -40,21 +40,8 @@ impl SteeringLaw for Stanley {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::driver::path_follower::test_car as car;
     use crate::driver::reference_path::PathShape;
-
-    fn car(x: f64, y: f64, yaw: f64, u: f64) -> CarPose {
-        CarPose {
-            x_m: x,
-            y_m: y,
-            yaw_rad: yaw,
-            u_mps: u,
-            v_mps: 0.0,
-            yaw_rate_radps: 0.0,
-            a_m: 1.0,
-            b_m: 1.5,
-            wheelbase_m: 2.5,
-        }
-    }
 
     /// CG 0.5 m left of a path along +x, heading 10 deg to the left: the front axle is
     /// 0.5 + a sin 10° left, θe = -10°, δ = -10° + atan(-k (0.5 + a sin 10°) / (ks + U)).

@@ -91,8 +91,8 @@ pub fn cones(g: &[Gate; 3]) -> Vec<[f64; 2]> {
     c
 }
 
-/// The outer edges of the four tyres over a run: for each wheel, (x, y) at every sample.
-fn tyre_edges(o: &RunOutput, base: &Base) -> Vec<Vec<[f64; 2]>> {
+/// The outer edges of the four tyres over a run: for each wheel, its x and its y at every sample.
+fn tyre_edges(o: &RunOutput, base: &Base) -> Vec<(Vec<f64>, Vec<f64>)> {
     let v = &base.vehicle;
     let (x, y, yaw) = (col(o, "x_m"), col(o, "y_m"), col(o, "yaw_deg"));
     let half_tyre = TYRE_WIDTH_M / 2.0;
@@ -108,9 +108,9 @@ fn tyre_edges(o: &RunOutput, base: &Base) -> Vec<Vec<[f64; 2]>> {
             (0..x.len())
                 .map(|i| {
                     let (s, c) = crate::math::sin_cos(yaw[i].to_radians());
-                    [x[i] + dx * c - dy * s, y[i] + dx * s + dy * c]
+                    (x[i] + dx * c - dy * s, y[i] + dx * s + dy * c)
                 })
-                .collect()
+                .unzip()
         })
         .collect()
 }
@@ -120,7 +120,7 @@ pub const TYRE_WIDTH_M: f64 = 0.2;
 
 /// The cones the wheels' outer edges pass beyond: a cone is hit when a wheel edge at the
 /// cone's x lies outside the cone's lane edge.
-fn hits(edges: &[Vec<[f64; 2]>], g: &[Gate; 3], cones: &[[f64; 2]]) -> Vec<usize> {
+fn hits(edges: &[(Vec<f64>, Vec<f64>)], g: &[Gate; 3], cones: &[[f64; 2]]) -> Vec<usize> {
     let mut hit = Vec::new();
     for (k, c) in cones.iter().enumerate() {
         let gate = g
@@ -128,12 +128,9 @@ fn hits(edges: &[Vec<[f64; 2]>], g: &[Gate; 3], cones: &[[f64; 2]]) -> Vec<usize
             .find(|gt| c[0] >= gt.x0_m - 1e-9 && c[0] <= gt.x1_m + 1e-9)
             .expect("a cone of a gate");
         let right_edge = (c[1] - gate.right_m).abs() < 1e-9;
-        let passes_beyond = edges.iter().any(|e| {
-            let xs: Vec<f64> = e.iter().map(|q| q[0]).collect();
-            let ys: Vec<f64> = e.iter().map(|q| q[1]).collect();
+        let passes_beyond = edges.iter().any(|(xs, ys)| {
             // x increases along a lane change (a car that turns back is already out)
-            value_at(&xs, &ys, c[0])
-                .is_some_and(|yy| if right_edge { yy < c[1] } else { yy > c[1] })
+            value_at(xs, ys, c[0]).is_some_and(|yy| if right_edge { yy < c[1] } else { yy > c[1] })
         });
         if passes_beyond {
             hit.push(k);

@@ -161,14 +161,7 @@ pub struct Base {
 
 impl Base {
     pub fn new(text: &str, sets: &[String]) -> Result<Base, String> {
-        let mut root: Value =
-            serde_json::from_str(text).map_err(|e| format!("scenario is not valid JSON: {e}"))?;
-        if !root.is_object() {
-            return Err("scenario must be a JSON object".into());
-        }
-        for s in sets {
-            apply_set(&mut root, s).map_err(|e| e.0)?;
-        }
+        let mut root = crate::scenario::root_with_sets(text, sets).map_err(|e| e.0)?;
         // the driver (the path tests drive with it) is checked where a test uses it: an
         // open-loop scenario may carry one for them
         let driver = root.as_object_mut().and_then(|o| o.remove("driver"));

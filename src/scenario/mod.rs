@@ -171,18 +171,23 @@ fn resolve_named(v: &mut Value) -> R<()> {
     Ok(())
 }
 
+/// Scenario JSON text as an object with `--set` assignments applied (not yet validated).
+pub fn root_with_sets(text: &str, sets: &[String]) -> R<Value> {
+    let mut root: Value = serde_json::from_str(text)
+        .map_err(|e| ScenarioError(format!("scenario is not valid JSON: {e}")))?;
+    if !root.is_object() {
+        return err("scenario must be a JSON object");
+    }
+    for s in sets {
+        apply_set(&mut root, s)?;
+    }
+    Ok(root)
+}
+
 impl Scenario {
     /// Parses scenario JSON text, applies `--set` assignments, resolves presets and validates.
     pub fn from_json(text: &str, sets: &[String]) -> R<Scenario> {
-        let mut root: Value = serde_json::from_str(text)
-            .map_err(|e| ScenarioError(format!("scenario is not valid JSON: {e}")))?;
-        if !root.is_object() {
-            return err("scenario must be a JSON object");
-        }
-        for s in sets {
-            apply_set(&mut root, s)?;
-        }
-        Self::from_value(root)
+        Self::from_value(root_with_sets(text, sets)?)
     }
 
     /// Validates a scenario object: every problem at once, or the checked scenario.

@@ -33,6 +33,8 @@ pub struct Sample<'a> {
     pub sideslip_rad: f64,
     /// the speed the driver holds (the speed plan's at the car, else speed_kmh), m/s
     pub target_speed_mps: f64,
+    /// the length of the centre of gravity's track since the start, summed over output steps, m
+    pub distance_m: f64,
 }
 
 impl Sample<'_> {
@@ -234,6 +236,13 @@ fn body_channels() -> Vec<Channel> {
             "Aligning moment, all tyres",
             ANY,
             |s, _| s.aux.aligning_moment_nm,
+        ),
+        ch(
+            "distance_travelled_m",
+            "m",
+            "Distance travelled",
+            ANY,
+            |s, _| s.distance_m,
         ),
     ]
 }

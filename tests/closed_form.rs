@@ -172,6 +172,36 @@ fn zero_steer_drives_straight() {
         assert!(o.columns.get("y_m").unwrap().iter().all(|y| *y == 0.0));
         let x = *o.columns.get("x_m").unwrap().last().unwrap();
         assert!((x - 40.0 / 3.6 * 4.0).abs() < 1e-9, "{x}");
+        let d = *o
+            .columns
+            .get("distance_travelled_m")
+            .unwrap()
+            .last()
+            .unwrap();
+        assert!((d - 40.0 / 3.6 * 4.0).abs() < 1e-9, "{d}");
+    }
+}
+
+/// On a turn the distance travelled is the integral of the speed over ground, hypot(U, V): the
+/// channel sums chords, short of the arcs by θ²/24 per step (θ = r dt, about 1e-3 rad here),
+/// and the trapezoid rule below is second order, so 1e-5 of the length holds both.
+#[test]
+fn distance_travelled_is_the_integral_of_speed_over_ground() {
+    for model in ["2dof", "4dof"] {
+        let sc = Scenario::from_json(carsimed(), &[format!("model={model}")]).unwrap();
+        let o = run(&sc, &clock);
+        let c = |n: &str| o.columns.get(n).unwrap();
+        let (t, u, v) = (c("t_s"), c("speed_kmh"), c("lat_vel_mps"));
+        let speed: Vec<f64> = u.iter().zip(v).map(|(u, v)| (u / 3.6).hypot(*v)).collect();
+        let integral: f64 = (1..t.len())
+            .map(|i| 0.5 * (speed[i] + speed[i - 1]) * (t[i] - t[i - 1]))
+            .sum();
+        let d = *c("distance_travelled_m").last().unwrap();
+        assert!(
+            (d - integral).abs() < 1e-5 * integral,
+            "{model}: {d} against {integral}"
+        );
+        assert_eq!(d, o.summary.distance_m, "{model}: the summary's distance");
     }
 }
 

@@ -747,6 +747,7 @@ async function setupStep(st) {
     plots.means = new Set(s.means ?? []);
     plots.availKey = null;
   }
+  plots.xKey = $('plot-x').value = s.plotX ?? 't_s';
   showView(s.view ?? 'plots');
   await runNow();
   if (s.compare) await runCompare();
@@ -980,6 +981,10 @@ function setDisplay(scale) {
 }
 
 $('run').onclick = runNow;
+$('plot-x').onchange = () => {
+  plots.xKey = $('plot-x').value;
+  plots.render();
+};
 $('display').onchange = () => setDisplay(Number($('display').value));
 $('share').onclick = share;
 $('export-csv').onclick = exportCsv;

@@ -41,6 +41,47 @@ function movingMean(t, y, w) {
   return out;
 }
 
+/** What the plots can be drawn against: the channel and the axis label. */
+export const X_AXES = {
+  t_s: 'time (s)',
+  distance_travelled_m: 'distance travelled (m)',
+};
+
+/** y at x by linear interpolation in a non-decreasing xs (clamped at its ends). */
+function interpAt(xs, ys, x) {
+  const n = xs.length;
+  if (!n) return NaN;
+  if (x <= xs[0]) return ys[0];
+  if (x >= xs[n - 1]) return ys[n - 1];
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (xs[mid] <= x) lo = mid;
+    else hi = mid;
+  }
+  const dx = xs[hi] - xs[lo];
+  return dx > 0 ? ys[lo] + ((ys[hi] - ys[lo]) * (x - xs[lo])) / dx : ys[hi];
+}
+
+/** Column y over the run's own xs, resampled at grid (null beyond the run's last x). */
+function resample(xs, ys, grid) {
+  const out = new Array(grid.length);
+  const last = xs[xs.length - 1];
+  let j = 0;
+  for (let i = 0; i < grid.length; i++) {
+    const g = grid[i];
+    if (!(g <= last)) {
+      out[i] = null;
+      continue;
+    }
+    while (j < xs.length - 2 && xs[j + 1] <= g) j++;
+    const dx = xs[j + 1] - xs[j];
+    out[i] = dx > 0 && g > xs[j] ? ys[j] + ((ys[j + 1] - ys[j]) * (g - xs[j])) / dx : ys[j];
+  }
+  return out;
+}
+
 // plotted channel -> the channel of what the driver aims at, drawn with it
 const AIMS = {
   yaw_rate_degps: { channel: 'yaw_rate_ref_degps', label: 'reference' },
@@ -59,6 +100,28 @@ export class PlotPanel {
     this.programmatic = false;
     this.xy = { x: 'lat_acc_mps2', y: 'steer_deg' }; // the handling characteristic
     this.means = new Set(); // the channels drawn as their mean over MEAN_WINDOW_S
+    this.xKey = 't_s'; // a key of X_AXES
+  }
+
+  /** The run whose x column is the plots' x axis: the one that goes furthest along it. */
+  xRun(runs) {
+    const end = (r) => {
+      const c = r.col(this.xKey);
+      return c.length ? c[c.length - 1] : -Infinity;
+    };
+    return runs.reduce((a, r) => (!a || end(r) > end(a) ? r : a), null);
+  }
+
+  /** The x value at time t on the axis run (t itself on a time axis). */
+  xAt(t) {
+    const r = this.axisRun;
+    return this.xKey === 't_s' || !r ? t : interpAt(r.col('t_s'), r.col(this.xKey), t);
+  }
+
+  /** The time at x on the axis run. */
+  tAt(x) {
+    const r = this.axisRun;
+    return this.xKey === 't_s' || !r ? x : interpAt(r.col(this.xKey), r.col('t_s'), x);
   }
 
   setRuns(runs) {
@@ -70,23 +133,26 @@ export class PlotPanel {
     else this.render();
   }
 
-  /** Data and series of plot `ch` for the current runs, on the longest run's time base. */
+  /** Data and series of plot `ch` for the current runs, on the axis run's x column. */
   plotData(ch) {
-    // uPlot needs one x array; runs shorter than the longest are padded with nulls
-    const runs = this.runs.filter((r) => r.names.includes(ch));
-    const longest = runs.reduce((a, r) => (!a || r.col('t_s').length > a.col('t_s').length ? r : a), null);
-    const t = longest ? longest.col('t_s') : new Float64Array(0);
-    const data = [t];
+    // uPlot needs one x array: against time, shorter runs are padded with nulls; against
+    // distance, every run is resampled at the axis run's distances
+    const runs = this.runs.filter((r) => r.names.includes(ch) && r.names.includes(this.xKey));
+    const axisRun = this.xRun(runs);
+    this.axisRun = axisRun ?? this.axisRun;
+    const x = axisRun ? axisRun.col(this.xKey) : new Float64Array(0);
+    const data = [x];
     const series = [];
-    const padded = (y) => {
-      if (y.length >= t.length) return y;
-      const col = new Array(t.length);
-      for (let i = 0; i < t.length; i++) col[i] = i < y.length ? y[i] : null;
+    const padded = (r, y) => {
+      if (this.xKey !== 't_s') return r === axisRun ? y : resample(r.col(this.xKey), y, x);
+      if (y.length >= x.length) return y;
+      const col = new Array(x.length);
+      for (let i = 0; i < x.length; i++) col[i] = i < y.length ? y[i] : null;
       return col;
     };
     const mean = this.means.has(ch);
     for (const r of runs) {
-      data.push(padded(mean ? movingMean(r.col('t_s'), r.col(ch), MEAN_WINDOW_S) : r.col(ch)));
+      data.push(padded(r, mean ? movingMean(r.col('t_s'), r.col(ch), MEAN_WINDOW_S) : r.col(ch)));
       series.push({ label: mean ? `${r.label} (${MEAN_WINDOW_S} s mean)` : r.label, stroke: r.color, dash: r.dash, width: UI.scale * (r === this.runs[this.runs.length - 1] ? 2 : 1.25) });
     }
     // a plot also shows what the driver aims at, thin and grey, from the latest run: the
@@ -94,7 +160,7 @@ export class PlotPanel {
     const latest = runs[runs.length - 1];
     const aim = AIMS[ch];
     if (aim && latest?.names.includes(aim.channel)) {
-      data.push(padded(latest.col(aim.channel)));
+      data.push(padded(latest, latest.col(aim.channel)));
       series.push({ label: `${aim.label} (run ${latest.n})`, stroke: '#495057', dash: [4, 3], width: UI.scale });
     }
     return { data, series };
@@ -187,7 +253,7 @@ export class PlotPanel {
       this.plots.push(this.makePlot(holder, ch));
       // the plot's text alternative
       holder.setAttribute('role', 'img');
-      holder.setAttribute('aria-label', `${CHANNELS[ch] ?? ch} against time, ${this.runs.length} run${this.runs.length === 1 ? '' : 's'}`);
+      holder.setAttribute('aria-label', `${CHANNELS[ch] ?? ch} against ${X_AXES[this.xKey].replace(/ \(.*\)$/, '')}, ${this.runs.length} run${this.runs.length === 1 ? '' : 's'}`);
     });
     const xy = document.createElement('div');
     xy.className = 'plot-cell xy';
@@ -199,7 +265,7 @@ export class PlotPanel {
 
   makePlot(holder, ch) {
     const { data, series: ys } = this.plotData(ch);
-    const series = [{ label: 't (s)' }, ...ys];
+    const series = [{ label: X_AXES[this.xKey] }, ...ys];
     const rect = holder.getBoundingClientRect();
     const opts = {
       width: Math.max(200, rect.width || 320),
@@ -208,7 +274,7 @@ export class PlotPanel {
       legend: { show: false },
       cursor: { y: false, sync: { key: this.sync.key }, drag: { x: true, y: false } },
       scales: { x: { time: false }, y: this.brakeMax(ch) ? { range: [0, 1.05 * this.brakeMax(ch)] } : {} },
-      axes: [axis('time (s)', 36), axis(CHANNELS[ch] ?? ch, 56)],
+      axes: [axis(X_AXES[this.xKey], 36), axis(CHANNELS[ch] ?? ch, 56)],
       hooks: {
         // a brake pressure plot marks the pressure limit (the controller's "fraction of the maximum")
         draw: [
@@ -240,10 +306,12 @@ export class PlotPanel {
                 const v = u.data[k + 1][i];
                 return v == null ? '' : `<span style="color:${sr._stroke ?? sr.stroke}">${sr.label.split(':')[0]}: ${fmt(v)}</span>`;
               });
-              holder.readout.innerHTML = `t ${fmt(u.data[0][i])} s · ${vals.filter(Boolean).join(' · ')}`;
+              const xName = this.xKey === 't_s' ? 't' : 'distance';
+              const xUnit = this.xKey === 't_s' ? 's' : 'm';
+              holder.readout.innerHTML = `${xName} ${fmt(u.data[0][i])} ${xUnit} · ${vals.filter(Boolean).join(' · ')}`;
             }
             if (this.programmatic || i == null || u.cursor.left < 0) return;
-            const tt = u.posToVal(u.cursor.left, 'x');
+            const tt = this.tAt(u.posToVal(u.cursor.left, 'x'));
             if (Number.isFinite(tt)) this.onScrub(tt);
           },
         ],
@@ -262,7 +330,7 @@ export class PlotPanel {
     try {
       for (const u of this.plots) {
         if (!u.data[0].length) continue;
-        const left = u.valToPos(t, 'x');
+        const left = u.valToPos(this.xAt(t), 'x');
         u.setCursor({ left, top: 10 }, false);
       }
     } finally {

@@ -40,7 +40,14 @@ pub enum Keep {
 }
 
 /// The channels `Keep::Path` records.
-pub const PATH_CHANNELS: [&str; 5] = ["t_s", "x_m", "y_m", "yaw_deg", "steer_deg"];
+pub const PATH_CHANNELS: [&str; 6] = [
+    "t_s",
+    "x_m",
+    "y_m",
+    "yaw_deg",
+    "steer_deg",
+    "distance_travelled_m",
+];
 
 /// The driver's geometry recorded before its first sample.
 const NO_GEOMETRY: PilotInputs = PilotInputs {
@@ -223,6 +230,7 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
                 .or(esc.as_ref().map(|e| e.reference())),
             sideslip_rad: beta,
             target_speed_mps,
+            distance_m: progress.distance_m,
         };
         record(&mut rec, &chans, &end_chans, &sample, &mut tally);
         tally_sample(&mut tally, &aux, &x, beta, &controls, has_brakes);

@@ -454,3 +454,54 @@ test('dragging a target re-drives the car live: paths drawn during the drag, the
   compareSummaries(summary, native(scenario).summary, 1e-9);
   assert.deepEqual(errors, []);
 });
+
+test('plots against distance travelled: runs at two speeds on one distance axis, each at its own distance', async () => {
+  const { page, errors } = await openPage(env.browser, env.srv.url);
+  await waitStatus(page, 'ready');
+  await page.click('[data-testid=run]');
+  await waitStatus(page, 'done');
+  await page.fill('#p-speed_kmh', '55');
+  await page.click('[data-testid=run]');
+  await page.waitForFunction(() => window.handsim.app.runs.length === 2 && document.querySelector('[data-testid=status]').textContent === 'done');
+  await page.selectOption('[data-testid=plot-x]', 'distance_travelled_m');
+  const got = await page.evaluate(() => {
+    const { app, plots } = window.handsim;
+    const u = plots.plots[0];
+    const ch = plots.choices[0];
+    const cols = app.runs.map((r) => ({ d: [...r.col('distance_travelled_m')], t: [...r.col('t_s')], y: [...r.col(ch)] }));
+    return { x: [...u.data[0]], ys: u.data.slice(1, 3).map((c) => [...c]), cols, label: u.axes[0].label };
+  });
+  assert.equal(got.label, 'distance travelled (m)');
+  // the x axis is the distances of the run that drives furthest; each run's values are its own
+  // at that distance (linear interpolation between its samples, written here again)
+  const far = got.cols[0].d.at(-1) > got.cols[1].d.at(-1) ? 0 : 1;
+  assert.deepEqual(got.x, got.cols[far].d);
+  const at = (xs, ys, x) => {
+    const j = xs.findIndex((v) => v >= x);
+    if (j <= 0) return ys[Math.max(j, 0)];
+    return ys[j - 1] + ((ys[j] - ys[j - 1]) * (x - xs[j - 1])) / (xs[j] - xs[j - 1]);
+  };
+  for (const k of [0, 1]) {
+    const { d, y } = got.cols[k];
+    let checked = 0;
+    got.x.forEach((x, i) => {
+      if (i % 97 || x > d.at(-1)) return;
+      assert.ok(Math.abs(got.ys[k][i] - at(d, y, x)) <= 1e-9 * Math.max(1, Math.abs(y[0])), `run ${k + 1} at ${x} m`);
+      checked++;
+    });
+    assert.ok(checked > 5, `run ${k + 1}: ${checked} points checked`);
+    // beyond its own last distance a run draws nothing
+    got.x.forEach((x, i) => x > d.at(-1) && assert.equal(got.ys[k][i], null));
+  }
+  // the playback cursor stands at the distance the furthest run had reached at that time
+  const cur = await page.evaluate(() => {
+    const { plots, app } = window.handsim;
+    plots.setTime(5);
+    const u = plots.plots[0];
+    return { x: u.posToVal(u.cursor.left, 'x') };
+  });
+  const { d, t } = got.cols[far];
+  assert.ok(Math.abs(cur.x - at(t, d, 5)) < 0.02 * at(t, d, 5), `cursor at ${cur.x} m against ${at(t, d, 5)} m`);
+  await shot(page, 'plots-distance.png');
+  assert.deepEqual(errors, []);
+});

@@ -116,15 +116,16 @@ fn target_advance(w: &mut String) -> Result<(), String> {
         w,
         "\n## The target-advance rule (`driver.target_advance`) on Table 5.2\n"
     );
-    let _ = writeln!(w, "\"behind\" (the default, 5.3.1 as printed): a target is passed once it is reached or behind the car, which can pass several at once. \"crossing\": the current target only, once reached or once the car crosses the line through it square to the segment leading to it. Both columns are computed by this report.\n");
+    let _ = writeln!(w, "\"behind\" (5.3.1 as printed): a target is passed once it is reached or behind the car, which can pass several at once. \"crossing\" (the default): the current target only, once reached or once the car crosses the line through it square to the segment leading to it. Both columns are computed by this report.\n");
     let _ = writeln!(w, "| speed | model | thesis distance (m) | behind | diff | targets hit (skipped) | crossing | diff | targets hit (skipped) |");
     let _ = writeln!(w, "|---|---|---|---|---|---|---|---|---|");
+    let behind = ["driver.target_advance=behind".to_string()];
     let crossing = ["driver.target_advance=crossing".to_string()];
     let mut mean = [0.0f64; 2];
     for &(v, d2, _, d4, _) in TABLE_5_2 {
         for (m, d) in [("2dof", d2), ("4dof", d4)] {
             let name = format!("fs-table-5-1-{}-{m}", kmh(v));
-            let a = run_preset(&name, &[])?;
+            let a = run_preset(&name, &behind)?;
             let b = run_preset(&name, &crossing)?;
             let cell =
                 |o: &RunOutput| format!("{} ({})", hits(o), o.summary.targets_skipped.unwrap_or(0));
@@ -141,7 +142,38 @@ fn target_advance(w: &mut String) -> Result<(), String> {
             );
         }
     }
-    let _ = writeln!(w, "\nMean |distance diff| over the table: behind {:.1} %, crossing {:.1} %. The default stays \"behind\" until the readings are decided together (every path run moves with it).", mean[0], mean[1]);
+    // B1 Table 2 (appendix), the path lengths of both models
+    let mut b1 = [0.0f64; 2];
+    let mut b1_rows = String::new();
+    for &(v, _, p2, _, p3) in B1_TABLE_2 {
+        for (m, d) in [("2dof", p2), ("4dof", p3)] {
+            let name = format!("b1-passenger-path-{}-{m}", kmh(v));
+            let (a, b) = (run_preset(&name, &behind)?, run_preset(&name, &crossing)?);
+            let (pa, pb) = (pct(a.summary.distance_m, d), pct(b.summary.distance_m, d));
+            b1[0] += pa.abs() / (2 * B1_TABLE_2.len()) as f64;
+            b1[1] += pb.abs() / (2 * B1_TABLE_2.len()) as f64;
+            let _ = writeln!(
+                b1_rows,
+                "| {v} km/h | {m} | {d} | {:.2} | {pa:+.1} % | {:.2} | {pb:+.1} % |",
+                a.summary.distance_m, b.summary.distance_m
+            );
+        }
+    }
+    let n52 = (2 * TABLE_5_2.len()) as f64;
+    let nb1 = (2 * B1_TABLE_2.len()) as f64;
+    let both = |i: usize| (mean[i] * n52 + b1[i] * nb1) / (n52 + nb1);
+    let closer = if both(1) <= both(0) {
+        "crossing, the default, is the closer"
+    } else {
+        "behind is the closer, although crossing is the default"
+    };
+    let _ = writeln!(
+        w,
+        "\nMean |distance diff| over the table: behind {:.1} %, crossing {:.1} %.\n",
+        mean[0], mean[1]
+    );
+    let _ = writeln!(w, "B1 Table 2 (path length, seed 2439-2442):\n\n| speed | model | thesis path (m) | behind | diff | crossing | diff |\n|---|---|---|---|---|---|---|\n{b1_rows}");
+    let _ = writeln!(w, "Mean |distance diff| over B1 Table 2: behind {:.1} %, crossing {:.1} %. Over both tables ({} rows): behind {:.1} %, crossing {:.1} %: {closer} of the two.", b1[0], b1[1], n52 + nb1, both(0), both(1));
     Ok(())
 }
 
@@ -273,10 +305,61 @@ fn readings(w: &mut String) -> Result<(), String> {
             "driver.speed_control=false".into(),
         ],
     )?;
-    let _ = writeln!(w, "- **4DOF at 45 and 47.5 km/h (just above 5 %)**: the 4DOF runs use D2 (the thesis's 4DOF system), whose Error1/Error2 sets are narrower than D1's (zero +-1.5 deg, Low peaking at 0.5 deg): it steers harder at each target and drives a longer line. The same 4DOF car driven by D1 covers {:.2} m at 45 km/h ({:+.1} %), like our 2DOF runs; the thesis's 4DOF distance equals its 2DOF one at 45 km/h, which fits D1 rather than D2 there.", d1_45.summary.distance_m, pct(d1_45.summary.distance_m, 283.31));
-    let _ = writeln!(w, "- **60 km/h (2DOF -77 %, 4DOF -28 %)**: at 60 km/h our car runs wide at target 2 by tens of metres; the targets after it are then behind the car (x' < 0) and count as passed, so the run ends early, 'completed' with misses that the summary reports. The thesis's car at 60 km/h still drove the whole path (305 m). Either its car had more grip at that speed or its advance rule was not the plain x' < 0 of 5.3.1; the tyre of the thesis is not stated (GUIDE), and the Avon table ends at 10 deg of slip.");
-    let _ = writeln!(w, "- **All our Table 5.2 distances are 3-4 % longer than the thesis's at 45-55 km/h**: our pilot passes each target and then turns, overshooting by 0.2-1 m; no other reading of the GUIDE shortens it by more than a fraction of this (table above).");
-    let _ = writeln!(w, "- **B1 at 60 km/h, 4DOF (-11.6 %)**: B1's 3DOF model lost cornering power through roll and drove 369.5 m; our 4DOF car (with the roll stiffness we had to choose, 5 deg/g, stated in the vehicle file) misses targets 2-4 by 7-9 m and the passed rule shortens the path. B1 used another controller.");
+    let d2_45 = run_preset("fs-table-5-1-45kmh-4dof", &[])?;
+    let _ = writeln!(w, "- **4DOF at 45 km/h ({:+.1} % with D2)**: the 4DOF runs use D2 (the thesis's 4DOF system), whose Error1/Error2 sets are narrower than D1's (zero +-1.5 deg, Low peaking at 0.5 deg): it steers harder at each target and drives a longer line. The same 4DOF car driven by D1 covers {:.2} m at 45 km/h ({:+.1} %), like our 2DOF runs, but not like for like: D1 has no speed outputs, so speed control is off and the car slows to {:.1} km/h. The thesis's 4DOF distance equals its 2DOF one at 45 km/h, which fits D1 rather than D2 there.", pct(d2_45.summary.distance_m, 283.31), d1_45.summary.distance_m, pct(d1_45.summary.distance_m, 283.31), d1_45.columns.get("speed_kmh").and_then(|c| c.last().copied()).unwrap_or(f64::NAN));
+    // the 60 km/h rows, described from their runs
+    let mut at60 = Vec::new();
+    for (m, d) in [("2dof", TABLE_5_2[4].1), ("4dof", TABLE_5_2[4].3)] {
+        let o = run_preset(&format!("fs-table-5-1-60kmh-{m}"), &[])?;
+        let miss = &o.summary.miss_m;
+        let first = miss
+            .iter()
+            .position(|x| *x > 5.0)
+            .map_or("no target".into(), |k| {
+                format!("target {} by {:.0} m", k + 1, miss[k])
+            });
+        at60.push(format!(
+            "{} {:+.0} % (first missed by more than 5 m: {first}; {}, {} of 7 hit, {} skipped)",
+            m.to_uppercase(),
+            pct(o.summary.distance_m, d),
+            o.summary.end_reason.replace('_', " "),
+            o.summary.targets_reached,
+            o.summary.targets_skipped.unwrap_or(0)
+        ));
+    }
+    let _ = writeln!(w, "- **60 km/h**: {}. The thesis's car at 60 km/h drove the whole path (305 m in 2DOF). Either its car had more grip at that speed or its driver turned earlier; the tyre of the thesis is not stated (GUIDE), and the Avon table ends at 10 deg of slip.", at60.join("; "));
+    // the 45-55 km/h rows' spread, per model
+    let mut spread = Vec::new();
+    for (m, col) in [("2DOF", 1usize), ("4DOF", 3)] {
+        let mut p = Vec::new();
+        for r in TABLE_5_2.iter().filter(|r| r.0 <= 55.0) {
+            let d = if col == 1 { r.1 } else { r.3 };
+            p.push(pct(
+                run_preset(
+                    &format!("fs-table-5-1-{}-{}", kmh(r.0), m.to_lowercase()),
+                    &[],
+                )?
+                .summary
+                .distance_m,
+                d,
+            ));
+        }
+        let (lo, hi) = p
+            .iter()
+            .fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+        spread.push(format!("{m} {lo:+.1} to {hi:+.1} %"));
+    }
+    let _ = writeln!(w, "- **Our Table 5.2 distances at 45-55 km/h are longer than the thesis's** ({}): our pilot passes each target and then turns, overshooting by a few tenths of a metre; no other reading of the GUIDE shortens it by more than a fraction of this (table above).", spread.join(", "));
+    let b60 = run_preset("b1-passenger-path-60kmh-4dof", &[])?;
+    let wide: Vec<String> = b60
+        .summary
+        .miss_m
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| **m > 1.0)
+        .map(|(k, m)| format!("{} by {m:.1} m", k + 1))
+        .collect();
+    let _ = writeln!(w, "- **B1 at 60 km/h, 4DOF ({:+.1} %)**: B1's 3DOF model lost cornering power through roll and drove 369.5 m; our 4DOF car (with the roll stiffness we had to choose, 5 deg/g, stated in the vehicle file) misses targets {} and cuts the path short. B1 used another controller.", pct(b60.summary.distance_m, 369.5), wide.join(", "));
 
     Ok(())
 }

@@ -3,11 +3,14 @@
 
 use serde_json::json;
 
+/// A run's summary under the thesis's printed rule ("behind", 5.3.1), the rule that can pass
+/// targets unsought and so the one whose counting these tests pin down.
 fn summary(points: serde_json::Value) -> serde_json::Value {
     let sc = json!({
         "model": "2dof", "speed_kmh": 30, "duration_s": 60,
         "vehicle": "fs-table-5-1",
-        "manoeuvre": {"kind": "path", "points_m": points}
+        "manoeuvre": {"kind": "path", "points_m": points},
+        "driver": {"target_advance": "behind"}
     });
     let out = handsim_core::run_json(&sc.to_string(), &[], &|| 0.0).unwrap();
     serde_json::to_value(&out.summary).unwrap()
@@ -72,4 +75,22 @@ fn the_crossing_rule_passes_one_target_at_a_time() {
     assert_eq!(behind["targets_skipped"], 1, "{behind}");
     assert_eq!(crossing["targets_skipped"], 0, "{crossing}");
     assert!(crossing["miss_m"][2].as_f64().unwrap() < behind["miss_m"][2].as_f64().unwrap());
+}
+
+#[test]
+fn targets_the_run_ends_before_are_not_skipped() {
+    // 5 s at 30 km/h is 41.7 m: the first target (30 m) is hit, the run ends before the others
+    for rule in ["behind", "crossing"] {
+        let sc = json!({
+            "model": "2dof", "speed_kmh": 30, "duration_s": 5,
+            "vehicle": "fs-table-5-1",
+            "manoeuvre": {"kind": "path", "points_m": [[0, 0], [30, 0], [60, 0], [90, 0]]},
+            "driver": {"target_advance": rule}
+        });
+        let out = handsim_core::run_json(&sc.to_string(), &[], &|| 0.0).unwrap();
+        let s = serde_json::to_value(&out.summary).unwrap();
+        assert_eq!(s["end_reason"], "time_limit", "{rule}: {s}");
+        assert_eq!(s["targets_reached"], 1, "{rule}: {s}");
+        assert_eq!(s["targets_skipped"], 0, "{rule}: {s}");
+    }
 }

@@ -39,13 +39,11 @@ fn table_5_2_two_dof_within_5_percent_45_to_55() {
 }
 
 #[test]
-fn table_5_2_four_dof_within_6_percent_45_to_55() {
-    // goal 5 %; 45 and 47.5 km/h are at +5.6 / +5.4 % (D2's narrower error sets,
-    // docs/reproduction.md): the test holds the line at 6 % so a regression shows
+fn table_5_2_four_dof_within_5_percent_45_to_55() {
     for &(v, _, _, d4, _) in TABLE_5_2.iter().filter(|r| r.0 <= 55.0) {
         let o = run_preset(&format!("fs-table-5-1-{}-4dof", kmh(v)), &[]).unwrap();
         assert!(
-            pct(o.summary.distance_m, d4).abs() < 6.0,
+            pct(o.summary.distance_m, d4).abs() < 5.0,
             "{v}: {} vs {d4}",
             o.summary.distance_m
         );
@@ -73,10 +71,12 @@ fn misses_and_path_grow_above_45kmh() {
 
 #[test]
 fn b1_table_2_path_lengths_2dof() {
-    // goal 3 %: met at 10, 20, 50 km/h; 60 km/h is at -3.2 % (docs/reproduction.md)
+    // goal 3 %: met at 10, 20, 50 km/h. 60 km/h misses it under both target-advance rules
+    // (-3.2 % behind, -3.6 % crossing; docs/reproduction.md), so there the limit is only a
+    // regression guard, not evidence of agreement
     for &(v, _, p2, _, _) in B1_TABLE_2 {
         let o = run_preset(&format!("b1-passenger-path-{}-2dof", kmh(v)), &[]).unwrap();
-        let lim = if v < 55.0 { 3.0 } else { 3.5 };
+        let lim = if v < 55.0 { 3.0 } else { 4.0 };
         assert!(
             pct(o.summary.distance_m, p2).abs() < lim,
             "{v}: {} vs {p2}",

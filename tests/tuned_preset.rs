@@ -28,10 +28,10 @@ fn the_tuned_pilot_hits_every_target_up_to_55kmh_where_d1_misses() {
         "D1 at 55 km/h: {:?}",
         d1_55.miss_m
     );
-    // faster than D1 at 45 km/h
+    // at least 3 % faster than D1 at 45 km/h
     let (t, d) = (
         run("fs-table-5-1-45kmh-2dof", tuned).time_s,
         run("fs-table-5-1-45kmh-2dof", d1).time_s,
     );
-    assert!(t < 0.985 * d, "{t} vs {d}");
+    assert!(t <= 0.97 * d, "{t} vs {d}");
 }

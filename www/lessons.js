@@ -41,7 +41,7 @@ export const LESSONS = [
       {
         text: 'Drive the same path at 55 km/h. (Or slide the Speed slider beside the field from 30 to 55 km/h: the car re-drives as you slide.)',
         setup: { preset: 'fs-table-5-1-30kmh-2dof', set: { speed_kmh: 55, duration_s: 40 } },
-        see: 'Two targets are missed by more than 1 m and the path driven is longer than at 30 km/h: the pilot turns late and runs wide.',
+        see: 'A target is missed by more than 1 m and the path driven is longer than at 30 km/h: the pilot turns late and runs wide.',
       },
       {
         text: 'Switch to the 4DOF model (with roll and load transfer) at 45 km/h.',
@@ -51,7 +51,12 @@ export const LESSONS = [
       {
         text: 'Move target 3 to (96, 26): a much sharper corner.',
         setup: { preset: 'fs-table-5-1-40kmh-2dof', set: { 'manoeuvre.points_m.3': [96, 26] } },
-        see: 'The car cannot make the corner: it passes target 3, and the targets after it are already behind the car, so they are skipped. The summary counts them as skipped, not hit.',
+        see: 'The car cannot make the sharper corner: it misses target 4 by about 6 m and target 5 by about 2 m, then recovers and hits the last two. The default target-advance rule ("crossing") sends it after one target at a time, so none is skipped.',
+      },
+      {
+        text: 'Keep the sharp corner and set Target advance (in the Driver group) to "behind", the rule as the thesis prints it (5.3.1).',
+        setup: { preset: 'fs-table-5-1-40kmh-2dof', set: { 'manoeuvre.points_m.3': [96, 26], 'driver.target_advance': 'behind' } },
+        see: 'Once the car has passed target 4, the targets after it already lie behind the car, and this rule passes them all at once: the summary counts them as skipped, not hit, and the run ends within seconds with most of the path undriven.',
       },
     ],
   },

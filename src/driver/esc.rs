@@ -58,7 +58,7 @@ impl Esc {
             steering_wheel_limit_deg: 90.0,
             wrap_error2: true,
             error2_sign: -1.0,
-            target_advance: TargetAdvance::Behind,
+            target_advance: TargetAdvance::Crossing,
             path_shape: PathShape::Spline,
             speed_plan: None,
         };

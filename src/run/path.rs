@@ -92,11 +92,14 @@ impl PathProgress {
         self.prev_pos = pos;
     }
 
-    /// The targets passed without being gone for and missed (beyond `hit_radius_m`).
+    /// The targets passed without being gone for and missed (beyond `hit_radius_m`); targets
+    /// the run ended before (time limit, lost control) were not passed and are not skipped.
     pub fn skipped(&self, hit_radius_m: f64) -> usize {
+        let passed = self.target.saturating_sub(1).min(self.approached.len());
         self.misses_m()
             .iter()
             .zip(&self.approached)
+            .take(passed)
             .filter(|(m, gone_for)| !**gone_for && **m > hit_radius_m)
             .count()
     }

@@ -201,8 +201,8 @@ pub(super) fn parse(
     let wrap = r.flag(d, "wrap_error2");
     let sign = r.num(d, "error2_sign");
     let advance = r.choice(d, "target_advance").map(|a| match a {
-        "crossing" => TargetAdvance::Crossing,
-        _ => TargetAdvance::Behind,
+        "behind" => TargetAdvance::Behind,
+        _ => TargetAdvance::Crossing,
     });
     let shape = r.choice(d, "path_shape").map(|s| match s {
         "polyline" => PathShape::Polyline,

@@ -58,7 +58,8 @@ test('lesson 2: every target at 30 km/h; misses at 55; the 4DOF car misses first
   assert.equal(s1.targets_reached, 7);
   assert.ok(Math.max(...s1.miss_m) <= 1);
   const s2 = await step(page, 2, 2);
-  assert.equal(s2.targets_total - s2.targets_reached, 2, JSON.stringify(s2.miss_m));
+  assert.ok(s2.targets_total - s2.targets_reached >= 1, JSON.stringify(s2.miss_m));
+  assert.ok(Math.max(...s2.miss_m) > 1, JSON.stringify(s2.miss_m));
   assert.ok(s2.distance_m > s1.distance_m);
   const s3 = await step(page, 2, 3);
   assert.equal(s3.model, '4dof');
@@ -73,7 +74,11 @@ test('lesson 2: every target at 30 km/h; misses at 55; the 4DOF car misses first
   });
   assert.equal(two.targets_reached, 7);
   const s4 = await step(page, 2, 4);
-  assert.ok(s4.targets_skipped >= 1, JSON.stringify(s4));
+  assert.equal(s4.targets_skipped, 0, JSON.stringify(s4));
+  assert.ok(s4.miss_m[3] > 3 && s4.miss_m[3] < 10 && s4.miss_m[4] > 1 && s4.miss_m[5] <= 1 && s4.miss_m[6] <= 1, JSON.stringify(s4.miss_m));
+  const s5 = await step(page, 2, 5);
+  assert.ok(s5.targets_skipped >= 1, JSON.stringify(s5));
+  assert.ok(s5.time_s < 0.6 * s4.time_s, `${s5.time_s} s against ${s4.time_s} s`);
   assert.match(await page.textContent('[data-testid=summary]'), /skipped/);
   assert.doesNotMatch(await page.textContent('[data-testid=summary]'), /\(completed\)/);
   assert.deepEqual(errors, []);

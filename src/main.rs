@@ -24,7 +24,7 @@ const USAGE: &str = "usage:
                                                   (NAME: iso4138-constant-radius, iso7401-step,
                                                   iso7401-frequency, iso3888-1, iso3888-2, sine-with-dwell)
   handsim tune SCENARIO.json [SCENARIO.json...] --out TUNED.fis [--fis START] [--budget N]
-              [--seed S] [--weights] [--no-mfs] [--set KEY=VALUE]...
+              [--seed S] [--weights] [--no-mfs] [--output-scale] [--set KEY=VALUE]...
                                                   (tunes the Fuzzy Pilot's system on the scenarios)
   handsim compare SCENARIO.json [--drivers KIND,KIND,...] [--set KEY=VALUE]...
                                                   (default: every driver.kind)
@@ -288,7 +288,7 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
     let (pos, flags) = parse_flags(
         args,
         &["--set", "--out", "--fis", "--budget", "--seed"],
-        &["--weights", "--no-mfs"],
+        &["--weights", "--no-mfs", "--output-scale"],
     )?;
     if pos.is_empty() {
         return Err(Fail(format!(
@@ -326,11 +326,14 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
         seed,
         membership_functions: !flags.iter().any(|f| f.0 == "--no-mfs"),
         rule_weights: flags.iter().any(|f| f.0 == "--weights"),
+        output_scale: flags.iter().any(|f| f.0 == "--output-scale"),
         population: 0,
     };
     let enc = Encoding::new(&start, &opts);
     if enc.dim() == 0 {
-        return Err(Fail("nothing to tune: --no-mfs without --weights".into()));
+        return Err(Fail(
+            "nothing to tune: --no-mfs without --weights or --output-scale".into(),
+        ));
     }
     let cores = std::thread::available_parallelism().map_or(1, |j| j.get());
     let costs = |pts: &[Vec<f64>]| -> Vec<f64> {

@@ -8,7 +8,7 @@
 //! from a seeded SplitMix64, so that a seed reproduces a tuning exactly.
 
 use crate::fuzzy::fis::Fis;
-use crate::fuzzy::terms::MembershipFn;
+use crate::fuzzy::terms::{MembershipFn, ParamRole};
 use crate::run::{run_keeping, Keep};
 use crate::scenario::{DriverKind, Scenario};
 use std::sync::Arc;
@@ -21,6 +21,9 @@ pub struct TuneOptions {
     pub seed: u64,
     pub membership_functions: bool,
     pub rule_weights: bool,
+    /// one factor per output that scales its axis (a Mamdani output's terms and range, a
+    /// Sugeno output's values): the controller's output gain
+    pub output_scale: bool,
     /// population size; 0: 10 + 2·√dimension, at most 40
     pub population: usize,
 }
@@ -49,10 +52,13 @@ enum Slot {
     Weight {
         rule: usize,
     },
+    OutputScale {
+        output: usize,
+    },
 }
 
-/// The MATLAB types whose parameters are break points in increasing order.
-const ORDERED: [&str; 3] = ["trimf", "trapmf", "pimf"];
+/// The output gain's bounds and first spread.
+const OUTPUT_SCALE: (f64, f64, f64) = (0.25, 4.0, 0.05);
 
 impl Encoding {
     pub fn new(fis: &Fis, opts: &TuneOptions) -> Encoding {
@@ -91,6 +97,14 @@ impl Encoding {
                 e.spread.push(0.1);
             }
         }
+        if opts.output_scale {
+            for output in 0..fis.outputs.len() {
+                e.slots.push(Slot::OutputScale { output });
+                e.lower.push(OUTPUT_SCALE.0);
+                e.upper.push(OUTPUT_SCALE.1);
+                e.spread.push(OUTPUT_SCALE.2);
+            }
+        }
         e
     }
 
@@ -111,6 +125,7 @@ impl Encoding {
             .map(|s| match *s {
                 Slot::Mf { var, term, param } => vars[var].terms[term].mf.to_matlab().1[param],
                 Slot::Weight { rule } => self.template.rules[rule].weight,
+                Slot::OutputScale { .. } => 1.0,
             })
             .collect()
     }
@@ -126,31 +141,40 @@ impl Encoding {
             .chain(&f.outputs)
             .map(|v| v.terms.iter().map(|t| t.mf.to_matlab().1).collect())
             .collect();
+        let mut scale = vec![1.0; f.outputs.len()];
         for (s, &v) in self.slots.iter().zip(x) {
             match *s {
                 Slot::Mf { var, term, param } => params[var][term][param] = v,
                 Slot::Weight { rule } => f.rules[rule].weight = v.clamp(0.0, 1.0),
+                Slot::OutputScale { output } => {
+                    scale[output] = v.clamp(OUTPUT_SCALE.0, OUTPUT_SCALE.1)
+                }
             }
         }
         for (vi, var) in f.inputs.iter_mut().chain(f.outputs.iter_mut()).enumerate() {
             for (ti, t) in var.terms.iter_mut().enumerate() {
                 let (kind, _) = t.mf.to_matlab();
                 let mut p = std::mem::take(&mut params[vi][ti]);
-                if ORDERED.contains(&kind) {
+                if crate::fuzzy::terms::is_ordered(kind) {
                     p.sort_by(f64::total_cmp);
                 }
-                // the width-like parameters of the smooth functions stay positive
-                let positive: &[usize] = match kind {
-                    "gaussmf" => &[0],
-                    "gauss2mf" => &[0, 2],
-                    "gbellmf" => &[0, 1],
-                    _ => &[],
-                };
-                for &i in positive {
-                    p[i] = p[i].abs().max(1e-9);
+                // the widths and shapes of the smooth functions stay positive
+                let roles = crate::fuzzy::terms::param_roles(kind, p.len()).unwrap_or_default();
+                for (x, r) in p.iter_mut().zip(roles) {
+                    if matches!(r, ParamRole::Width | ParamRole::Shape) {
+                        *x = x.abs().max(1e-9);
+                    }
                 }
                 if let Ok(mf) = MembershipFn::from_matlab(kind, &p, n_in) {
                     t.mf = mf;
+                }
+            }
+        }
+        for (v, &k) in f.outputs.iter_mut().zip(&scale) {
+            if k != 1.0 {
+                v.range = [v.range[0] * k, v.range[1] * k];
+                for t in &mut v.terms {
+                    t.mf = t.mf.scaled(k);
                 }
             }
         }
@@ -205,8 +229,153 @@ pub struct Tuned {
     pub evaluations: usize,
 }
 
-/// Differential evolution from `x0` within the bounds, the first population scattered by
-/// `spread` around it; `costs` evaluates a batch of points (in parallel if it likes);
+/// Differential evolution as a state that asks for batches of points to cost and is told
+/// their costs: the CLI costs a batch on its cores, the page on its workers, between calls.
+pub struct Evolution {
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    budget: usize,
+    rng: Rng,
+    pop: Vec<Vec<f64>>,
+    cost: Vec<f64>,
+    /// the batch asked for and not yet told: the first population, then each generation's trials
+    pending: Vec<Vec<f64>>,
+    started: bool,
+    pub evaluations: usize,
+    pub cost_start: f64,
+}
+
+impl Evolution {
+    /// From `x0` within the bounds, the first population scattered by `spread` around it.
+    pub fn new(
+        x0: &[f64],
+        lower: &[f64],
+        upper: &[f64],
+        spread: &[f64],
+        opts: &TuneOptions,
+    ) -> Evolution {
+        let d = x0.len();
+        let np = if opts.population > 0 {
+            opts.population
+        } else {
+            (10 + 2 * (d as f64).sqrt() as usize).min(40)
+        }
+        .max(4);
+        let mut rng = Rng(opts.seed);
+        // the start and points scattered around it
+        let mut pop = vec![x0.to_vec()];
+        while pop.len() < np {
+            pop.push(
+                (0..d)
+                    .map(|j| {
+                        (x0[j] + spread[j] * (2.0 * rng.unit() - 1.0)).clamp(lower[j], upper[j])
+                    })
+                    .collect(),
+            );
+        }
+        let budget = opts.budget.max(1);
+        pop.truncate(budget.min(np));
+        Evolution {
+            lower: lower.to_vec(),
+            upper: upper.to_vec(),
+            budget,
+            rng,
+            pending: pop,
+            pop: Vec::new(),
+            cost: Vec::new(),
+            started: false,
+            evaluations: 0,
+            cost_start: f64::NAN,
+        }
+    }
+
+    /// The next batch to cost; empty when the budget is spent.
+    pub fn ask(&mut self) -> &[Vec<f64>] {
+        if self.pending.is_empty() && self.started {
+            self.pending = self.trials();
+        }
+        &self.pending
+    }
+
+    /// DE/rand/1/bin trials, one per member while the budget lasts.
+    fn trials(&mut self) -> Vec<Vec<f64>> {
+        let (f_weight, crossover) = (0.6, 0.9);
+        if self.evaluations >= self.budget || self.pop.len() < 4 {
+            return Vec::new();
+        }
+        let d = self.lower.len();
+        let n = self.pop.len().min(self.budget - self.evaluations);
+        let (pop, rng) = (&self.pop, &mut self.rng);
+        (0..n)
+            .map(|i| {
+                let pick = |rng: &mut Rng, not: &[usize]| loop {
+                    let k = rng.below(pop.len());
+                    if !not.contains(&k) {
+                        return k;
+                    }
+                };
+                let a = pick(rng, &[i]);
+                let b = pick(rng, &[i, a]);
+                let c = pick(rng, &[i, a, b]);
+                let forced = rng.below(d);
+                (0..d)
+                    .map(|j| {
+                        if j == forced || rng.unit() < crossover {
+                            (pop[a][j] + f_weight * (pop[b][j] - pop[c][j]))
+                                .clamp(self.lower[j], self.upper[j])
+                        } else {
+                            pop[i][j]
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// The costs of the last batch asked for, in its order; a trial replaces its member when
+    /// it costs no more.
+    pub fn tell(&mut self, costs: &[f64]) {
+        let batch = std::mem::take(&mut self.pending);
+        assert_eq!(costs.len(), batch.len(), "one cost per point asked for");
+        self.evaluations += batch.len();
+        if !self.started {
+            self.started = true;
+            self.cost_start = costs.first().copied().unwrap_or(f64::NAN);
+            self.pop = batch;
+            self.cost = costs.to_vec();
+            return;
+        }
+        for (i, (t, &c)) in batch.into_iter().zip(costs).enumerate() {
+            if c <= self.cost[i] {
+                self.pop[i] = t;
+                self.cost[i] = c;
+            }
+        }
+    }
+
+    /// The best point so far and its cost (None before the first batch is told).
+    pub fn best(&self) -> Option<(&[f64], f64)> {
+        self.cost
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .map(|(i, &c)| (self.pop[i].as_slice(), c))
+    }
+
+    /// What has been found so far.
+    pub fn result(&self) -> Tuned {
+        let (best, cost_best) = self.best().expect("a told population");
+        Tuned {
+            best: best.to_vec(),
+            cost_start: self.cost_start,
+            cost_best,
+            evaluations: self.evaluations,
+        }
+    }
+}
+
+/// Differential evolution from `x0` within the bounds (`Evolution` asked and told until the
+/// budget is spent); `costs` evaluates a batch of points (in parallel if it likes);
 /// `progress(evaluations, best cost)` after every generation.
 pub fn differential_evolution(
     x0: &[f64],
@@ -217,77 +386,17 @@ pub fn differential_evolution(
     costs: &dyn Fn(&[Vec<f64>]) -> Vec<f64>,
     progress: &mut dyn FnMut(usize, f64),
 ) -> Tuned {
-    let d = x0.len();
-    let np = if opts.population > 0 {
-        opts.population
-    } else {
-        (10 + 2 * (d as f64).sqrt() as usize).min(40)
-    }
-    .max(4);
-    let mut rng = Rng(opts.seed);
-    // the start and points scattered around it
-    let mut pop = vec![x0.to_vec()];
-    while pop.len() < np {
-        pop.push(
-            (0..d)
-                .map(|j| (x0[j] + spread[j] * (2.0 * rng.unit() - 1.0)).clamp(lower[j], upper[j]))
-                .collect(),
-        );
-    }
-    let budget = opts.budget.max(1);
-    pop.truncate(budget.min(np));
-    let mut cost = costs(&pop);
-    let mut evals = pop.len();
-    let cost_start = cost[0];
-    let (f_weight, crossover) = (0.6, 0.9);
-    progress(evals, cost.iter().cloned().fold(f64::INFINITY, f64::min));
-    while evals < budget && pop.len() >= 4 {
-        let n = pop.len().min(budget - evals);
-        let trials: Vec<Vec<f64>> = (0..n)
-            .map(|i| {
-                let pick = |rng: &mut Rng, not: &[usize]| loop {
-                    let k = rng.below(pop.len());
-                    if !not.contains(&k) {
-                        return k;
-                    }
-                };
-                let a = pick(&mut rng, &[i]);
-                let b = pick(&mut rng, &[i, a]);
-                let c = pick(&mut rng, &[i, a, b]);
-                let forced = rng.below(d);
-                (0..d)
-                    .map(|j| {
-                        if j == forced || rng.unit() < crossover {
-                            (pop[a][j] + f_weight * (pop[b][j] - pop[c][j]))
-                                .clamp(lower[j], upper[j])
-                        } else {
-                            pop[i][j]
-                        }
-                    })
-                    .collect()
-            })
-            .collect();
-        let tc = costs(&trials);
-        evals += n;
-        for (i, (t, c)) in trials.into_iter().zip(tc).enumerate() {
-            if c <= cost[i] {
-                pop[i] = t;
-                cost[i] = c;
-            }
+    let mut de = Evolution::new(x0, lower, upper, spread, opts);
+    loop {
+        let batch = de.ask();
+        if batch.is_empty() {
+            break;
         }
-        progress(evals, cost.iter().cloned().fold(f64::INFINITY, f64::min));
+        let c = costs(batch);
+        de.tell(&c);
+        progress(de.evaluations, de.best().map_or(f64::INFINITY, |b| b.1));
     }
-    let (bi, &cost_best) = cost
-        .iter()
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(b.1))
-        .expect("a population");
-    Tuned {
-        best: pop[bi].clone(),
-        cost_start,
-        cost_best,
-        evaluations: evals,
-    }
+    de.result()
 }
 
 /// Penalty per metre of miss beyond the hit radius, s/m.
@@ -351,6 +460,7 @@ mod tests {
                 seed: 0,
                 membership_functions: true,
                 rule_weights: false,
+                output_scale: false,
                 population: 0,
             },
         );
@@ -379,6 +489,7 @@ mod tests {
             seed: 7,
             membership_functions: true,
             rule_weights: false,
+            output_scale: false,
             population: 12,
         };
         let run = || {
@@ -412,6 +523,7 @@ mod tests {
                 seed: 0,
                 membership_functions: true,
                 rule_weights: true,
+                output_scale: false,
                 population: 0,
             },
         );
@@ -422,10 +534,48 @@ mod tests {
         for v in f.inputs.iter().chain(&f.outputs) {
             for t in &v.terms {
                 let (kind, p) = t.mf.to_matlab();
-                if ORDERED.contains(&kind) {
+                if crate::fuzzy::terms::is_ordered(kind) {
                     assert!(p.windows(2).all(|w| w[0] <= w[1]), "{kind} {p:?}");
                 }
             }
+        }
+    }
+
+    /// The output gain scales what the system puts out: D1's steer (Mamdani, centroid over its
+    /// scaled range) and a Sugeno line's value, times the factor, at any inputs.
+    #[test]
+    fn the_output_scale_multiplies_the_output() {
+        let opts = TuneOptions {
+            budget: 0,
+            seed: 0,
+            membership_functions: false,
+            rule_weights: false,
+            output_scale: true,
+            population: 0,
+        };
+        let sugeno = "[System]\nName='line'\nType='sugeno'\nVersion=2.0\nNumInputs=1\nNumOutputs=1\nNumRules=1\nAndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtaver'\n\n[Input1]\nName='x'\nRange=[0 1]\nNumMFs=1\nMF1='all':'trapmf',[-1 -0.5 1.5 2]\n\n[Output1]\nName='y'\nRange=[0 4]\nNumMFs=1\nMF1='line':'linear',[0.3 0.2]\n\n[Rules]\n1, 1 (1) : 1\n";
+        for (text, x) in [
+            (
+                crate::presets::get("fis", "path-2dof").unwrap(),
+                vec![7.0, -3.0, 20.0],
+            ),
+            (sugeno, vec![0.7]),
+        ] {
+            let fis = Fis::parse(text).unwrap();
+            let e = Encoding::new(&fis, &opts);
+            assert_eq!(e.dim(), fis.outputs.len());
+            let eval = |f: Fis| {
+                let mut eng = crate::fuzzy::Engine::new(f, 1001).unwrap();
+                let mut y = vec![0.0; 1];
+                eng.eval(&x, &mut y);
+                y[0]
+            };
+            let (y1, y15) = (eval(e.decode(&[1.0])), eval(e.decode(&[1.5])));
+            assert!(y1.abs() > 1e-3, "{y1}");
+            assert!(
+                (y15 - 1.5 * y1).abs() < 1e-9 * y1.abs().max(1.0),
+                "{y15} against 1.5 x {y1}"
+            );
         }
     }
 }

@@ -206,7 +206,7 @@ pub fn preset_names(kind: &str) -> Vec<String> {
 }
 
 /// Parses a `.fis` text and returns a description for the page's fuzzy panel:
-/// `{ok, problems:[{line,message}], system:{name,type,inputs:[{name,range,terms:[{name,type,params}]}], outputs, rules}}`.
+/// `{ok, problems:[{line,message}], system}` (`fuzzy::description::describe`).
 #[wasm_bindgen]
 pub fn fis_describe(text: &str) -> String {
     use crate::fuzzy::Fis;
@@ -216,25 +216,150 @@ pub fn fis_describe(text: &str) -> String {
             "problems": p.iter().map(|x| serde_json::json!({"line": x.line, "message": x.message})).collect::<Vec<_>>()
         })
         .to_string(),
-        Ok(f) => {
-            let var = |v: &crate::fuzzy::fis::Variable| {
-                serde_json::json!({
-                    "name": v.name, "range": v.range,
-                    "terms": v.terms.iter().map(|t| { let (k, p) = t.mf.to_matlab(); serde_json::json!({"name": t.name, "type": k, "params": p}) }).collect::<Vec<_>>()
-                })
-            };
-            serde_json::json!({
-                "ok": true, "problems": [],
-                "system": {
-                    "name": f.name,
-                    "type": if f.kind == crate::fuzzy::fis::FisType::Sugeno { "sugeno" } else { "mamdani" },
-                    "inputs": f.inputs.iter().map(var).collect::<Vec<_>>(),
-                    "outputs": f.outputs.iter().map(var).collect::<Vec<_>>(),
-                    "rules": f.rules.iter().map(|r| serde_json::json!({"antecedent": r.antecedent, "consequent": r.consequent, "weight": r.weight, "or": r.or})).collect::<Vec<_>>(),
-                }
-            })
-            .to_string()
+        Ok(f) => serde_json::json!({
+            "ok": true, "problems": [],
+            "system": crate::fuzzy::description::describe(&f),
+        })
+        .to_string(),
+    }
+}
+
+/// Checks an edited description as `handsim fis check` checks a file
+/// (`fuzzy::description::edit`): `{ok, problems:[{place,message}], text, system}`.
+#[wasm_bindgen]
+pub fn fis_edit(description_json: &str) -> String {
+    match serde_json::from_str::<serde_json::Value>(description_json) {
+        Ok(d) => crate::fuzzy::description::edit(&d).to_string(),
+        Err(e) => serde_json::json!({"ok": false, "problems": [{"place": "", "message": format!("not JSON: {e}")}]}).to_string(),
+    }
+}
+
+/// The editor's choices: the methods' values and the membership function types
+/// (`fuzzy::description::options`).
+#[wasm_bindgen]
+pub fn fis_options() -> String {
+    crate::fuzzy::description::options().to_string()
+}
+
+/// The scenarios of a tuning (a JSON list of scenario objects), each checked to be a path
+/// driven by the Fuzzy Pilot.
+fn tuning_scenarios(scenarios_json: &str) -> Result<Vec<crate::scenario::Scenario>, JsValue> {
+    let js_err = |m: String| JsValue::from(js_sys::Error::new(&m));
+    let list: Vec<serde_json::Value> = serde_json::from_str(scenarios_json)
+        .map_err(|e| js_err(format!("the scenarios are not a JSON list: {e}")))?;
+    let mut out = Vec::new();
+    let mut names = Vec::new();
+    for (i, v) in list.iter().enumerate() {
+        let sc = crate::scenario::Scenario::from_json(&v.to_string(), &[])
+            .map_err(|e| js_err(format!("scenario {}: {}", i + 1, e.0)))?;
+        names.push(format!("scenario {}", i + 1));
+        out.push(sc);
+    }
+    if out.is_empty() {
+        return Err(js_err("tuning needs at least one scenario".into()));
+    }
+    crate::tune::check_scenarios(&out, &names).map_err(js_err)?;
+    Ok(out)
+}
+
+/// The closed-loop cost of `tune::drive_cost` for one system (`.fis` text) on the scenarios:
+/// what each of the page's workers computes for its share of a generation.
+#[wasm_bindgen]
+pub fn tune_cost(scenarios_json: &str, fis_text: &str) -> Result<f64, JsValue> {
+    let scenarios = tuning_scenarios(scenarios_json)?;
+    let fis = crate::fuzzy::Fis::parse(fis_text).map_err(|p| {
+        JsValue::from(js_sys::Error::new(&crate::fuzzy::fis::problems_to_string(
+            &p,
+        )))
+    })?;
+    Ok(crate::tune::drive_cost(&fis, &scenarios))
+}
+
+/// A tuning in progress (`tune::Evolution` over `tune::Encoding`): the page asks it for a
+/// generation of systems, costs them on its workers and tells it the costs, as `handsim tune`
+/// does on its cores; the same seed and budget give the same result.
+#[wasm_bindgen]
+pub struct Tuner {
+    enc: crate::tune::Encoding,
+    de: crate::tune::Evolution,
+    name: String,
+}
+
+#[wasm_bindgen]
+impl Tuner {
+    /// `options_json`: `{budget, seed, membership_functions, rule_weights, output_scale}`.
+    #[wasm_bindgen(constructor)]
+    pub fn new(fis_text: &str, scenarios_json: &str, options_json: &str) -> Result<Tuner, JsValue> {
+        let js_err = |m: String| JsValue::from(js_sys::Error::new(&m));
+        tuning_scenarios(scenarios_json)?;
+        let fis = crate::fuzzy::Fis::parse(fis_text)
+            .map_err(|p| js_err(crate::fuzzy::fis::problems_to_string(&p)))?;
+        let o: serde_json::Value = serde_json::from_str(options_json)
+            .map_err(|e| js_err(format!("tuning options are not JSON: {e}")))?;
+        let flag = |k: &str, d: bool| o.get(k).and_then(|v| v.as_bool()).unwrap_or(d);
+        let whole = |k: &str, d: u64| o.get(k).and_then(|v| v.as_u64()).unwrap_or(d);
+        let opts = crate::tune::TuneOptions {
+            budget: whole("budget", 600).max(1) as usize,
+            seed: whole("seed", 1),
+            membership_functions: flag("membership_functions", true),
+            rule_weights: flag("rule_weights", false),
+            output_scale: flag("output_scale", false),
+            population: 0,
+        };
+        let enc = crate::tune::Encoding::new(&fis, &opts);
+        if enc.dim() == 0 {
+            return Err(js_err("nothing to tune: switch on the membership functions, the rule weights or the output scale".into()));
         }
+        let de =
+            crate::tune::Evolution::new(&enc.start(), &enc.lower, &enc.upper, &enc.spread, &opts);
+        Ok(Tuner {
+            enc,
+            de,
+            name: format!("{}-tuned", fis.name),
+        })
+    }
+
+    /// The next generation to cost, as `.fis` texts (empty when the budget is spent).
+    pub fn ask(&mut self) -> Vec<String> {
+        let enc = &self.enc;
+        self.de
+            .ask()
+            .iter()
+            .map(|x| enc.decode(x).to_fis_string())
+            .collect()
+    }
+
+    /// The costs of the generation asked for, in its order.
+    pub fn tell(&mut self, costs: &[f64]) -> Result<(), JsValue> {
+        if costs.len() != self.de.ask().len() {
+            return Err(JsValue::from(js_sys::Error::new(
+                "one cost per system asked for",
+            )));
+        }
+        self.de.tell(costs);
+        Ok(())
+    }
+
+    pub fn evaluations(&self) -> usize {
+        self.de.evaluations
+    }
+    pub fn dim(&self) -> usize {
+        self.enc.dim()
+    }
+    pub fn cost_start(&self) -> f64 {
+        self.de.cost_start
+    }
+    /// The best cost so far (NaN before the first generation is told).
+    pub fn best_cost(&self) -> f64 {
+        self.de.best().map_or(f64::NAN, |b| b.1)
+    }
+    /// The best system so far as `.fis` text, named `<name>-tuned`.
+    pub fn best_text(&self) -> Option<String> {
+        self.de.best().map(|(x, _)| {
+            let mut f = self.enc.decode(x);
+            f.name = self.name.clone();
+            f.to_fis_string()
+        })
     }
 }
 

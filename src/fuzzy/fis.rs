@@ -8,6 +8,16 @@ pub use super::norms::{AggMethod, AndMethod, ImpMethod, OrMethod};
 use super::terms::MembershipFn;
 use std::fmt::Write as _;
 
+/// The values each method key accepts.
+pub const AND_METHODS: &[&str] = &["min", "prod"];
+pub const OR_METHODS: &[&str] = &["max", "probor"];
+pub const IMP_METHODS: &[&str] = &["min", "prod"];
+pub const AGG_METHODS: &[&str] = &["max", "sum", "probor"];
+/// centroid to som for Mamdani systems, wtaver and wtsum for Sugeno ones
+pub const DEFUZZ_METHODS: &[&str] = &[
+    "centroid", "bisector", "mom", "lom", "som", "wtaver", "wtsum",
+];
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FisType {
     Mamdani,
@@ -321,6 +331,42 @@ impl Fis {
         }
     }
 
+    /// The names of the system's and, or, implication, aggregation and defuzzification methods,
+    /// as a `.fis` file writes them.
+    pub fn method_names(&self) -> [&'static str; 5] {
+        [
+            if self.and_method == AndMethod::Prod {
+                "prod"
+            } else {
+                "min"
+            },
+            if self.or_method == OrMethod::Probor {
+                "probor"
+            } else {
+                "max"
+            },
+            if self.imp_method == ImpMethod::Prod {
+                "prod"
+            } else {
+                "min"
+            },
+            match self.agg_method {
+                AggMethod::Max => "max",
+                AggMethod::Sum => "sum",
+                AggMethod::Probor => "probor",
+            },
+            match self.defuzz {
+                Defuzz::Centroid => "centroid",
+                Defuzz::Bisector => "bisector",
+                Defuzz::Mom => "mom",
+                Defuzz::Lom => "lom",
+                Defuzz::Som => "som",
+                Defuzz::WtAver => "wtaver",
+                Defuzz::WtSum => "wtsum",
+            },
+        ]
+    }
+
     /// Writes the system in MATLAB's `.fis` layout (MATLAB and Octave read it back).
     pub fn to_fis_string(&self) -> String {
         let mut s = String::new();
@@ -329,36 +375,7 @@ impl Fis {
         } else {
             "mamdani"
         };
-        let m = |a: &str| a.to_string();
-        let and = m(if self.and_method == AndMethod::Prod {
-            "prod"
-        } else {
-            "min"
-        });
-        let or = m(if self.or_method == OrMethod::Probor {
-            "probor"
-        } else {
-            "max"
-        });
-        let imp = m(if self.imp_method == ImpMethod::Prod {
-            "prod"
-        } else {
-            "min"
-        });
-        let agg = m(match self.agg_method {
-            AggMethod::Max => "max",
-            AggMethod::Sum => "sum",
-            AggMethod::Probor => "probor",
-        });
-        let def = m(match self.defuzz {
-            Defuzz::Centroid => "centroid",
-            Defuzz::Bisector => "bisector",
-            Defuzz::Mom => "mom",
-            Defuzz::Lom => "lom",
-            Defuzz::Som => "som",
-            Defuzz::WtAver => "wtaver",
-            Defuzz::WtSum => "wtsum",
-        });
+        let [and, or, imp, agg, def] = self.method_names();
         let _ = writeln!(
             s,
             "[System]\nName='{}'\nType='{kind}'\nVersion=2.0",
@@ -461,10 +478,10 @@ fn parse_methods(system: &RawSection, problems: &mut Vec<FisProblem>) -> Methods
     } else {
         FisType::Mamdani
     };
-    let and_s = method("AndMethod", "min", &["min", "prod"]);
-    let or_s = method("OrMethod", "max", &["max", "probor"]);
-    let imp_s = method("ImpMethod", "min", &["min", "prod"]);
-    let agg_s = method("AggMethod", "max", &["max", "sum", "probor"]);
+    let and_s = method("AndMethod", "min", AND_METHODS);
+    let or_s = method("OrMethod", "max", OR_METHODS);
+    let imp_s = method("ImpMethod", "min", IMP_METHODS);
+    let agg_s = method("AggMethod", "max", AGG_METHODS);
     let def_s = method(
         "DefuzzMethod",
         if kind == FisType::Sugeno {
@@ -472,9 +489,7 @@ fn parse_methods(system: &RawSection, problems: &mut Vec<FisProblem>) -> Methods
         } else {
             "centroid"
         },
-        &[
-            "centroid", "bisector", "mom", "lom", "som", "wtaver", "wtsum",
-        ],
+        DEFUZZ_METHODS,
     );
     let defuzz = match def_s.as_str() {
         "centroid" => Defuzz::Centroid,

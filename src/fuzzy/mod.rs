@@ -2,6 +2,7 @@
 //! `evalfis` semantics. It knows nothing about vehicles: the driver module adapts it.
 mod aggregation;
 pub mod defuzz;
+pub mod description;
 pub mod engine;
 pub mod fis;
 mod fuzzify;

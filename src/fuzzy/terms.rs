@@ -81,23 +81,91 @@ pub enum MembershipFn {
     },
 }
 
-/// MATLAB type names, in the order used by `MembershipFn::from_matlab`.
-pub const MF_TYPES: &[(&str, usize)] = &[
-    ("trimf", 3),
-    ("trapmf", 4),
-    ("gaussmf", 2),
-    ("gauss2mf", 4),
-    ("gbellmf", 3),
-    ("sigmf", 2),
-    ("dsigmf", 4),
-    ("psigmf", 4),
-    ("pimf", 4),
-    ("smf", 2),
-    ("zmf", 2),
-    ("linsmf", 2),
-    ("linzmf", 2),
-    ("constant", 1),
+/// What a membership function's parameter is: where it sits on the variable's axis, how it
+/// reacts when the axis is scaled, and whether the editor can drag it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ParamRole {
+    /// a point on the axis (a break point or a centre): dragged, scales with the axis
+    Position,
+    /// a width or spread on the axis (gauss sigma, gbell a): scales with the axis
+    Width,
+    /// a pure number (gbell's exponent b): unchanged by scaling
+    Shape,
+    /// a slope per axis unit (sigmoids' a): divides by the axis scale
+    Slope,
+    /// a Sugeno output value (constant, or a linear term's coefficient): scales with the output
+    Value,
+}
+
+impl ParamRole {
+    pub fn name(self) -> &'static str {
+        match self {
+            ParamRole::Position => "position",
+            ParamRole::Width => "width",
+            ParamRole::Shape => "shape",
+            ParamRole::Slope => "slope",
+            ParamRole::Value => "value",
+        }
+    }
+}
+
+use ParamRole::{Position as P, Shape as H, Slope as L, Value as V, Width as W};
+
+/// Every MATLAB type `MembershipFn::from_matlab` reads, with its parameters' roles (`linear`:
+/// one Value per input plus the constant) and whether its break points are kept in increasing
+/// order when edited or tuned.
+pub const MF_TYPES: &[(&str, &[ParamRole], bool)] = &[
+    ("trimf", &[P, P, P], true),
+    ("trapmf", &[P, P, P, P], true),
+    ("gaussmf", &[W, P], false),
+    ("gauss2mf", &[W, P, W, P], false),
+    ("gbellmf", &[W, H, P], false),
+    ("sigmf", &[L, P], false),
+    ("dsigmf", &[L, P, L, P], false),
+    ("psigmf", &[L, P, L, P], false),
+    ("pimf", &[P, P, P, P], true),
+    ("smf", &[P, P], false),
+    ("zmf", &[P, P], false),
+    ("linsmf", &[P, P], false),
+    ("linzmf", &[P, P], false),
+    ("constant", &[V], false),
+    ("linear", &[], false),
 ];
+
+/// The roles of a type's parameters (`n_params` of them for `linear`), None for an unknown type.
+pub fn param_roles(kind: &str, n_params: usize) -> Option<Vec<ParamRole>> {
+    let (_, roles, _) = MF_TYPES.iter().find(|t| t.0 == kind)?;
+    Some(if kind == "linear" {
+        vec![ParamRole::Value; n_params]
+    } else {
+        roles.to_vec()
+    })
+}
+
+/// Whether a type's parameters are break points kept in increasing order.
+pub fn is_ordered(kind: &str) -> bool {
+    MF_TYPES.iter().any(|t| t.0 == kind && t.2)
+}
+
+impl MembershipFn {
+    /// The function on an axis scaled by `k` (> 0): μ'(k x) = μ(x) for a Mamdani term, the
+    /// output times `k` for a Sugeno one.
+    pub fn scaled(&self, k: f64) -> MembershipFn {
+        let (kind, p) = self.to_matlab();
+        let roles = param_roles(kind, p.len()).expect("a known type");
+        let q: Vec<f64> = p
+            .iter()
+            .zip(&roles)
+            .map(|(x, r)| match r {
+                ParamRole::Position | ParamRole::Width | ParamRole::Value => x * k,
+                ParamRole::Slope => x / k,
+                ParamRole::Shape => *x,
+            })
+            .collect();
+        let n_inputs = p.len().saturating_sub(1);
+        MembershipFn::from_matlab(kind, &q, n_inputs).expect("scaling keeps a valid function")
+    }
+}
 
 fn smf(x: f64, a: f64, b: f64) -> f64 {
     if a >= b {

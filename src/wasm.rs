@@ -241,32 +241,38 @@ pub fn fis_options() -> String {
     crate::fuzzy::description::options().to_string()
 }
 
-/// The scenarios of a tuning (a JSON list of scenario objects), each checked to be a path
-/// driven by the Fuzzy Pilot.
-fn tuning_scenarios(scenarios_json: &str) -> Result<Vec<crate::scenario::Scenario>, JsValue> {
+/// The scenarios of a tuning: the scenario at each of `speeds_kmh` (a path's time limit
+/// scaled with 1/speed, as a speed sweep sets it), or as it is if there are none; each checked
+/// to be a path driven by the Fuzzy Pilot.
+fn tuning_scenarios(
+    scenario_json: &str,
+    speeds_kmh: &[f64],
+) -> Result<Vec<crate::scenario::Scenario>, JsValue> {
     let js_err = |m: String| JsValue::from(js_sys::Error::new(&m));
-    let list: Vec<serde_json::Value> = serde_json::from_str(scenarios_json)
-        .map_err(|e| js_err(format!("the scenarios are not a JSON list: {e}")))?;
     let mut out = Vec::new();
     let mut names = Vec::new();
-    for (i, v) in list.iter().enumerate() {
-        let sc = crate::scenario::Scenario::from_json(&v.to_string(), &[])
-            .map_err(|e| js_err(format!("scenario {}: {}", i + 1, e.0)))?;
-        names.push(format!("scenario {}", i + 1));
-        out.push(sc);
+    if speeds_kmh.is_empty() {
+        out.push(
+            crate::scenario::Scenario::from_json(scenario_json, &[]).map_err(|e| js_err(e.0))?,
+        );
+        names.push("the scenario".to_string());
     }
-    if out.is_empty() {
-        return Err(js_err("tuning needs at least one scenario".into()));
+    for &v in speeds_kmh {
+        out.push(
+            crate::sweep::point(scenario_json, &[], "speed_kmh", v)
+                .map_err(|e| js_err(format!("at {v} km/h: {}", e.0)))?,
+        );
+        names.push(format!("the scenario at {v} km/h"));
     }
     crate::tune::check_scenarios(&out, &names).map_err(js_err)?;
     Ok(out)
 }
 
-/// The closed-loop cost of `tune::drive_cost` for one system (`.fis` text) on the scenarios:
-/// what each of the page's workers computes for its share of a generation.
+/// The closed-loop cost of `tune::drive_cost` for one system (`.fis` text) on the scenario at
+/// each speed: what each of the page's workers computes for its share of a generation.
 #[wasm_bindgen]
-pub fn tune_cost(scenarios_json: &str, fis_text: &str) -> Result<f64, JsValue> {
-    let scenarios = tuning_scenarios(scenarios_json)?;
+pub fn tune_cost(scenario_json: &str, speeds_kmh: &[f64], fis_text: &str) -> Result<f64, JsValue> {
+    let scenarios = tuning_scenarios(scenario_json, speeds_kmh)?;
     let fis = crate::fuzzy::Fis::parse(fis_text).map_err(|p| {
         JsValue::from(js_sys::Error::new(&crate::fuzzy::fis::problems_to_string(
             &p,
@@ -289,9 +295,14 @@ pub struct Tuner {
 impl Tuner {
     /// `options_json`: `{budget, seed, membership_functions, rule_weights, output_scale}`.
     #[wasm_bindgen(constructor)]
-    pub fn new(fis_text: &str, scenarios_json: &str, options_json: &str) -> Result<Tuner, JsValue> {
+    pub fn new(
+        fis_text: &str,
+        scenario_json: &str,
+        speeds_kmh: &[f64],
+        options_json: &str,
+    ) -> Result<Tuner, JsValue> {
         let js_err = |m: String| JsValue::from(js_sys::Error::new(&m));
-        tuning_scenarios(scenarios_json)?;
+        tuning_scenarios(scenario_json, speeds_kmh)?;
         let fis = crate::fuzzy::Fis::parse(fis_text)
             .map_err(|p| js_err(crate::fuzzy::fis::problems_to_string(&p)))?;
         let o: serde_json::Value = serde_json::from_str(options_json)

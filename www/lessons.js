@@ -136,4 +136,31 @@ export const LESSONS = [
       },
     ],
   },
+  {
+    id: 'tune',
+    title: '6. Tune the pilot',
+    readMore: 'Thesis ch. 9 (learning the membership functions); docs/tuning.md (the search, the cost and the committed tuned system).',
+    steps: [
+      {
+        text: 'Drive the Formula Student path at 55 km/h with the thesis\'s pilot D1, and open the Fuzzy tab.',
+        setup: { preset: 'fs-table-5-1-55kmh-2dof', view: 'fuzzy' },
+        see: 'D1 misses target 3 by about 2.7 m (a red diamond on the track). The Fuzzy tab shows D1: its membership functions, 105 rules and the control surface.',
+      },
+      {
+        text: 'Open "Tune this system", set the speed to 55 km/h, the budget to 200 and the seed to 1, and press Tune.',
+        setup: { preset: 'fs-table-5-1-55kmh-2dof', view: 'fuzzy', tune: { speeds: '55', budget: 200, seed: 1 } },
+        see: 'The best cost falls from about 36 s (19.7 s of driving plus 10 s for each metre that target 3 was missed beyond 1 m) to about 19.4 s, and the best run so far is drawn on the track as it improves.',
+      },
+      {
+        text: 'Open the result in the editor and press Drive with this system.',
+        setup: { preset: 'fs-table-5-1-55kmh-2dof', view: 'fuzzy', tune: { speeds: '55', budget: 200, seed: 1 }, openTuned: true, drive: true },
+        see: 'Every target is now hit within 1 m, and the path takes about 19.4 s against D1\'s 19.7 s; both runs are overlaid. The membership functions moved by a few degrees: D1\'s are drawn dashed beneath the tuned ones.',
+      },
+      {
+        text: 'Drive at 45 km/h with the committed tuned system (Fuzzy system: path-2dof-tuned, tuned on 45, 55 and 60 km/h).',
+        setup: { preset: 'fs-table-5-1-45kmh-2dof', set: { 'driver.fis': 'path-2dof-tuned' }, compareWith: { 'driver.fis': 'path-2dof' } },
+        see: 'All seven targets are hit, about 4 % faster than D1 (22.4 against 23.3 s), with about a third of D1\'s steering rate.',
+      },
+    ],
+  },
 ];

@@ -196,6 +196,9 @@ function relabel() {
 }
 function short(v) {
   if (v === undefined) return '—';
+  // a fuzzy system given as .fis text: its name
+  const fis = typeof v === 'string' && v.includes('[System]') ? /Name\s*=\s*'([^']*)'/.exec(v) : null;
+  if (fis) return `${fis[1] || 'system'} (edited)`;
   const s = String(v);
   return s.length > 18 ? s.slice(0, 16) + '…' : s;
 }
@@ -725,6 +728,14 @@ function showLesson(id) {
 
 /** A lesson step's set-up: its preset with its keys set, its plots and view, then the run (and sweep). */
 async function setupStep(st) {
+  app.stepDone = false;
+  try {
+    await setupStepNow(st);
+  } finally {
+    app.stepDone = true;
+  }
+}
+async function setupStepNow(st) {
   const s = st.setup;
   app.runs = [];
   app.runCounter = 0;
@@ -749,7 +760,28 @@ async function setupStep(st) {
   }
   plots.xKey = $('plot-x').value = s.plotX ?? 't_s';
   showView(s.view ?? 'plots');
+  if (s.compareWith) {
+    // first the run to compare with: the step's scenario with these keys
+    const main = structuredClone(app.scenario);
+    for (const [key, v] of Object.entries(s.compareWith)) setPath(app.scenario, key, v);
+    await runNow();
+    app.scenario = main;
+  }
   await runNow();
+  if (s.view === 'fuzzy') {
+    await app.fuzzyLoad;
+    await loadScenarioSystem();
+  }
+  if (s.tune) {
+    const t = fuzzy.tune;
+    t.root.open = true;
+    t.speeds.value = s.tune.speeds;
+    t.budget.value = s.tune.budget;
+    t.seed.value = s.tune.seed;
+    await t.run();
+  }
+  if (s.openTuned) await fuzzy.tune.open();
+  if (s.drive) await fuzzy.drive();
   if (s.compare) await runCompare();
   if (s.test) {
     app.testsPanel.pick.value = s.test;
@@ -788,15 +820,18 @@ function showView(name) {
     fillSweepKeys();
     defaultSweepRange();
   }
-  if (name === 'fuzzy' && !fuzzy.desc) {
-    // the scenario's system, or the core's default for its model
-    const byModel = schemaKey('driver.fis').default_by_model;
-    const fallback = byModel[app.scenario.model] ?? Object.values(byModel)[0];
-    const fisName = app.scenario.driver?.fis ?? fallback;
-    const text = app.presets.fis[fisName] ?? (fisName.includes('[System]') ? fisName : app.presets.fis[fallback]);
-    fuzzy.pick.value = app.presets.fis[fisName] ? fisName : fallback;
-    fuzzy.load(text, fuzzy.pick.value);
-  }
+  if (name === 'fuzzy' && !fuzzy.desc && !app.fuzzyLoad) loadScenarioSystem();
+}
+
+/** The Fuzzy panel shows the scenario's system, or the core's default for its model. */
+function loadScenarioSystem() {
+  const byModel = schemaKey('driver.fis').default_by_model;
+  const fallback = byModel[app.scenario.model] ?? Object.values(byModel)[0];
+  const fisName = app.scenario.driver?.fis ?? fallback;
+  const text = app.presets.fis[fisName] ?? (fisName.includes('[System]') ? fisName : app.presets.fis[fallback]);
+  fuzzy.pick.value = app.presets.fis[fisName] ? fisName : fallback;
+  app.fuzzyLoad = fuzzy.load(text, fuzzy.pick.value);
+  return app.fuzzyLoad;
 }
 
 // ------------------------------------------------------------------ boot
@@ -856,6 +891,44 @@ async function liveRunScenario(sc) {
     if (!e.superseded) setStatus(e.message, 'error');
   }
 }
+/** Whether the scenario is a path driven by the Fuzzy Pilot (what an edited system drives). */
+function drivenByFuzzyPilot(sc) {
+  return sc.manoeuvre?.kind === 'path' && (sc.driver?.kind ?? 'fuzzy_pilot') === 'fuzzy_pilot';
+}
+
+/** The Fuzzy panel's Drive: the scenario again with the panel's system as driver.fis, beside
+ * the run before it (made first if there is none). */
+async function driveWithSystem(text, name) {
+  if (!drivenByFuzzyPilot(app.scenario)) {
+    setStatus('Drive with this system needs a path scenario driven by the Fuzzy Pilot: pick a Fuzzy Pilot scenario, or set Manoeuvre to "Drive through targets" and Driver to Fuzzy Pilot', 'error');
+    return;
+  }
+  if (!app.runs.length) await runNow();
+  app.scenario.driver = { ...(app.scenario.driver ?? {}), fis: text };
+  app.edited.set('Fuzzy system', `Fuzzy system: ${name} (edited)`);
+  app.scenario.name = `${app.baseName} — changed: ${[...app.edited.values()].join(', ')}`;
+  $('scenario-name').textContent = app.scenario.name;
+  renderParams($('params'), app.scenario, onParamsChanged, liveSet);
+  await runNow();
+}
+
+/** A tuning's best system so far, driven and drawn on the track beside the runs. */
+async function showTunedBest(text) {
+  const sc = structuredClone(app.scenario);
+  sc.driver = { ...(sc.driver ?? {}), fis: text };
+  try {
+    const msg = await bridge.run(sc, { path: true });
+    const best = new Run(msg, sc, app.runCounter + 1);
+    best.label = 'tuning: best so far';
+    best.color = RUN_COLORS[app.runs.length % RUN_COLORS.length];
+    best.dash = [];
+    track.setRuns([...app.runs, best]);
+    app.tunedBest = msg.summary;
+  } catch (e) {
+    if (!e.superseded) setStatus(e.message, 'error');
+  }
+}
+
 const plots = new PlotPanel($('plots'), { onScrub: (t) => setTime(t) });
 let fuzzy = null;
 
@@ -867,6 +940,7 @@ async function boot() {
     app.presets = core.presets;
     app.pilotVariables = core.pilotVariables;
     app.tests = core.tests;
+    app.fisOptions = core.fisOptions;
     setSchema(core.schema);
     plots.defaultMaxBrake = core.schema['vehicle.max_brake_pressure_mpa'].default;
     setChannelTable(core.channels);
@@ -918,7 +992,12 @@ async function boot() {
     showLesson(ls.value);
     ls.value = '';
   };
-  fuzzy = new FuzzyPanel($('view-fuzzy'), bridge, { presets: { ...presets.fis }, variables: app.pilotVariables });
+  fuzzy = new FuzzyPanel($('view-fuzzy'), bridge, {
+    presets: { ...presets.fis },
+    variables: app.pilotVariables,
+    options: app.fisOptions,
+    host: { drive: driveWithSystem, scenario: () => structuredClone(app.scenario), workers: pageWorkers, showBest: showTunedBest },
+  });
 
   fileLoader($('load-vehicle'), (text) => {
     const v = JSON.parse(text);
@@ -1041,7 +1120,7 @@ window.handsimTrack = {
     return { x: r.left + x, y: r.top + y };
   },
 };
-window.handsim = { app, bridge, track, plots, CHANNELS, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep, showView };
+window.handsim = { app, bridge, track, plots, CHANNELS, get fuzzy() { return fuzzy; }, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep, showView };
 boot();
 // works offline after one visit (a failure to register costs nothing but that)
 if ('serviceWorker' in navigator) navigator.serviceWorker.register('sw.js').catch(() => {});

@@ -109,7 +109,7 @@ function fieldFor(k, cur) {
     } else if (k.type === 'preset' && typeof cur === 'string' && cur.includes('[System]')) {
       const o = document.createElement('option');
       o.value = '__inline__';
-      o.textContent = 'loaded from a file';
+      o.textContent = 'edited or loaded (.fis text)';
       input.prepend(o);
       input.value = '__inline__';
     } else {

@@ -5,6 +5,7 @@ import init, * as core from '../handsim.js';
 let ready = null;
 let wasmMemory = null; // the core's linear memory (for the memory figure of the benchmark)
 const fuzzy = new Map(); // handle -> FuzzySystem
+let tuner = null; // the tuning this worker leads (core.Tuner), if any
 
 async function boot() {
   wasmMemory = (await init()).memory;
@@ -81,7 +82,7 @@ const handlers = {
       for (const n of core.preset_names(k)) out[k][n] = core.preset(k, n);
     }
     // and what the core knows of its formats: the page renders its forms and plots from them
-    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotVariables: JSON.parse(core.pilot_variables()), tests: JSON.parse(core.handling_tests()) }, []];
+    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotVariables: JSON.parse(core.pilot_variables()), tests: JSON.parse(core.handling_tests()), fisOptions: JSON.parse(core.fis_options()) }, []];
   },
   // benchmark: ns per 4DOF right-hand-side evaluation, timed in the core
   async benchRhs(msg) {
@@ -93,6 +94,34 @@ const handlers = {
   },
   async fisDescribe(msg) {
     return [{ description: JSON.parse(core.fis_describe(msg.text)) }, []];
+  },
+  // an edited system checked as handsim fis check checks a file: {ok, problems, text, system}
+  async fisEdit(msg) {
+    return [{ result: JSON.parse(core.fis_edit(JSON.stringify(msg.system))) }, []];
+  },
+  // a tuning: this worker holds the search; any worker costs a generation's systems
+  async tuneStart(msg) {
+    tuner?.free();
+    tuner = null;
+    tuner = new core.Tuner(msg.fis, msg.scenario, Float64Array.from(msg.speeds), JSON.stringify(msg.options));
+    return [{ dim: tuner.dim() }, []];
+  },
+  async tuneAsk() {
+    if (!tuner) throw new Error('no tuning started');
+    return [{ systems: tuner.ask() }, []];
+  },
+  async tuneTell(msg) {
+    if (!tuner) throw new Error('no tuning started');
+    tuner.tell(Float64Array.from(msg.costs));
+    return [{ evaluations: tuner.evaluations(), best_cost: tuner.best_cost(), cost_start: tuner.cost_start(), best: tuner.best_text() }, []];
+  },
+  async tuneCost(msg) {
+    const costs = [];
+    for (let i = 0; i < msg.systems.length; i++) {
+      costs.push(core.tune_cost(msg.scenario, Float64Array.from(msg.speeds), msg.systems[i]));
+      self.postMessage({ id: msg.id, progress: (i + 1) / msg.systems.length });
+    }
+    return [{ costs }, []];
   },
   async fisLoad(msg) {
     const sys = new core.FuzzySystem(msg.text, msg.points ?? 101);

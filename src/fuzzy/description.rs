@@ -48,8 +48,28 @@ pub fn options() -> Value {
             "roles": roles.iter().map(|r| r.name()).collect::<Vec<_>>(),
             "ordered": ordered,
             "sugeno_only": matches!(*name, "constant" | "linear"),
+            "unit_params": unit_shape(name),
         })).collect::<Vec<_>>(),
     })
+}
+
+/// A type's shape over the interval [0, 1], for a new or retyped term: the editor maps each
+/// parameter onto the term's place by its role (positions and values a + x (b - a), widths
+/// x (b - a), slopes x / (b - a), shapes x). `linear` has none: zero slopes and the middle.
+fn unit_shape(kind: &str) -> &'static [f64] {
+    match kind {
+        "trimf" => &[0.0, 0.5, 1.0],
+        "trapmf" | "pimf" => &[0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0],
+        "gaussmf" => &[0.25, 0.5],
+        "gauss2mf" => &[0.125, 0.375, 0.125, 0.625],
+        "gbellmf" => &[0.25, 2.0, 0.5],
+        "sigmf" => &[8.0, 0.5],
+        "dsigmf" => &[16.0, 0.25, 16.0, 0.75],
+        "psigmf" => &[16.0, 0.25, -16.0, 0.75],
+        "smf" | "zmf" | "linsmf" | "linzmf" => &[0.0, 1.0],
+        "constant" => &[0.5],
+        _ => &[],
+    }
 }
 
 /// The `.fis` text of a description and, per line of it, the place a person would name
@@ -288,6 +308,20 @@ mod tests {
             "{places:?}"
         );
         assert!(places.contains(&"rule 1"), "{places:?}");
+    }
+
+    /// Every type's unit shape is a valid function of that type.
+    #[test]
+    fn every_unit_shape_reads() {
+        for (name, roles, _) in MF_TYPES {
+            let p = unit_shape(name);
+            if *name == "linear" {
+                continue;
+            }
+            assert_eq!(p.len(), roles.len(), "{name}");
+            super::super::terms::MembershipFn::from_matlab(name, p, 1)
+                .unwrap_or_else(|e| panic!("{name}: {e}"));
+        }
     }
 
     #[test]

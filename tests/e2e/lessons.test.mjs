@@ -23,11 +23,11 @@ async function step(page, n, k) {
   await page.waitForFunction(
     ([sweep, test]) => {
       const s = document.querySelector('[data-testid=summary]').dataset.summary;
-      const done = document.querySelector('[data-testid=status]').textContent === 'done';
+      const done = document.querySelector('[data-testid=status]').textContent === 'done' && window.handsim.app.stepDone;
       return s && done && (!sweep || window.handsim.lastSweep) && (!test || window.handsim.lastTests);
     },
     [!!setup.sweep, !!setup.test],
-    { timeout: 60000 },
+    { timeout: 120000 },
   );
   return summaryOf(page);
 }
@@ -171,5 +171,33 @@ test('with a lesson open at 1366x768 the summary can be scrolled into view', asy
   const { height } = page.viewportSize();
   assert.ok(box && box.y >= 0 && box.y + Math.min(box.height, 100) <= height, JSON.stringify(box));
   await shot(page, 'lesson-open-1366x768.png');
+  assert.deepEqual(errors, []);
+});
+
+test('lesson 6: D1 misses at 55 km/h; tuning there lowers the cost and hits every target, faster; the committed tuned system is 3 % faster at 45', async () => {
+  const { page, errors } = await openPage(env.browser, env.srv.url);
+  await waitStatus(page, 'ready');
+  const s1 = await step(page, 6, 1);
+  assert.equal(s1.targets_reached, 6, JSON.stringify(s1.miss_m));
+  assert.ok(s1.miss_m[2] > 2 && s1.miss_m[2] < 3.5, JSON.stringify(s1.miss_m));
+  assert.equal(await page.evaluate(() => window.handsim.fuzzy.desc.rules.length), 105);
+  await step(page, 6, 2);
+  const r = await page.evaluate(() => window.handsim.fuzzy.tune.result);
+  assert.equal(r.evaluations, 200);
+  assert.ok(Math.abs(r.cost_start - 36) < 1.5, `start ${r.cost_start}`);
+  assert.ok(r.best_cost < 20 && r.best_cost > 19, `best ${r.best_cost}`);
+  assert.ok(await page.evaluate(() => window.handsim.app.tunedBest?.targets_reached === 7));
+  await step(page, 6, 3);
+  const [d1, tuned] = await page.evaluate(() => window.handsim.app.runs.map((x) => x.summary));
+  assert.equal(tuned.targets_reached, 7);
+  assert.ok(tuned.miss_m.every((m) => m <= 1), JSON.stringify(tuned.miss_m));
+  assert.ok(tuned.time_s < d1.time_s && d1.time_s > 19.5, `${tuned.time_s} against ${d1.time_s}`);
+  assert.ok(await page.evaluate(() => window.handsim.fuzzy.before !== null));
+  await shot(page, 'lesson-6-tuned.png');
+  await step(page, 6, 4);
+  const [a, b] = await page.evaluate(() => window.handsim.app.runs.map((x) => x.summary));
+  assert.equal(b.targets_reached, 7);
+  assert.ok(b.time_s <= 0.97 * a.time_s, `${b.time_s} against ${a.time_s}`);
+  assert.ok(b.steer_rate_rms_degps < 0.5 * a.steer_rate_rms_degps, `${b.steer_rate_rms_degps} against ${a.steer_rate_rms_degps}`);
   assert.deepEqual(errors, []);
 });

@@ -7,7 +7,137 @@ use handsim_core::run::{run, RunOutput};
 use handsim_core::scenario::Scenario;
 use std::fmt::Write as _;
 
-/// Table 5.2 (seed lines 1556-1561): speed km/h, 2DOF distance m, 2DOF time s, 4DOF distance m, 4DOF time s.
+/// A passage of the thesis the report cites: its lines in the seed text and what the report
+/// quotes from it (`tests/seed_citations.rs` finds every quote on those lines).
+pub struct Cite {
+    pub first: usize,
+    pub last: usize,
+    /// read by tests/seed_citations.rs
+    #[allow(dead_code)]
+    pub quotes: &'static [&'static str],
+}
+
+impl Cite {
+    /// "seed 1571-1575" or "seed 1628".
+    pub fn at(&self) -> String {
+        if self.first == self.last {
+            format!("seed {}", self.first)
+        } else {
+            format!("seed {}-{}", self.first, self.last)
+        }
+    }
+}
+
+pub const SEED_TABLE_5_2: Cite = Cite {
+    first: 1571,
+    last: 1575,
+    quotes: &[
+        "283.25", "22.66", "283.31", "283.285", "21.47", "284.518", "21.56", "286.667", "20.64",
+        "289.056", "20.81", "295.167", "19.32", "299.303", "19.59", "305.167", "18.31", "339.162",
+        "20.35",
+    ],
+};
+pub const SEED_B1_TABLE_2: Cite = Cite {
+    first: 2439,
+    last: 2442,
+    quotes: &[
+        "113.8", "316.11", "114.2", "317.22", "57.27", "318.17", "57.5", "319.44", "23.07",
+        "320.42", "23.62", "328.05", "19.91", "331.83", "22.17", "369.5",
+    ],
+};
+pub const SEED_ALL_POINTS_45: Cite = Cite {
+    first: 1628,
+    last: 1628,
+    quotes: &[
+        "45 Kph",
+        "all the targeted points were hit almost without any er",
+    ],
+};
+pub const SEED_EVERY_TIME_STEP: Cite = Cite {
+    first: 1447,
+    last: 1447,
+    quotes: &["at every time step"],
+};
+pub const SEED_B1_CONTROLLER: Cite = Cite {
+    first: 2351,
+    last: 2351,
+    quotes: &["Error1 and Beta"],
+};
+pub const SEED_BRAKE_LEVEL: Cite = Cite {
+    first: 2116,
+    last: 2116,
+    quotes: &["1/40 to 1/10 of the maximum braking force"],
+};
+pub const SEED_ROCKER_A_FACTOR: Cite = Cite {
+    first: 1899,
+    last: 1901,
+    quotes: &["0.564", "2.54"],
+};
+pub const SEED_ROCKER_A_RATE: Cite = Cite {
+    first: 1905,
+    last: 1905,
+    quotes: &["2250 Ns/m", "5627 Ns/m"],
+};
+pub const SEED_ROCKER_B_FACTOR: Cite = Cite {
+    first: 1936,
+    last: 1936,
+    quotes: &["0.716", "4.096"],
+};
+pub const SEED_ROCKER_B_RATE: Cite = Cite {
+    first: 1960,
+    last: 1960,
+    quotes: &["9216.6 Ns/m"],
+};
+pub const SEED_PATH_GAIN: Cite = Cite {
+    first: 1856,
+    last: 1856,
+    quotes: &["up to 7 cm", "10000 Ns/m"],
+};
+pub const SEED_TABLE_6_4: Cite = Cite {
+    first: 1952,
+    last: 1956,
+    quotes: &[
+        "750\t295\t183",
+        "1500\t589\t366",
+        "3000\t1179\t732",
+        "6000\t2358\t1464",
+        "10000\t3930\t2441",
+    ],
+};
+pub const SEED_B1_MODELS: Cite = Cite {
+    first: 2432,
+    last: 2432,
+    quotes: &["2DOF and 3DOF"],
+};
+/// Table 6.4 (`SEED_TABLE_6_4`): original-design auxiliary damper rate, its equivalent with
+/// rocker A and with rocker B and the modified axle, Ns/m.
+pub const TABLE_6_4: &[(f64, f64, f64)] = &[
+    (750.0, 295.0, 183.0),
+    (1500.0, 589.0, 366.0),
+    (3000.0, 1179.0, 732.0),
+    (6000.0, 2358.0, 1464.0),
+    (10000.0, 3930.0, 2441.0),
+];
+
+/// Every passage the report cites (tests/seed_citations.rs checks them).
+#[allow(dead_code)]
+pub const CITES: &[&Cite] = &[
+    &SEED_TABLE_5_2,
+    &SEED_B1_TABLE_2,
+    &SEED_ALL_POINTS_45,
+    &SEED_EVERY_TIME_STEP,
+    &SEED_B1_CONTROLLER,
+    &SEED_BRAKE_LEVEL,
+    &SEED_ROCKER_A_FACTOR,
+    &SEED_ROCKER_A_RATE,
+    &SEED_ROCKER_B_FACTOR,
+    &SEED_ROCKER_B_RATE,
+    &SEED_PATH_GAIN,
+    &SEED_TABLE_6_4,
+    &SEED_B1_MODELS,
+];
+
+/// Table 5.2 (`SEED_TABLE_5_2`): speed km/h, 2DOF distance m, 2DOF time s, 4DOF distance m, 4DOF time s.
 pub const TABLE_5_2: &[(f64, f64, f64, f64, f64)] = &[
     (45.0, 283.25, 22.66, 283.31, 22.66),
     (47.5, 283.285, 21.47, 284.518, 21.56),
@@ -15,7 +145,7 @@ pub const TABLE_5_2: &[(f64, f64, f64, f64, f64)] = &[
     (55.0, 295.167, 19.32, 299.303, 19.59),
     (60.0, 305.167, 18.31, 339.162, 20.35),
 ];
-/// B1 Table 2 (seed lines 2439-2442): speed km/h, 2DOF time s, 2DOF path m, 3DOF time s, 3DOF path m.
+/// B1 Table 2 (`SEED_B1_TABLE_2`): speed km/h, 2DOF time s, 2DOF path m, 3DOF time s, 3DOF path m.
 pub const B1_TABLE_2: &[(f64, f64, f64, f64, f64)] = &[
     (10.0, 113.8, 316.11, 114.2, 317.22),
     (20.0, 57.27, 318.17, 57.5, 319.44),
@@ -76,7 +206,8 @@ pub fn reproduction_markdown() -> Result<String, String> {
 fn table_5_2(w: &mut String) -> Result<(), String> {
     let _ = writeln!(
         w,
-        "## Table 5.2: Formula Student (Table 5.1), displacement and time (seed 1556-1561)\n"
+        "## Table 5.2: Formula Student (Table 5.1), displacement and time ({})\n",
+        SEED_TABLE_5_2.at()
     );
     let _ = writeln!(w, "| speed | model | thesis distance (m) | ours | diff | thesis time (s) | ours | diff | targets hit | end |");
     let _ = writeln!(w, "|---|---|---|---|---|---|---|---|---|---|");
@@ -172,7 +303,7 @@ fn target_advance(w: &mut String) -> Result<(), String> {
         "\nMean |distance diff| over the table: behind {:.1} %, crossing {:.1} %.\n",
         mean[0], mean[1]
     );
-    let _ = writeln!(w, "B1 Table 2 (path length, seed 2439-2442):\n\n| speed | model | thesis path (m) | behind | diff | crossing | diff |\n|---|---|---|---|---|---|---|\n{b1_rows}");
+    let _ = writeln!(w, "B1 Table 2 (path length, {}):\n\n| speed | model | thesis path (m) | behind | diff | crossing | diff |\n|---|---|---|---|---|---|---|\n{b1_rows}", SEED_B1_TABLE_2.at());
     let _ = writeln!(w, "Mean |distance diff| over B1 Table 2: behind {:.1} %, crossing {:.1} %. Over both tables ({} rows): behind {:.1} %, crossing {:.1} %: {closer} of the two.", b1[0], b1[1], n52 + nb1, both(0), both(1));
     Ok(())
 }
@@ -368,7 +499,8 @@ fn readings(w: &mut String) -> Result<(), String> {
 fn b1_table_2(w: &mut String) -> Result<(), String> {
     let _ = writeln!(
         w,
-        "\n## B1 Table 2: 1200 kg car, time and path length (seed 2439-2442)\n"
+        "\n## B1 Table 2: 1200 kg car, time and path length ({})\n",
+        SEED_B1_TABLE_2.at()
     );
     let _ = writeln!(w, "B1's numbers came from an earlier controller (two inputs, Error1 and Beta, no Distance; a minimum rule set; seed 2351, 2432) and a 3DOF model with an unstated tyre. Our 2DOF column uses D1, our \"3DOF\" column is the 4DOF model with D2. Their times are path length / speed, so the comparison tests the path length.\n");
     let _ = writeln!(w, "| speed | thesis 2DOF path (m) | ours 2DOF | diff | thesis 2DOF time (s) | ours | diff | thesis 3DOF path (m) | ours 4DOF | diff | targets hit 2DOF / 4DOF |");
@@ -442,7 +574,7 @@ fn car_201(w: &mut String) -> Result<(), String> {
     );
     let _ = writeln!(
         w,
-        "| 2250 Ns/m with rocker A as original-design rate (seed 1907) | 5627 | {:.1} | {:+.2} % |",
+        "| 2250 Ns/m with rocker A as original-design rate (seed 1905) | 5627 | {:.1} | {:+.2} % |",
         2250.0 * fa,
         pct(2250.0 * fa, 5627.0)
     );
@@ -459,13 +591,7 @@ fn car_201(w: &mut String) -> Result<(), String> {
         2.0 * nb * nb,
         pct(2.0 * nb * nb, 1.0253)
     );
-    for (orig, ra, rb) in [
-        (750.0, 295.0, 183.0),
-        (1500.0, 589.0, 366.0),
-        (3000.0, 1179.0, 732.0),
-        (6000.0, 2358.0, 1464.0),
-        (10000.0, 3930.0, 2441.0),
-    ] {
+    for &(orig, ra, rb) in TABLE_6_4 {
         let _ = writeln!(
             w,
             "| Table 6.4: {orig} Ns/m as rocker-A rate | {ra} | {:.1} | {:+.2} % |",
@@ -479,7 +605,15 @@ fn car_201(w: &mut String) -> Result<(), String> {
             pct(orig / fb, rb)
         );
     }
-    let _ = writeln!(w, "\nThe thesis's 5627 Ns/m corresponds to a factor 2.501, not its own 2.54 (2250 x 2.54 = 5715): the two numbers of seed 1901 and 1907 disagree by 1.6 %; ours follows n_phi. Table 6.4 divides by 2.54 and 4.096 and is reproduced within rounding.\n");
+    // the factor each printed column divides by, fitted by least squares (orig / rate = k)
+    let fit = |col: fn(&(f64, f64, f64)) -> f64| {
+        let (num, den) = TABLE_6_4.iter().fold((0.0, 0.0), |(n, d), r| {
+            (n + r.0 * col(r), d + col(r) * col(r))
+        });
+        num / den
+    };
+    let (ka, kb) = (fit(|r| r.1), fit(|r| r.2));
+    let _ = writeln!(w, "\nThe thesis's 5627 Ns/m corresponds to a factor {:.4}, not its own 2.54 (2250 x 2.54 = {:.0}): the two numbers of {} and {} disagree by {:.1} %; ours follows n_phi ({fa:.4}). Table 6.4 ({}) divides by {ka:.3} in its rocker-A column and by {kb:.3} in its rocker-B column (least-squares fits over its five rows), against our {fa:.3} and {fb:.3}.\n", 5627.0 / 2250.0, 2250.0 * 2.54, SEED_ROCKER_A_FACTOR.at(), SEED_ROCKER_A_RATE.at(), pct(2.54, 5627.0 / 2250.0), SEED_TABLE_6_4.at());
     let o0 = run_preset("car-201-constant-steer-43kmh-no-aux", &[])?;
     let o1 = run_preset("car-201-constant-steer-43kmh-aux-10000", &[])?;
     let (x0, y0) = (

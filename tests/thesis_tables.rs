@@ -1,5 +1,7 @@
-//! The reproduction goals of the closed-loop issue, checked against the thesis's own numbers
-//! (typed in src/report.rs from the seed, with line numbers; not our output).
+//! Regression guards on the reproduction of the thesis's tables (their numbers typed in
+//! src/report.rs from the seed, with line numbers; not our output). The limits are our goals,
+//! not the thesis's accuracy: a pass says the differences in docs/reproduction.md have not grown,
+//! not that ours agree with the thesis.
 // the report's code and the thesis's numbers it types, compiled into this test
 #[path = "../src/report.rs"]
 #[allow(dead_code)]
@@ -168,4 +170,17 @@ fn leaving_the_path_beyond_the_limit_is_lost_control() {
     }
     let o = run_preset("fs-table-5-1-45kmh-2dof", &[]).unwrap();
     assert!(!o.summary.lost_control && o.summary.completed);
+}
+
+/// docs/reproduction.md is computed from the runs: it must equal what `handsim report` writes
+/// now, byte for byte.
+#[test]
+fn reproduction_md_equals_what_the_runs_give() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/reproduction.md");
+    let file = std::fs::read_to_string(path).unwrap();
+    let want = report::reproduction_markdown().unwrap();
+    assert!(
+        file == want,
+        "docs/reproduction.md differs from the runs: run `handsim report`"
+    );
 }

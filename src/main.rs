@@ -694,8 +694,11 @@ fn cmd_fis_check(args: &[String]) -> Result<(), Fail> {
         )));
     };
     let text = read_text(path, "fis")?;
-    match Fis::parse(&text) {
-        Ok(f) => {
+    match Fis::parse_with_warnings(&text) {
+        Ok((f, warnings)) => {
+            for w in &warnings {
+                println!("{path}: warning: {w}");
+            }
             println!(
                 "{path}: ok ({:?}, {} inputs, {} outputs, {} rules)",
                 f.kind,

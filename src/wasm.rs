@@ -206,18 +206,19 @@ pub fn preset_names(kind: &str) -> Vec<String> {
 }
 
 /// Parses a `.fis` text and returns a description for the page's fuzzy panel:
-/// `{ok, problems:[{line,message}], system}` (`fuzzy::description::describe`).
+/// `{ok, problems:[{line,message}], warnings, system}` (`fuzzy::description::describe`).
 #[wasm_bindgen]
 pub fn fis_describe(text: &str) -> String {
     use crate::fuzzy::Fis;
-    match Fis::parse(text) {
-        Err(p) => serde_json::json!({
-            "ok": false,
-            "problems": p.iter().map(|x| serde_json::json!({"line": x.line, "message": x.message})).collect::<Vec<_>>()
-        })
-        .to_string(),
-        Ok(f) => serde_json::json!({
-            "ok": true, "problems": [],
+    let lines = |p: &[crate::fuzzy::FisProblem]| {
+        p.iter()
+            .map(|x| serde_json::json!({"line": x.line, "message": x.message}))
+            .collect::<Vec<_>>()
+    };
+    match Fis::parse_with_warnings(text) {
+        Err(p) => serde_json::json!({"ok": false, "problems": lines(&p)}).to_string(),
+        Ok((f, w)) => serde_json::json!({
+            "ok": true, "problems": [], "warnings": lines(&w),
             "system": crate::fuzzy::description::describe(&f),
         })
         .to_string(),

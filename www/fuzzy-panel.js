@@ -145,6 +145,7 @@ export class FuzzyPanel {
       this.fullRange.clear();
       this.desc = description.system;
       this.x = this.desc.inputs.map((v) => (v.range[0] + v.range[1]) / 2);
+      this.warnings = description.warnings ?? [];
       await this.check(true);
     } catch (e) {
       this.msg.className = 'fz-msg error';
@@ -165,6 +166,7 @@ export class FuzzyPanel {
       this.redo = [];
     }
     this.desc = next;
+    this.warnings = []; // they were the file's
     await this.check(full);
   }
 
@@ -217,6 +219,8 @@ export class FuzzyPanel {
     const s = this.desc;
     this.msg.className = 'fz-msg';
     this.msg.textContent = `${s.name || this.name}: ${s.type}, ${s.inputs.length} inputs, ${s.outputs.length} outputs, ${s.rules.length} rules`;
+    // what the file's reading warned about (read as MATLAB reads it, but doubtful)
+    for (const w of this.warnings ?? []) this.msg.textContent += `\nwarning, line ${w.line}: ${w.message}`;
     this.problemBox.replaceChildren();
     if (this.problems.length) {
       const head = el('div', 'fz-problem-head', `${this.problems.length} problem${this.problems.length === 1 ? '' : 's'} (the plots show the last valid system):`);

@@ -130,14 +130,218 @@ fn parse_vector(s: &str) -> Result<Vec<f64>, String> {
         .strip_prefix('[')
         .and_then(|x| x.strip_suffix(']'))
         .ok_or_else(|| format!("expected a vector in brackets like [0 1], got '{t}'"))?;
+    // plain numbers, as files mostly hold (the fast path: no allocation per number)
     let mut out = Vec::new();
-    for tok in inner
+    let plain = inner
         .split(|c: char| c.is_whitespace() || c == ',' || c == ';')
         .filter(|x| !x.is_empty())
-    {
-        out.push(parse_number(tok).ok_or_else(|| format!("'{tok}' is not a number"))?);
+        .all(|tok| parse_number(tok).map(|v| out.push(v)).is_some());
+    if plain {
+        return Ok(out);
     }
-    Ok(out)
+    // MATLAB numeric expressions: `[-pi/4 pi/4]`, `[2^3 -1]`
+    vector_elements(inner)?
+        .iter()
+        .map(|e| eval_expr(e).map_err(|m| format!("'{}': {m}", e.trim())))
+        .collect()
+}
+
+/// The elements of a MATLAB vector's text: split at commas and semicolons, and at a space
+/// between two operands, where `[1 -2]` is two elements and `[1 - 2]` one (MATLAB's rule: a
+/// sign after a space and before a non-space starts a new element).
+fn vector_elements(inner: &str) -> Result<Vec<String>, String> {
+    let c: Vec<char> = inner.chars().collect();
+    let ends_operand = |ch: char| ch.is_ascii_alphanumeric() || ch == ')' || ch == '.';
+    let starts_operand = |ch: char| ch.is_ascii_alphanumeric() || ch == '(' || ch == '.';
+    let mut out = Vec::new();
+    let mut cur = String::new();
+    let mut depth = 0i32;
+    let mut i = 0;
+    while i < c.len() {
+        let ch = c[i];
+        match ch {
+            '(' => depth += 1,
+            ')' => depth -= 1,
+            _ => {}
+        }
+        if depth == 0 && (ch == ',' || ch == ';') {
+            out.push(std::mem::take(&mut cur));
+        } else if depth == 0 && ch.is_whitespace() {
+            let mut j = i;
+            while j < c.len() && c[j].is_whitespace() {
+                j += 1;
+            }
+            let prev = cur.trim_end().chars().last();
+            let next = c.get(j).copied();
+            let after_sign = c.get(j + 1).copied();
+            let split = match (prev, next) {
+                (Some(p), Some(n)) if ends_operand(p) => {
+                    starts_operand(n)
+                        || ((n == '-' || n == '+')
+                            && after_sign.is_some_and(|a| !a.is_whitespace()))
+                }
+                _ => false,
+            };
+            if split {
+                out.push(std::mem::take(&mut cur));
+            } else {
+                cur.push(' ');
+            }
+            i = j;
+            continue;
+        } else {
+            cur.push(ch);
+        }
+        if depth < 0 {
+            return Err("a ')' without its '('".into());
+        }
+        i += 1;
+    }
+    out.push(cur);
+    Ok(out.into_iter().filter(|e| !e.trim().is_empty()).collect())
+}
+
+/// Evaluates a MATLAB numeric expression: numbers, `pi`, `e`, `eps`, `Inf`, `NaN`, `+ - * / ^`,
+/// unary signs and parentheses, with MATLAB's precedence (`^` binds tighter than a unary
+/// minus: -2^2 = -4; `^` is left-associative: 2^3^2 = 64). Hand-written: a few dozen lines,
+/// where a parser crate would bring far more than this grammar.
+fn eval_expr(text: &str) -> Result<f64, String> {
+    struct P<'a> {
+        s: &'a [u8],
+        i: usize,
+    }
+    impl P<'_> {
+        fn ws(&mut self) {
+            while self.i < self.s.len() && self.s[self.i].is_ascii_whitespace() {
+                self.i += 1;
+            }
+        }
+        fn eat(&mut self, ch: u8) -> bool {
+            self.ws();
+            if self.s.get(self.i) == Some(&ch) {
+                self.i += 1;
+                true
+            } else {
+                false
+            }
+        }
+        // sum := term (('+' | '-') term)*
+        fn sum(&mut self) -> Result<f64, String> {
+            let mut v = self.term()?;
+            loop {
+                if self.eat(b'+') {
+                    v += self.term()?;
+                } else if self.eat(b'-') {
+                    v -= self.term()?;
+                } else {
+                    return Ok(v);
+                }
+            }
+        }
+        // term := unary (('*' | '/') unary)*
+        fn term(&mut self) -> Result<f64, String> {
+            let mut v = self.unary()?;
+            loop {
+                if self.eat(b'*') {
+                    v *= self.unary()?;
+                } else if self.eat(b'/') {
+                    v /= self.unary()?;
+                } else {
+                    return Ok(v);
+                }
+            }
+        }
+        // unary := ('-' | '+') unary | power
+        fn unary(&mut self) -> Result<f64, String> {
+            if self.eat(b'-') {
+                Ok(-self.unary()?)
+            } else if self.eat(b'+') {
+                self.unary()
+            } else {
+                self.power()
+            }
+        }
+        // power := atom ('^' ('-' | '+')? atom)*
+        fn power(&mut self) -> Result<f64, String> {
+            let mut v = self.atom()?;
+            while self.eat(b'^') {
+                let sign = if self.eat(b'-') {
+                    -1.0
+                } else {
+                    self.eat(b'+');
+                    1.0
+                };
+                v = v.powf(sign * self.atom()?);
+            }
+            Ok(v)
+        }
+        fn atom(&mut self) -> Result<f64, String> {
+            self.ws();
+            if self.eat(b'(') {
+                let v = self.sum()?;
+                return if self.eat(b')') {
+                    Ok(v)
+                } else {
+                    Err("a '(' without its ')'".into())
+                };
+            }
+            let start = self.i;
+            let s = self.s;
+            let mut j = start;
+            if j < s.len() && s[j].is_ascii_alphabetic() {
+                while j < s.len() && s[j].is_ascii_alphanumeric() {
+                    j += 1;
+                }
+                self.i = j;
+                let word = std::str::from_utf8(&s[start..j]).unwrap_or("");
+                return match word.to_ascii_lowercase().as_str() {
+                    "pi" => Ok(std::f64::consts::PI),
+                    "e" => Ok(std::f64::consts::E),
+                    "eps" => Ok(f64::EPSILON),
+                    "inf" => Ok(f64::INFINITY),
+                    "nan" => Ok(f64::NAN),
+                    _ => Err(format!(
+                        "'{word}' is not a number or one of pi, e, eps, Inf, NaN"
+                    )),
+                };
+            }
+            while j < s.len() && (s[j].is_ascii_digit() || s[j] == b'.') {
+                j += 1;
+            }
+            // an exponent: 1e-3, 2.5E+4
+            if j > start && j < s.len() && (s[j] == b'e' || s[j] == b'E') {
+                let mut k = j + 1;
+                if k < s.len() && (s[k] == b'+' || s[k] == b'-') {
+                    k += 1;
+                }
+                if k < s.len() && s[k].is_ascii_digit() {
+                    while k < s.len() && s[k].is_ascii_digit() {
+                        k += 1;
+                    }
+                    j = k;
+                }
+            }
+            let tok = std::str::from_utf8(&s[start..j]).unwrap_or("");
+            self.i = j;
+            tok.parse::<f64>().map_err(|_| {
+                if tok.is_empty() {
+                    "a number is missing".to_string()
+                } else {
+                    format!("'{tok}' is not a number")
+                }
+            })
+        }
+    }
+    let mut p = P {
+        s: text.as_bytes(),
+        i: 0,
+    };
+    let v = p.sum()?;
+    p.ws();
+    if p.i < p.s.len() {
+        return Err(format!("unexpected '{}'", &text[p.i..]));
+    }
+    Ok(v)
 }
 
 /// Parses `'name':'type',[p1 p2 ...]` (quotes optional around name and type).
@@ -222,7 +426,14 @@ fn parse_rule(line: &str, ni: usize, no: usize) -> Result<Rule, String> {
 impl Fis {
     /// Reads a MATLAB `.fis` text. On failure returns every problem found.
     pub fn parse(text: &str) -> Result<Fis, Vec<FisProblem>> {
+        Fis::parse_with_warnings(text).map(|(f, _)| f)
+    }
+
+    /// `parse`, and the warnings about what MATLAB's readfis accepts silently but is doubtful
+    /// (MF lines whose numbers disagree with their order).
+    pub fn parse_with_warnings(text: &str) -> Result<(Fis, Vec<FisProblem>), Vec<FisProblem>> {
         let mut problems = Vec::new();
+        let mut warnings = Vec::new();
         let sections = split_sections(text, &mut problems);
         let Some(system) = sections
             .iter()
@@ -288,13 +499,15 @@ impl Fis {
             }
         }
 
+        let sugeno = kind_is_sugeno(&type_s);
+        let mut notes = (&mut problems, &mut warnings);
         let inputs: Vec<Variable> = in_secs
             .iter()
-            .map(|s| parse_variable(s, false, kind_is_sugeno(&type_s), n_inputs, &mut problems))
+            .map(|s| parse_variable(s, false, sugeno, n_inputs, &mut notes))
             .collect();
         let outputs: Vec<Variable> = out_secs
             .iter()
-            .map(|s| parse_variable(s, true, kind_is_sugeno(&type_s), n_inputs, &mut problems))
+            .map(|s| parse_variable(s, true, sugeno, n_inputs, &mut notes))
             .collect();
         if outputs.is_empty() {
             problems.push(FisProblem {
@@ -311,20 +524,43 @@ impl Fis {
             (system, n_rules_decl),
             &mut problems,
         );
+        // an empty AndMethod or OrMethod is an error only where a rule needs it
+        for (line, or, key) in [
+            (m.empty_and, false, "AndMethod"),
+            (m.empty_or, true, "OrMethod"),
+        ] {
+            let Some(line) = line else { continue };
+            if let Some(k) = rules
+                .iter()
+                .position(|r| r.or == or && r.antecedent.iter().filter(|&&i| i != 0).count() > 1)
+            {
+                problems.push(FisProblem {
+                    line,
+                    message: format!(
+                        "{key} is empty, but rule {} joins its inputs with {}",
+                        k + 1,
+                        if or { "OR" } else { "AND" }
+                    ),
+                });
+            }
+        }
 
         if problems.is_empty() {
-            Ok(Fis {
-                name,
-                kind,
-                and_method: m.and_method,
-                or_method: m.or_method,
-                imp_method: m.imp_method,
-                agg_method: m.agg_method,
-                defuzz,
-                inputs,
-                outputs,
-                rules,
-            })
+            Ok((
+                Fis {
+                    name,
+                    kind,
+                    and_method: m.and_method,
+                    or_method: m.or_method,
+                    imp_method: m.imp_method,
+                    agg_method: m.agg_method,
+                    defuzz,
+                    inputs,
+                    outputs,
+                    rules,
+                },
+                warnings,
+            ))
         } else {
             problems.sort_by_key(|p| p.line);
             Err(problems)
@@ -446,6 +682,9 @@ fn kind_is_sugeno(t: &str) -> bool {
 struct Methods {
     kind: FisType,
     type_s: String,
+    /// the lines of an empty AndMethod or OrMethod (accepted where no rule needs the method)
+    empty_and: Option<usize>,
+    empty_or: Option<usize>,
     and_method: AndMethod,
     or_method: OrMethod,
     imp_method: ImpMethod,
@@ -455,11 +694,20 @@ struct Methods {
 
 fn parse_methods(system: &RawSection, problems: &mut Vec<FisProblem>) -> Methods {
     let sys_line = system.line;
+    let (mut empty_and, mut empty_or) = (None, None);
     let mut method = |key: &str, default: &str, allowed: &[&str]| -> String {
         match get(system, key) {
             Some((v, l)) => {
                 let v = unquote(&v).to_ascii_lowercase();
-                if !allowed.contains(&v.as_str()) {
+                if v.is_empty() && (key == "AndMethod" || key == "OrMethod") {
+                    // other tools write '' where no rule uses the method
+                    if key == "AndMethod" {
+                        empty_and = Some(l);
+                    } else {
+                        empty_or = Some(l);
+                    }
+                    default.to_string()
+                } else if !allowed.contains(&v.as_str()) {
                     problems.push(FisProblem {
                         line: l,
                         message: format!("{key} '{v}' is not one of {allowed:?}"),
@@ -511,6 +759,8 @@ fn parse_methods(system: &RawSection, problems: &mut Vec<FisProblem>) -> Methods
     Methods {
         kind,
         type_s,
+        empty_and,
+        empty_or,
         and_method: if and_s == "prod" {
             AndMethod::Prod
         } else {
@@ -590,7 +840,7 @@ fn parse_variable(
     is_output: bool,
     sugeno: bool,
     n_inputs: usize,
-    problems: &mut Vec<FisProblem>,
+    (problems, warnings): &mut (&mut Vec<FisProblem>, &mut Vec<FisProblem>),
 ) -> Variable {
     let name = get(s, "Name").map(|(v, _)| unquote(&v)).unwrap_or_else(|| {
         problems.push(FisProblem {
@@ -619,7 +869,8 @@ fn parse_variable(
             message: format!("[{}] has no Range", s.header),
         }),
     }
-    let mut mf_keys: Vec<(usize, &(String, String, usize))> = s
+    // the MF lines in file order, as MATLAB's readfis takes them
+    let mf_keys: Vec<(usize, &(String, String, usize))> = s
         .keys
         .iter()
         .filter_map(|kv| {
@@ -629,53 +880,59 @@ fn parse_variable(
                 .map(|n| (n, kv))
         })
         .collect();
-    mf_keys.sort_by_key(|x| x.0);
     let mut terms = Vec::new();
     for (n, (_, v, l)) in &mf_keys {
-        if *n != terms.len() + 1 {
-            problems.push(FisProblem {
+        let k = terms.len() + 1;
+        if *n != k {
+            warnings.push(FisProblem {
                 line: *l,
-                message: format!("MF{n} out of sequence (expected MF{})", terms.len() + 1),
+                message: format!("MF{n} is the {} MF line of [{}]: it is read as term {k}, in file order (as MATLAB reads it)", ordinal(k), s.header),
             });
         }
+        // a line that cannot be read still holds its place, so that the rules' indices after
+        // it do not each report a problem of their own
+        let placeholder = |name: String| Term {
+            name,
+            mf: MembershipFn::Constant { value: 0.0 },
+        };
         match parse_mf_value(v) {
             Ok((tname, kind, params)) => {
-                if params.iter().any(|p| !p.is_finite()) {
-                    problems.push(FisProblem {
-                        line: *l,
-                        message: format!("MF '{tname}' has a non-finite parameter"),
-                    });
-                    continue;
-                }
-                let sugeno_term = kind == "constant" || kind == "linear";
-                if sugeno_term && !(is_output && sugeno) {
-                    problems.push(FisProblem {
-                        line: *l,
-                        message: format!("'{kind}' terms belong to Sugeno outputs only"),
-                    });
-                    continue;
-                }
-                if !sugeno_term && is_output && sugeno {
-                    problems.push(FisProblem {
-                        line: *l,
-                        message: format!(
+                let check = || -> Result<MembershipFn, String> {
+                    if params.iter().any(|p| !p.is_finite()) {
+                        return Err(format!("MF '{tname}' has a non-finite parameter"));
+                    }
+                    let sugeno_term = kind == "constant" || kind == "linear";
+                    if sugeno_term && !(is_output && sugeno) {
+                        return Err(format!("'{kind}' terms belong to Sugeno outputs only"));
+                    }
+                    if !sugeno_term && is_output && sugeno {
+                        return Err(format!(
                             "Sugeno outputs need 'constant' or 'linear' terms, got '{kind}'"
-                        ),
-                    });
-                    continue;
-                }
-                match MembershipFn::from_matlab(&kind, &params, n_inputs) {
+                        ));
+                    }
+                    let params = unpadded(&kind, &params, n_inputs)
+                        .map_err(|e| format!("MF '{tname}': {e}"))?;
+                    MembershipFn::from_matlab(&kind, params, n_inputs)
+                        .map_err(|e| format!("MF '{tname}': {e}"))
+                };
+                match check() {
                     Ok(mf) => terms.push(Term { name: tname, mf }),
-                    Err(e) => problems.push(FisProblem {
-                        line: *l,
-                        message: format!("MF '{tname}': {e}"),
-                    }),
+                    Err(e) => {
+                        problems.push(FisProblem {
+                            line: *l,
+                            message: e,
+                        });
+                        terms.push(placeholder(tname));
+                    }
                 }
             }
-            Err(e) => problems.push(FisProblem {
-                line: *l,
-                message: e,
-            }),
+            Err(e) => {
+                problems.push(FisProblem {
+                    line: *l,
+                    message: e,
+                });
+                terms.push(placeholder(String::new()));
+            }
         }
     }
     if let Some((v, l)) = get(s, "NumMFs") {
@@ -692,6 +949,42 @@ fn parse_variable(
         }
     }
     Variable { name, range, terms }
+}
+
+/// A parameter list without the zeros older MATLAB releases padded it with to a common
+/// length (`'trimf',[-10 0 10 0]`): the type's own count is kept, and a non-zero value beyond
+/// it is an error that names it.
+fn unpadded<'a>(kind: &str, p: &'a [f64], n_inputs: usize) -> Result<&'a [f64], String> {
+    let own = match kind {
+        "linear" => n_inputs + 1,
+        _ => match super::terms::MF_TYPES.iter().find(|t| t.0 == kind) {
+            Some((_, roles, _)) => roles.len(),
+            None => return Ok(p),
+        },
+    };
+    if p.len() <= own {
+        return Ok(p);
+    }
+    match p[own..].iter().position(|x| *x != 0.0) {
+        None => Ok(&p[..own]),
+        Some(i) => Err(format!(
+            "{kind} takes {own} parameters; the {} value, {}, is extra and not the 0 of a padded list",
+            ordinal(own + i + 1),
+            p[own + i]
+        )),
+    }
+}
+
+/// 1st, 2nd, 3rd, 4th, ...
+fn ordinal(n: usize) -> String {
+    let suffix = match (n % 10, n % 100) {
+        (1, 11) | (2, 12) | (3, 13) => "th",
+        (1, _) => "st",
+        (2, _) => "nd",
+        (3, _) => "rd",
+        _ => "th",
+    };
+    format!("{n}{suffix}")
 }
 
 /// The [Rules] section, each rule checked against the inputs' and outputs' terms; `declared`:
@@ -837,5 +1130,116 @@ mod tests {
         let e = Fis::parse(&bad).unwrap_err();
         assert!(e.len() >= 4, "{e:?}");
         assert!(e.iter().all(|p| p.line > 0));
+    }
+
+    /// A small Mamdani system written cleanly, and the same as older MATLAB releases and other
+    /// tools wrote it: each variant must read as the clean one.
+    const CLEAN: &str = "[System]\nName='old'\nType='mamdani'\nVersion=2.0\nNumInputs=2\nNumOutputs=1\nNumRules=3\nAndMethod='min'\nOrMethod='max'\nImpMethod='min'\nAggMethod='max'\nDefuzzMethod='centroid'\n\n[Input1]\nName='x'\nRange=[-10 10]\nNumMFs=3\nMF1='bad':'zmf',[-10 0]\nMF2='good':'trimf',[-10 0 10]\nMF3='far':'gbellmf',[1.5 2 -1.5]\n\n[Input2]\nName='a'\nRange=[-0.785398163397448 0.785398163397448]\nNumMFs=2\nMF1='small':'gaussmf',[0.2 0.5]\nMF2='big':'smf',[0 0.7]\n\n[Output1]\nName='y'\nRange=[0 1]\nNumMFs=2\nMF1='lo':'trimf',[0 0 0.5]\nMF2='hi':'trimf',[0.5 1 1]\n\n[Rules]\n1 0, 1 (1) : 1\n2 1, 2 (1) : 1\n3 2, 1 (1) : 1\n";
+
+    #[test]
+    fn padded_parameter_lists_read_as_their_own_count() {
+        let padded = CLEAN
+            .replace("'zmf',[-10 0]", "'zmf',[-10 0 0 0]")
+            .replace("'trimf',[-10 0 10]", "'trimf',[-10 0 10 0]")
+            .replace("'gbellmf',[1.5 2 -1.5]", "'gbellmf',[1.5 2 -1.5 0]")
+            .replace("'gaussmf',[0.2 0.5]", "'gaussmf',[0.2 0.5 0 0]");
+        assert_ne!(padded, CLEAN);
+        assert_eq!(Fis::parse(&padded).unwrap(), Fis::parse(CLEAN).unwrap());
+        // a non-zero extra value is an error that names it
+        let bad = CLEAN.replace("'trimf',[-10 0 10]", "'trimf',[-10 0 10 5]");
+        let e = Fis::parse(&bad).unwrap_err();
+        assert_eq!(e.len(), 1, "{e:?}");
+        assert!(
+            e[0].message
+                .contains("trimf takes 3 parameters; the 4th value, 5, is extra"),
+            "{}",
+            e[0]
+        );
+    }
+
+    #[test]
+    fn numeric_fields_take_matlab_expressions() {
+        let expr = CLEAN.replace(
+            "Range=[-0.785398163397448 0.785398163397448]",
+            "Range=[-pi/4 pi/4]",
+        );
+        let (a, b) = (Fis::parse(&expr).unwrap(), Fis::parse(CLEAN).unwrap());
+        assert_eq!(
+            a.inputs[1].range,
+            [-std::f64::consts::PI / 4.0, std::f64::consts::PI / 4.0]
+        );
+        assert!((a.inputs[1].range[1] - b.inputs[1].range[1]).abs() < 1e-15);
+        let v = |t: &str| parse_vector(t).unwrap();
+        assert_eq!(v("[2^3 -1]"), [8.0, -1.0]);
+        assert_eq!(v("[1 - 2]"), [-1.0]);
+        assert_eq!(v("[1 -2]"), [1.0, -2.0]);
+        assert_eq!(v("[-2^2 2^3^2]"), [-4.0, 64.0]);
+        assert_eq!(v("[(1+2)*3, 10/4 e]"), [9.0, 2.5, std::f64::consts::E]);
+        assert_eq!(
+            v("[-Inf eps 1e-3*2 2^-1]"),
+            [f64::NEG_INFINITY, f64::EPSILON, 2e-3, 0.5]
+        );
+        for bad in ["[1 +]", "[2 x]", "[(1 2]", "[1)]"] {
+            assert!(parse_vector(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn mf_lines_in_file_order_with_a_warning_for_a_repeated_number() {
+        let repeated = CLEAN.replace("MF3='far'", "MF2='far'");
+        let (f, w) = Fis::parse_with_warnings(&repeated).unwrap();
+        assert_eq!(f, Fis::parse(CLEAN).unwrap());
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert!(
+            w[0].message.contains("MF2 is the 3rd MF line of [Input1]"),
+            "{}",
+            w[0]
+        );
+        assert_eq!(w[0].line, 20);
+    }
+
+    #[test]
+    fn comments_anywhere_and_empty_methods_where_no_rule_needs_them() {
+        let commented = format!(
+            "% written by another tool\n% on another day\n{}",
+            CLEAN.replace("[Rules]\n", "[Rules]\n% the rules\n")
+        );
+        assert_eq!(Fis::parse(&commented).unwrap(), Fis::parse(CLEAN).unwrap());
+        // no rule joins with OR: an empty OrMethod reads as the default
+        let empty_or = CLEAN.replace("OrMethod='max'", "OrMethod=''");
+        assert_eq!(Fis::parse(&empty_or).unwrap(), Fis::parse(CLEAN).unwrap());
+        // rules 2 and 3 join two inputs with AND: an empty AndMethod is an error naming rule 2
+        let empty_and = CLEAN.replace("AndMethod='min'", "AndMethod=''");
+        let e = Fis::parse(&empty_and).unwrap_err();
+        assert_eq!(e.len(), 1, "{e:?}");
+        assert!(
+            e[0].message
+                .contains("AndMethod is empty, but rule 2 joins its inputs with AND"),
+            "{}",
+            e[0]
+        );
+    }
+
+    #[test]
+    fn one_message_per_root_cause() {
+        // a term that cannot be read, used by a rule: one problem, not one per use
+        let bad = CLEAN.replace("'trimf',[-10 0 10]", "'trimf',[10 0 -10]");
+        let e = Fis::parse(&bad).unwrap_err();
+        assert_eq!(e.len(), 1, "{e:?}");
+        assert_eq!(e[0].line, 19);
+        // a padded D1, as older releases wrote every function, reads as D1
+        let d1_padded: String = D1
+            .lines()
+            .map(|l| {
+                if l.starts_with("MF") && l.contains("'trimf'") {
+                    let end = l.rfind(']').unwrap();
+                    format!("{} 0]", &l[..end])
+                } else {
+                    l.to_string()
+                }
+            })
+            .collect::<Vec<_>>()
+            .join("\n");
+        assert_eq!(Fis::parse(&d1_padded).unwrap(), Fis::parse(D1).unwrap());
     }
 }

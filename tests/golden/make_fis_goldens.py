@@ -18,7 +18,8 @@ the copy (each one is a plain text substitution, listed in PATCHES below):
   P7 is_input_matrix.m: inputs outside their range are evaluated as given (MATLAB warns and
      evaluates; the toolkit refuses). Distance > 12 m is the thesis's 'not all' region.
 
-Usage: python3 tests/golden/make_fis_goldens.py     (from the project root; needs octave)
+Usage: python3 tests/golden/make_fis_goldens.py [NAME...]   (from the project root; needs octave;
+       NAMEs: only those systems)
 """
 import csv, os, random, shutil, subprocess, sys, tempfile
 
@@ -154,10 +155,17 @@ def main():
             ("cubic_approximator", os.path.join(TOOLKIT, "cubic_approximator.fis"), "random", 500),
             ("investment_portfolio", os.path.join(TOOLKIT, "investment_portfolio.fis"), "random", 500),
             ("heart_disease_risk", os.path.join(TOOLKIT, "heart_disease_risk.fis"), "random", 500),
+            # the clean form of tests/golden/matlab_formats/*.fis (older MATLAB layouts)
+            ("matlab_formats", os.path.join(ROOT, "tests/golden/matlab_formats/clean.fis"), "random", 300),
         ]
+        # systems named on the command line only (the cases of the others are still drawn, in
+        # order, so that every system's cases stay what they were)
+        only = set(sys.argv[1:])
         for name, path, kind, n in systems:
             ins = read_fis_ranges(path)
             names, rows = thesis_cases(ins, n, rng) if kind == "thesis" else random_cases(ins, n, rng)
+            if only and name not in only:
+                continue
             try:
                 outs = run_octave(tk, path, rows)
             except subprocess.CalledProcessError as e:

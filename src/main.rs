@@ -31,6 +31,7 @@ const USAGE: &str = "usage:
   handsim fis eval SYSTEM.fis [--points N]        (CSV on stdin: header = input names)
   handsim fis check SYSTEM.fis
   handsim fis surface SYSTEM.fis --x IN1 --y IN2 [--fix IN=VALUE]... [--grid N] [--points N]
+  handsim fis convert SYSTEM --to fis|fll [--out FILE]   (SYSTEM: .fis, fuzzylite .fll or IEC 61131-7 .fcl)
   handsim presets                                 (lists the presets by kind)
   handsim schema                                  (the scenario format as JSON)
   handsim channels                                (the output channels as JSON)
@@ -74,7 +75,10 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
             Some("eval") => cmd_fis_eval(&args[2..]),
             Some("check") => cmd_fis_check(&args[2..]),
             Some("surface") => cmd_fis_surface(&args[2..]),
-            _ => Err(Fail(format!("fis needs eval, check or surface\n{USAGE}"))),
+            Some("convert") => cmd_fis_convert(&args[2..]),
+            _ => Err(Fail(format!(
+                "fis needs eval, check, surface or convert\n{USAGE}"
+            ))),
         },
         Some("report") if args.get(1).is_some_and(|a| a == "tests") => {
             let md = test_report::tests_markdown()?;
@@ -563,7 +567,7 @@ fn sweep_row(value: f64, o: &handsim_core::run::RunOutput) -> String {
 
 fn load_fis(path: &str) -> Result<Fis, Fail> {
     let text = read_text(path, "fis")?;
-    Fis::parse(&text).map_err(|p| {
+    Fis::read_any(&text).map(|r| r.0).map_err(|p| {
         Fail(format!(
             "{path} has {} problem(s):\n{}",
             p.len(),
@@ -694,7 +698,7 @@ fn cmd_fis_check(args: &[String]) -> Result<(), Fail> {
         )));
     };
     let text = read_text(path, "fis")?;
-    match Fis::parse_with_warnings(&text) {
+    match Fis::read_any(&text) {
         Ok((f, warnings)) => {
             for w in &warnings {
                 println!("{path}: warning: {w}");
@@ -715,6 +719,39 @@ fn cmd_fis_check(args: &[String]) -> Result<(), Fail> {
             Err(Fail(format!("{path}: {} problem(s)", p.len())))
         }
     }
+}
+
+fn cmd_fis_convert(args: &[String]) -> Result<(), Fail> {
+    let (pos, flags) = parse_flags(args, &["--to", "--out"], &[])?;
+    let [path] = pos.as_slice() else {
+        return Err(Fail(format!(
+            "fis convert needs exactly one SYSTEM\n{USAGE}"
+        )));
+    };
+    let fis = load_fis(path)?;
+    let to = flags
+        .iter()
+        .rfind(|f| f.0 == "--to")
+        .map(|f| f.1.as_str())
+        .unwrap_or("fis");
+    let text = match to {
+        "fis" => fis.to_fis_string(),
+        "fll" => {
+            handsim_core::fuzzy::fll::to_fll(&fis).map_err(|e| Fail(format!("{path}: {e}")))?
+        }
+        other => {
+            return Err(Fail(format!(
+                "fis convert --to must be fis or fll, got {other}"
+            )))
+        }
+    };
+    match flags.iter().rfind(|f| f.0 == "--out") {
+        Some((_, out)) => {
+            std::fs::write(out, text).map_err(|e| Fail(format!("cannot write {out}: {e}")))?
+        }
+        None => print!("{text}"),
+    }
+    Ok(())
 }
 
 fn cmd_fis_surface(args: &[String]) -> Result<(), Fail> {

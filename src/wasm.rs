@@ -215,7 +215,7 @@ pub fn fis_describe(text: &str) -> String {
             .map(|x| serde_json::json!({"line": x.line, "message": x.message}))
             .collect::<Vec<_>>()
     };
-    match Fis::parse_with_warnings(text) {
+    match Fis::read_any(text) {
         Err(p) => serde_json::json!({"ok": false, "problems": lines(&p)}).to_string(),
         Ok((f, w)) => serde_json::json!({
             "ok": true, "problems": [], "warnings": lines(&w),
@@ -232,6 +232,22 @@ pub fn fis_edit(description_json: &str) -> String {
     match serde_json::from_str::<serde_json::Value>(description_json) {
         Ok(d) => crate::fuzzy::description::edit(&d).to_string(),
         Err(e) => serde_json::json!({"ok": false, "problems": [{"place": "", "message": format!("not JSON: {e}")}]}).to_string(),
+    }
+}
+
+/// A system (any format `Fis::read_any` takes) as `.fis` or fuzzylite FLL text.
+#[wasm_bindgen]
+pub fn fis_convert(text: &str, to: &str) -> Result<String, JsValue> {
+    let js_err = |m: String| JsValue::from(js_sys::Error::new(&m));
+    let f = crate::fuzzy::Fis::read_any(text)
+        .map(|r| r.0)
+        .map_err(|p| js_err(crate::fuzzy::fis::problems_to_string(&p)))?;
+    match to {
+        "fis" => Ok(f.to_fis_string()),
+        "fll" => crate::fuzzy::fll::to_fll(&f).map_err(js_err),
+        _ => Err(js_err(format!(
+            "fis_convert: to must be fis or fll, got {to}"
+        ))),
     }
 }
 
@@ -274,11 +290,13 @@ fn tuning_scenarios(
 #[wasm_bindgen]
 pub fn tune_cost(scenario_json: &str, speeds_kmh: &[f64], fis_text: &str) -> Result<f64, JsValue> {
     let scenarios = tuning_scenarios(scenario_json, speeds_kmh)?;
-    let fis = crate::fuzzy::Fis::parse(fis_text).map_err(|p| {
-        JsValue::from(js_sys::Error::new(&crate::fuzzy::fis::problems_to_string(
-            &p,
-        )))
-    })?;
+    let fis = crate::fuzzy::Fis::read_any(fis_text)
+        .map(|r| r.0)
+        .map_err(|p| {
+            JsValue::from(js_sys::Error::new(&crate::fuzzy::fis::problems_to_string(
+                &p,
+            )))
+        })?;
     Ok(crate::tune::drive_cost(&fis, &scenarios))
 }
 
@@ -304,7 +322,8 @@ impl Tuner {
     ) -> Result<Tuner, JsValue> {
         let js_err = |m: String| JsValue::from(js_sys::Error::new(&m));
         tuning_scenarios(scenario_json, speeds_kmh)?;
-        let fis = crate::fuzzy::Fis::parse(fis_text)
+        let fis = crate::fuzzy::Fis::read_any(fis_text)
+            .map(|r| r.0)
             .map_err(|p| js_err(crate::fuzzy::fis::problems_to_string(&p)))?;
         let o: serde_json::Value = serde_json::from_str(options_json)
             .map_err(|e| js_err(format!("tuning options are not JSON: {e}")))?;
@@ -386,11 +405,13 @@ pub struct FuzzySystem {
 impl FuzzySystem {
     #[wasm_bindgen(constructor)]
     pub fn new(text: &str, points: usize) -> Result<FuzzySystem, JsValue> {
-        let f = crate::fuzzy::Fis::parse(text).map_err(|p| {
-            JsValue::from(js_sys::Error::new(&crate::fuzzy::fis::problems_to_string(
-                &p,
-            )))
-        })?;
+        let f = crate::fuzzy::Fis::read_any(text)
+            .map(|r| r.0)
+            .map_err(|p| {
+                JsValue::from(js_sys::Error::new(&crate::fuzzy::fis::problems_to_string(
+                    &p,
+                )))
+            })?;
         let n_out = f.outputs.len();
         let engine = crate::fuzzy::Engine::new(f, points)
             .map_err(|e| JsValue::from(js_sys::Error::new(&e)))?;

@@ -66,9 +66,9 @@ export class FuzzyPanel {
     this.pick.onchange = () => this.load(this.presets[this.pick.value], this.pick.value);
     const file = el('input');
     file.type = 'file';
-    file.accept = '.fis,text/plain';
+    file.accept = '.fis,.fll,.fcl,text/plain';
     file.dataset.testid = 'fuzzy-file';
-    file.setAttribute('aria-label', 'Load a .fis file');
+    file.setAttribute('aria-label', 'Load a fuzzy system: MATLAB .fis, fuzzylite .fll or IEC 61131-7 .fcl');
     file.onchange = async () => {
       const f = file.files?.[0];
       if (!f) return;
@@ -84,7 +84,7 @@ export class FuzzyPanel {
     this.followBox.checked = this.follow;
     this.followBox.onchange = () => (this.follow = this.followBox.checked);
     followL.append(this.followBox, document.createTextNode(' follow playback'));
-    bar.append(label('System', this.pick), label('or load .fis', file), followL);
+    bar.append(label('System', this.pick), label('or load .fis, .fll, .fcl', file), followL);
 
     // the editor's actions
     const act = el('div', 'fz-bar fz-actions');
@@ -93,9 +93,11 @@ export class FuzzyPanel {
     this.driveBtn = button('Drive with this system', 'fuzzy-drive', 'Run the scenario with this system as the Fuzzy Pilot\'s (driver.fis), beside the run before', () => this.drive());
     this.driveBtn.className = 'primary';
     this.downloadBtn = button('Download .fis', 'fuzzy-download', 'Save the system as a MATLAB .fis file', () => this.download());
+    this.downloadFll = button('.fll', 'fuzzy-download-fll', 'Save the system as fuzzylite FLL', () => this.download('fll'));
+    this.downloadFll.className = 'small';
     this.state = el('span', 'unit');
     this.state.dataset.testid = 'fuzzy-state';
-    act.append(this.undoBtn, this.redoBtn, this.driveBtn, this.downloadBtn, this.state);
+    act.append(this.undoBtn, this.redoBtn, this.driveBtn, this.downloadBtn, this.downloadFll, this.state);
     this.methods = el('div', 'fz-bar fz-methods');
     this.msg = el('div', 'fz-msg');
     this.msg.setAttribute('role', 'status');
@@ -238,6 +240,7 @@ export class FuzzyPanel {
     this.redoBtn.disabled = !this.redo.length;
     this.driveBtn.disabled = !ok;
     this.downloadBtn.disabled = !ok;
+    if (this.downloadFll) this.downloadFll.disabled = !ok;
     this.tune?.enable(ok);
     this.state.textContent = !this.desc ? '' : this.undo.length ? `${this.undo.length} edit${this.undo.length === 1 ? '' : 's'}` : 'unchanged';
   }
@@ -247,11 +250,13 @@ export class FuzzyPanel {
     await this.host.drive?.(this.text, this.desc.name || this.name);
   }
 
-  download() {
+  /** Saves the system as .fis (as it is checked) or as fuzzylite FLL (written by the core). */
+  async download(format = 'fis') {
     if (!this.valid) return;
+    const text = format === 'fis' ? this.text : (await this.bridge.request('fisConvert', { text: this.text, to: format })).text;
     const a = document.createElement('a');
-    a.href = URL.createObjectURL(new Blob([this.text], { type: 'text/plain' }));
-    a.download = `${(this.desc.name || 'system').replace(/[^\w.-]+/g, '_')}.fis`;
+    a.href = URL.createObjectURL(new Blob([text], { type: 'text/plain' }));
+    a.download = `${(this.desc.name || 'system').replace(/[^\w.-]+/g, '_')}.${format}`;
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   }

@@ -197,8 +197,7 @@ function relabel() {
 function short(v) {
   if (v === undefined) return '—';
   // a fuzzy system given as .fis text: its name
-  const fis = typeof v === 'string' && v.includes('[System]') ? /Name\s*=\s*'([^']*)'/.exec(v) : null;
-  if (fis) return `${fis[1] || 'system'} (edited)`;
+  if (isSystemText(v)) return `${(/Name\s*=\s*'([^']*)'/.exec(v) ?? /Engine:\s*(\S*)/.exec(v) ?? /FUNCTION_BLOCK\s+(\S*)/.exec(v))?.[1] || 'system'} (edited)`;
   const s = String(v);
   return s.length > 18 ? s.slice(0, 16) + '…' : s;
 }
@@ -823,12 +822,17 @@ function showView(name) {
   if (name === 'fuzzy' && !fuzzy.desc && !app.fuzzyLoad) loadScenarioSystem();
 }
 
+/** Whether driver.fis holds a system's text (.fis, FLL or FCL) rather than a preset's name. */
+function isSystemText(v) {
+  return typeof v === 'string' && /\[System\]|^\s*Engine:|FUNCTION_BLOCK/.test(v);
+}
+
 /** The Fuzzy panel shows the scenario's system, or the core's default for its model. */
 function loadScenarioSystem() {
   const byModel = schemaKey('driver.fis').default_by_model;
   const fallback = byModel[app.scenario.model] ?? Object.values(byModel)[0];
   const fisName = app.scenario.driver?.fis ?? fallback;
-  const text = app.presets.fis[fisName] ?? (fisName.includes('[System]') ? fisName : app.presets.fis[fallback]);
+  const text = app.presets.fis[fisName] ?? (isSystemText(fisName) ? fisName : app.presets.fis[fallback]);
   fuzzy.pick.value = app.presets.fis[fisName] ? fisName : fallback;
   app.fuzzyLoad = fuzzy.load(text, fuzzy.pick.value);
   return app.fuzzyLoad;

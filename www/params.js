@@ -106,7 +106,7 @@ function fieldFor(k, cur) {
       o.textContent = 'loaded from a file';
       input.prepend(o);
       input.value = '__inline__';
-    } else if (k.type === 'preset' && typeof cur === 'string' && cur.includes('[System]')) {
+    } else if (k.type === 'preset' && typeof cur === 'string' && /\[System\]|^\s*Engine:|FUNCTION_BLOCK/.test(cur)) {
       const o = document.createElement('option');
       o.value = '__inline__';
       o.textContent = 'edited or loaded (.fis text)';

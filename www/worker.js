@@ -95,6 +95,9 @@ const handlers = {
   async fisDescribe(msg) {
     return [{ description: JSON.parse(core.fis_describe(msg.text)) }, []];
   },
+  async fisConvert(msg) {
+    return [{ text: core.fis_convert(msg.text, msg.to) }, []];
+  },
   // an edited system checked as handsim fis check checks a file: {ok, problems, text, system}
   async fisEdit(msg) {
     return [{ result: JSON.parse(core.fis_edit(JSON.stringify(msg.system))) }, []];

@@ -429,6 +429,26 @@ impl Fis {
         Fis::parse_with_warnings(text).map(|(f, _)| f)
     }
 
+    /// Reads a system in any format the program takes, told apart by content: fuzzylite's FLL
+    /// (an `Engine:` line first), IEC 61131-7 FCL (`FUNCTION_BLOCK`), else MATLAB's `.fis`;
+    /// with the warnings of the `.fis` reader.
+    pub fn read_any(text: &str) -> Result<(Fis, Vec<FisProblem>), Vec<FisProblem>> {
+        let first = text
+            .lines()
+            .map(str::trim)
+            .find(|l| {
+                !l.is_empty() && !l.starts_with('#') && !l.starts_with("//") && !l.starts_with("(*")
+            })
+            .unwrap_or("");
+        if first.starts_with("Engine:") {
+            super::fll::parse_fll(text).map(|f| (f, Vec::new()))
+        } else if first.to_ascii_uppercase().starts_with("FUNCTION_BLOCK") {
+            super::fcl::parse_fcl(text).map(|f| (f, Vec::new()))
+        } else {
+            Fis::parse_with_warnings(text)
+        }
+    }
+
     /// `parse`, and the warnings about what MATLAB's readfis accepts silently but is doubtful
     /// (MF lines whose numbers disagree with their order).
     pub fn parse_with_warnings(text: &str) -> Result<(Fis, Vec<FisProblem>), Vec<FisProblem>> {

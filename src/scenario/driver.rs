@@ -135,7 +135,10 @@ pub struct FuzzyPilotCfg {
 
 /// A fuzzy system by preset name, or its `.fis` text.
 pub(super) fn load_fis(r: &mut Reader, spec: &str) -> Option<(Fis, String)> {
-    let (text, name) = if spec.contains("[System]") {
+    let inline = spec.contains("[System]")
+        || spec.trim_start().starts_with("Engine:")
+        || spec.contains("FUNCTION_BLOCK");
+    let (text, name) = if inline {
         (spec.to_string(), "inline".to_string())
     } else {
         let Some(t) = presets::get("fis", spec) else {
@@ -147,7 +150,7 @@ pub(super) fn load_fis(r: &mut Reader, spec: &str) -> Option<(Fis, String)> {
         };
         (t.to_string(), spec.to_string())
     };
-    match Fis::parse(&text) {
+    match Fis::read_any(&text).map(|r| r.0) {
         Ok(f) => Some((f, name)),
         Err(p) => {
             r.bad(format!(

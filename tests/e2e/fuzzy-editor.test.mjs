@@ -227,3 +227,25 @@ test('tuner: Tune with a small budget on the workers reports a best cost at most
   await shot(page, 'fuzzy-tuned.png');
   assert.deepEqual(errors, []);
 });
+
+test('formats: an FLL and an FCL file load in the Fuzzy panel; the .fll download is what handsim fis convert writes', async () => {
+  const { page, errors } = await openFuzzy();
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'handsim-fll-'));
+  const fll = path.join(dir, 'd1.fll');
+  execFileSync(BIN, ['fis', 'convert', 'path-2dof', '--to', 'fll', '--out', fll]);
+  await page.setInputFiles('[data-testid=fuzzy-file]', fll);
+  await page.waitForFunction(() => window.handsim.fuzzy.name === 'd1.fll' && window.handsim.fuzzy.valid);
+  assert.equal(await page.evaluate(() => window.handsim.fuzzy.desc.rules.length), 105);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.click('[data-testid=fuzzy-download-fll]')]);
+  const got = path.join(dir, dl.suggestedFilename());
+  await dl.saveAs(got);
+  assert.match(dl.suggestedFilename(), /\.fll$/);
+  assert.equal(fs.readFileSync(got, 'utf8'), execFileSync(BIN, ['fis', 'convert', fll, '--to', 'fll'], { encoding: 'utf8' }));
+  const fcl = path.join(dir, 'tipper.fcl');
+  fs.writeFileSync(fcl, 'FUNCTION_BLOCK tipper\nVAR_INPUT\n  service : REAL;\nEND_VAR\nVAR_OUTPUT\n  tip : REAL;\nEND_VAR\nFUZZIFY service\n  RANGE := (0 .. 10);\n  TERM poor := (0, 1) (4, 0);\n  TERM good := (1, 0) (5, 1) (9, 0);\nEND_FUZZIFY\nDEFUZZIFY tip\n  RANGE := (0 .. 30);\n  TERM cheap := (0, 0) (5, 1) (10, 0);\n  TERM average := (10, 0) (15, 1) (20, 0);\n  METHOD : COG;\nEND_DEFUZZIFY\nRULEBLOCK No1\n  RULE 1 : IF service IS poor THEN tip IS cheap;\n  RULE 2 : IF service IS good THEN tip IS average;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n');
+  await page.setInputFiles('[data-testid=fuzzy-file]', fcl);
+  await page.waitForFunction(() => window.handsim.fuzzy.name === 'tipper.fcl' && window.handsim.fuzzy.valid);
+  const d = await page.evaluate(() => window.handsim.fuzzy.desc);
+  assert.deepEqual(d.inputs[0].terms.map((t) => [t.name, t.type, t.params]), [['poor', 'linzmf', [0, 4]], ['good', 'trimf', [1, 5, 9]]]);
+  assert.deepEqual(errors, []);
+});

@@ -31,7 +31,7 @@ const USAGE: &str = "usage:
   handsim fis eval SYSTEM.fis [--points N]        (CSV on stdin: header = input names)
   handsim fis check SYSTEM.fis
   handsim fis surface SYSTEM.fis --x IN1 --y IN2 [--fix IN=VALUE]... [--grid N] [--points N]
-  handsim fis convert SYSTEM --to fis|fll [--out FILE]   (SYSTEM: .fis, fuzzylite .fll or IEC 61131-7 .fcl)
+  handsim fis convert SYSTEM --to fis|fll|fcl [--out FILE]   (SYSTEM: .fis, fuzzylite .fll or IEC 61131-7 .fcl)
   handsim presets                                 (lists the presets by kind)
   handsim schema                                  (the scenario format as JSON)
   handsim channels                                (the output channels as JSON)

@@ -46,6 +46,22 @@ const PIECES: &[&str] = &[
     "Type='sugeno'",
     "é",
     "\u{0}",
+    "pi/",
+    "^",
+    "*-",
+    "2^-1e3",
+    "(((",
+    " - ",
+    "Engine:",
+    "term: t Triangle",
+    "rule: if",
+    " is not ",
+    " with 2",
+    "TERM x := (0, 1)",
+    ":=",
+    "(*",
+    "..",
+    "FUNCTION_BLOCK",
 ];
 
 fn mutate(rng: &mut Lcg, base: &str) -> String {
@@ -118,6 +134,42 @@ fn mutated_fis_files_never_panic() {
         }
     }
     println!("{ok} parsed, {rejected} rejected");
+    assert!(rejected > 0 && ok > 0);
+}
+
+/// fuzzylite's FLL (our export of D1) and an FCL file, mutated: read by `Fis::read_any`, which
+/// tells them apart by content, never panicking; a system that reads evaluates.
+#[test]
+fn mutated_fll_and_fcl_and_expressions_never_panic() {
+    let fll = handsim_core::fuzzy::fll::to_fll(
+        &Fis::parse(include_str!("../presets/fis/path-2dof.fis")).unwrap(),
+    )
+    .unwrap();
+    let fcl = "FUNCTION_BLOCK tipper\nVAR_INPUT\n  service : REAL;\nEND_VAR\nVAR_OUTPUT\n  tip : REAL;\nEND_VAR\nFUZZIFY service\n  RANGE := (0 .. 10);\n  TERM poor := (0, 1) (4, 0);\n  TERM good := Triangle 1 5 9;\nEND_FUZZIFY\nDEFUZZIFY tip\n  RANGE := (0 .. 30);\n  TERM cheap := (0, 0) (5, 1) (10, 0);\n  TERM lots := 25;\n  METHOD : COG;\nEND_DEFUZZIFY\nRULEBLOCK No1\n  AND : MIN;\n  RULE 1 : IF service IS poor THEN tip IS cheap;\n  RULE 2 : IF service IS NOT good THEN tip IS cheap WITH 0.5;\nEND_RULEBLOCK\nEND_FUNCTION_BLOCK\n";
+    // and the expressions of numeric fields, inside a .fis
+    let expr = include_str!("../tests/golden/matlab_formats/expressions.fis");
+    let bases = [fll.as_str(), fcl, expr];
+    let mut rng = Lcg(13);
+    let (mut ok, mut rejected) = (0, 0);
+    for i in 0..cases() {
+        let text = mutate(&mut rng, bases[i % 3]);
+        match Fis::read_any(&text) {
+            Ok((f, _)) => {
+                ok += 1;
+                let (n_in, n_out) = (f.inputs.len(), f.outputs.len());
+                if let Ok(mut e) = Engine::new(f, 21) {
+                    let x: Vec<f64> = (0..n_in).map(|_| rng.below(40) as f64 - 20.0).collect();
+                    let mut y = vec![0.0; n_out];
+                    e.eval(&x, &mut y);
+                }
+            }
+            Err(p) => {
+                assert!(!p.is_empty());
+                rejected += 1;
+            }
+        }
+    }
+    println!("{ok} read, {rejected} rejected");
     assert!(rejected > 0 && ok > 0);
 }
 

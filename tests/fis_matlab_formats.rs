@@ -7,12 +7,14 @@ mod common;
 use handsim_core::fuzzy::{Engine, Fis};
 use std::path::Path;
 
-const VARIANTS: [&str; 5] = [
+const VARIANTS: [&str; 7] = [
     "padded",
     "expressions",
     "repeated_mf_number",
     "comments",
     "empty_or_method",
+    "mixed_padded_expressions_comments",
+    "mixed_repeated_empty_padded",
 ];
 
 fn variant(name: &str) -> String {
@@ -32,7 +34,7 @@ fn every_older_layout_evaluates_as_octave_evaluates_the_clean_file() {
         // only the repeated MF number is doubtful enough to warn about
         assert_eq!(
             warnings.len(),
-            usize::from(name == "repeated_mf_number"),
+            usize::from(name.contains("repeated")),
             "{name}: {warnings:?}"
         );
         let range = fis.outputs[0].range[1] - fis.outputs[0].range[0];
@@ -65,7 +67,7 @@ fn fis_check_reads_them_and_names_what_it_refuses() {
         );
         assert_eq!(
             text.contains("warning: line 20: MF2 is the 3rd MF line of [Input1]"),
-            name == "repeated_mf_number",
+            name.contains("repeated"),
             "{name}: {text}"
         );
     }

@@ -281,6 +281,158 @@ pub fn parse_fcl(text: &str) -> Result<Fis, Vec<FisProblem>> {
     })
 }
 
+/// Writes the system as FCL: ramps, triangles and trapezoids as the standard's point lists,
+/// the other functions as fuzzylite's named terms (which fuzzylite and this reader take), Sugeno
+/// constants as singletons; fails for what FCL cannot hold (linear terms, wtsum, a negated
+/// consequent).
+pub fn to_fcl(f: &Fis) -> Result<String, String> {
+    use super::fis::{AggMethod, AndMethod, Defuzz, ImpMethod, OrMethod};
+    use super::fll::{ident, term_out};
+    let mut s = String::new();
+    let mut used = Vec::new();
+    let ins: Vec<String> = f.inputs.iter().map(|v| ident(&v.name, &mut used)).collect();
+    let outs: Vec<String> = f
+        .outputs
+        .iter()
+        .map(|v| ident(&v.name, &mut used))
+        .collect();
+    let terms = |v: &super::fis::Variable| -> Vec<String> {
+        let mut u = Vec::new();
+        v.terms.iter().map(|t| ident(&t.name, &mut u)).collect()
+    };
+    let _ = writeln!(s, "FUNCTION_BLOCK {}\n", ident(&f.name, &mut Vec::new()));
+    for (head, names) in [("VAR_INPUT", &ins), ("VAR_OUTPUT", &outs)] {
+        let _ = writeln!(s, "{head}");
+        for n in names {
+            let _ = writeln!(s, "  {n} : REAL;");
+        }
+        let _ = writeln!(s, "END_VAR\n");
+    }
+    let defuzz = match f.defuzz {
+        Defuzz::Centroid => "COG",
+        Defuzz::Bisector => "COA",
+        Defuzz::Mom => "MM",
+        Defuzz::Som => "LM",
+        Defuzz::Lom => "RM",
+        Defuzz::WtAver => "COGS",
+        Defuzz::WtSum => return Err("wtsum has no FCL method".into()),
+    };
+    for (block, vars, names) in [
+        ("FUZZIFY", &f.inputs, &ins),
+        ("DEFUZZIFY", &f.outputs, &outs),
+    ] {
+        for (v, n) in vars.iter().zip(names) {
+            let _ = writeln!(
+                s,
+                "{block} {n}\n  RANGE := ({} .. {});",
+                v.range[0], v.range[1]
+            );
+            for (t, tn) in v.terms.iter().zip(terms(v)) {
+                let (kind, p) = t.mf.to_matlab();
+                let body = match kind {
+                    "trimf" => format!("({}, 0) ({}, 1) ({}, 0)", p[0], p[1], p[2]),
+                    "trapmf" => format!("({}, 0) ({}, 1) ({}, 1) ({}, 0)", p[0], p[1], p[2], p[3]),
+                    "linsmf" => format!("({}, 0) ({}, 1)", p[0], p[1]),
+                    "linzmf" => format!("({}, 1) ({}, 0)", p[0], p[1]),
+                    "constant" => format!("{}", p[0]),
+                    "linear" => return Err(format!("{n} {tn}: linear terms have no FCL form")),
+                    _ => {
+                        let (fl, q) = term_out(&t.mf)?;
+                        let q: Vec<String> = q.iter().map(|x| format!("{x}")).collect();
+                        format!("{fl} {}", q.join(" "))
+                    }
+                };
+                let _ = writeln!(s, "  TERM {tn} := {body};");
+            }
+            if block == "DEFUZZIFY" {
+                let _ = writeln!(s, "  METHOD : {defuzz};");
+            }
+            let _ = writeln!(s, "END_{block}\n");
+        }
+    }
+    let _ = writeln!(s, "RULEBLOCK rules");
+    let _ = writeln!(
+        s,
+        "  AND : {};",
+        if f.and_method == AndMethod::Prod {
+            "PROD"
+        } else {
+            "MIN"
+        }
+    );
+    let _ = writeln!(
+        s,
+        "  OR : {};",
+        if f.or_method == OrMethod::Probor {
+            "ASUM"
+        } else {
+            "MAX"
+        }
+    );
+    let _ = writeln!(
+        s,
+        "  ACT : {};",
+        if f.imp_method == ImpMethod::Prod {
+            "PROD"
+        } else {
+            "MIN"
+        }
+    );
+    let _ = writeln!(
+        s,
+        "  ACCU : {};",
+        match f.agg_method {
+            AggMethod::Max => "MAX",
+            AggMethod::Sum => "BSUM",
+            AggMethod::Probor => "ASUM",
+        }
+    );
+    let (in_t, out_t): (Vec<Vec<String>>, Vec<Vec<String>>) = (
+        f.inputs.iter().map(terms).collect(),
+        f.outputs.iter().map(terms).collect(),
+    );
+    for (k, r) in f.rules.iter().enumerate() {
+        let ifs: Vec<String> = r
+            .antecedent
+            .iter()
+            .enumerate()
+            .filter(|(_, i)| **i != 0)
+            .map(|(j, i)| {
+                format!(
+                    "{} IS {}{}",
+                    ins[j],
+                    if *i < 0 { "NOT " } else { "" },
+                    in_t[j][i.unsigned_abs() as usize - 1]
+                )
+            })
+            .collect();
+        let mut thens = Vec::new();
+        for (j, i) in r.consequent.iter().enumerate().filter(|(_, i)| **i != 0) {
+            if *i < 0 {
+                return Err(format!(
+                    "rule {}: a negated consequent has no FCL form",
+                    k + 1
+                ));
+            }
+            thens.push(format!("{} IS {}", outs[j], out_t[j][*i as usize - 1]));
+        }
+        let with = if r.weight == 1.0 {
+            String::new()
+        } else {
+            format!(" WITH {}", r.weight)
+        };
+        let _ = writeln!(
+            s,
+            "  RULE {} : IF {} THEN {}{with};",
+            k + 1,
+            ifs.join(if r.or { " OR " } else { " AND " }),
+            thens.join(" AND ")
+        );
+    }
+    let _ = writeln!(s, "END_RULEBLOCK\n\nEND_FUNCTION_BLOCK");
+    Ok(s)
+}
+
 /// The text after the first `sep` (or after `:=`), trimmed.
 fn after(text: &str, sep: char) -> &str {
     text.split_once(":=")
@@ -465,6 +617,61 @@ mod tests {
         let fis = "[System]\nName='tipper'\nType='mamdani'\nNumInputs=2\nNumOutputs=1\nNumRules=3\nAndMethod='min'\nOrMethod='max'\nImpMethod='min'\nAggMethod='max'\nDefuzzMethod='centroid'\n[Input1]\nName='service'\nRange=[0 10]\nNumMFs=3\nMF1='poor':'linzmf',[0 4]\nMF2='good':'trapmf',[1 4 6 9]\nMF3='excellent':'linsmf',[6 9]\n[Input2]\nName='food'\nRange=[0 10]\nNumMFs=2\nMF1='rancid':'trimf',[0 0 3]\nMF2='delicious':'linsmf',[7 10]\n[Output1]\nName='tip'\nRange=[0 30]\nNumMFs=3\nMF1='cheap':'trimf',[0 5 10]\nMF2='average':'trimf',[10 15 20]\nMF3='generous':'trimf',[20 25 30]\n[Rules]\n1 1, 1 (1) : 2\n2 0, 2 (1) : 1\n3 -1, 3 (0.5) : 1\n";
         assert_eq!(parse_fcl(fcl).unwrap(), Fis::parse(fis).unwrap());
         assert_eq!(Fis::read_any(fcl).unwrap().0, Fis::parse(fis).unwrap());
+    }
+
+    /// Every preset and every Mamdani golden system written as FCL reads back as itself (its
+    /// names as identifiers; a one-antecedent rule's connective is moot).
+    #[test]
+    fn fcl_round_trip() {
+        let golden = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/fis");
+        let mut texts: Vec<String> = crate::presets::names("fis")
+            .iter()
+            .map(|n| crate::presets::get("fis", n).unwrap().to_string())
+            .collect();
+        for n in [
+            "mamdani_tip_calculator",
+            "matlab_formats",
+            "heart_disease_risk",
+        ] {
+            texts.push(std::fs::read_to_string(golden.join(format!("{n}.fis"))).unwrap());
+        }
+        for t in texts {
+            let f = Fis::parse(&t).unwrap();
+            let fcl = to_fcl(&f).unwrap_or_else(|e| panic!("{}: {e}", f.name));
+            let back = parse_fcl(&fcl).unwrap_or_else(|p| panic!("{}: {p:?}", f.name));
+            let moot = |rules: &[super::super::fis::Rule]| -> Vec<(Vec<i32>, Vec<i32>, f64, bool)> {
+                rules
+                    .iter()
+                    .map(|r| {
+                        (
+                            r.antecedent.clone(),
+                            r.consequent.clone(),
+                            r.weight,
+                            r.or && r.antecedent.iter().filter(|&&i| i != 0).count() > 1,
+                        )
+                    })
+                    .collect()
+            };
+            assert!(moot(&back.rules) == moot(&f.rules), "{}: rules", f.name);
+            assert_eq!(back.method_names(), f.method_names(), "{}", f.name);
+            for (a, b) in back
+                .inputs
+                .iter()
+                .chain(&back.outputs)
+                .zip(f.inputs.iter().chain(&f.outputs))
+            {
+                assert_eq!(a.range, b.range, "{}", f.name);
+                assert!(
+                    a.terms
+                        .iter()
+                        .map(|t| &t.mf)
+                        .eq(b.terms.iter().map(|t| &t.mf)),
+                    "{} {}: terms",
+                    f.name,
+                    b.name
+                );
+            }
+        }
     }
 
     #[test]

@@ -15,7 +15,7 @@ use std::fmt::Write as _;
 const RESOLUTION: usize = 101;
 
 /// fuzzylite's term for a MATLAB function: its name and parameters in fuzzylite's order.
-fn term_out(mf: &MembershipFn) -> Result<(&'static str, Vec<f64>), String> {
+pub(crate) fn term_out(mf: &MembershipFn) -> Result<(&'static str, Vec<f64>), String> {
     let (kind, p) = mf.to_matlab();
     Ok(match kind {
         "trimf" => ("Triangle", p),
@@ -100,7 +100,7 @@ pub fn term_in_matlab(kind: &str, p: &[f64]) -> Result<(&'static str, Vec<f64>),
 
 /// A name as an FLL identifier: letters, digits, `_` and `.`; others become `_`, and a clash
 /// with an earlier name gets a number.
-fn ident(name: &str, used: &mut Vec<String>) -> String {
+pub(crate) fn ident(name: &str, used: &mut Vec<String>) -> String {
     let mut s: String = name
         .chars()
         .map(|c| {

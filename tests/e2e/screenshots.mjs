@@ -75,7 +75,10 @@ try {
   // the Fuzzy tab and the Sweep tab (lesson 1's characteristic-speed sweep)
   pg = await page(1366, 768);
   await pg.click('[data-testid=tab-fuzzy]');
-  await pg.waitForFunction(() => document.querySelectorAll('[data-testid=fuzzy-rules] tr[data-rule]').length > 0);
+  await pg.waitForFunction(() => document.querySelectorAll('[data-testid=fuzzy-rules] tr[data-rule]').length > 0 && window.handsim.fuzzy.valid);
+  // the editor: Error1's terms open for typing
+  await pg.click('[data-testid=fuzzy-edit-inputs-0]');
+  await pg.waitForTimeout(300);
   await pg.screenshot({ path: path.join(out, 'fuzzy.png') });
   await pg.selectOption('[data-testid=lessons]', { index: 1 });
   await waitStatus(pg, 'done');

@@ -218,7 +218,7 @@ fn hits(o: &RunOutput) -> String {
         "{}/{} (worst miss {:.2} m)",
         s.targets_reached,
         s.targets_total,
-        s.miss_m.iter().cloned().fold(0.0, f64::max)
+        worst(o)
     )
 }
 

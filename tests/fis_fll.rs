@@ -28,15 +28,9 @@ fn read(rel: &str) -> String {
     std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)).unwrap()
 }
 
-/// A rule with one antecedent has no connective (MATLAB's 1 or 2 is moot there).
+/// The rules with OR kept only where it joins antecedents (`Rule::normalised`).
 fn moot(rules: &[Rule]) -> Vec<Rule> {
-    rules
-        .iter()
-        .map(|r| Rule {
-            or: r.or && r.antecedent.iter().filter(|&&i| i != 0).count() > 1,
-            ..r.clone()
-        })
-        .collect()
+    rules.iter().map(Rule::normalised).collect()
 }
 
 #[test]

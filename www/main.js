@@ -873,6 +873,21 @@ function liveSet(key, value) {
   return liveRunScenario(sc);
 }
 
+/** A path-only run drawn on the track beside the runs, in the next run's colour, not kept. */
+function drawBeside(msg, sc, label) {
+  const r = new Run(msg, sc, app.runCounter + 1);
+  r.label = label;
+  r.color = RUN_COLORS[app.runs.length % RUN_COLORS.length];
+  r.dash = [];
+  track.setRuns([...app.runs, r]);
+}
+
+/** The scenario with `text` as the Fuzzy Pilot's system (driver.fis). */
+function withSystem(sc, text) {
+  sc.driver = { ...(sc.driver ?? {}), fis: text };
+  return sc;
+}
+
 async function liveRunScenario(sc) {
   app.dragging = true;
   try {
@@ -880,11 +895,7 @@ async function liveRunScenario(sc) {
     const msg = await bridge.run(sc, { path: true });
     if (!app.dragging) return; // released meanwhile: the drop's run draws
     const tReply = performance.now();
-    const live = new Run(msg, sc, app.runCounter + 1);
-    live.label = 'live';
-    live.color = RUN_COLORS[app.runs.length % RUN_COLORS.length];
-    live.dash = [];
-    track.setRuns([...app.runs, live]);
+    drawBeside(msg, sc, 'live');
     window.handsimStats.runsDrawn += 1;
     window.handsimStats.lastRunMs = msg.worker_ms;
     window.handsimStats.lastDrawMs = performance.now() - tReply;
@@ -908,7 +919,7 @@ async function driveWithSystem(text, name) {
     return;
   }
   if (!app.runs.length) await runNow();
-  app.scenario.driver = { ...(app.scenario.driver ?? {}), fis: text };
+  withSystem(app.scenario, text);
   app.edited.set('Fuzzy system', `Fuzzy system: ${name} (edited)`);
   app.scenario.name = `${app.baseName} — changed: ${[...app.edited.values()].join(', ')}`;
   $('scenario-name').textContent = app.scenario.name;
@@ -918,15 +929,10 @@ async function driveWithSystem(text, name) {
 
 /** A tuning's best system so far, driven and drawn on the track beside the runs. */
 async function showTunedBest(text) {
-  const sc = structuredClone(app.scenario);
-  sc.driver = { ...(sc.driver ?? {}), fis: text };
+  const sc = withSystem(structuredClone(app.scenario), text);
   try {
     const msg = await bridge.run(sc, { path: true });
-    const best = new Run(msg, sc, app.runCounter + 1);
-    best.label = 'tuning: best so far';
-    best.color = RUN_COLORS[app.runs.length % RUN_COLORS.length];
-    best.dash = [];
-    track.setRuns([...app.runs, best]);
+    drawBeside(msg, sc, 'tuning: best so far');
     app.tunedBest = msg.summary;
   } catch (e) {
     if (!e.superseded) setStatus(e.message, 'error');
@@ -1013,7 +1019,7 @@ async function boot() {
   });
   fileLoader($('load-fis'), (text) => {
     if (app.scenario.manoeuvre?.kind !== 'path') throw new Error('a driver .fis is used by path scenarios only');
-    app.scenario.driver = { ...(app.scenario.driver ?? {}), fis: text };
+    withSystem(app.scenario, text);
   });
   fileLoader($('load-scenario'), (text) => {
     app.runs = [];

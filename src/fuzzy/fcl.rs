@@ -287,23 +287,13 @@ pub fn parse_fcl(text: &str) -> Result<Fis, Vec<FisProblem>> {
 /// consequent).
 pub fn to_fcl(f: &Fis) -> Result<String, String> {
     use super::fis::{AggMethod, AndMethod, Defuzz, ImpMethod, OrMethod};
-    use super::fll::{ident, term_out};
+    use super::fll::{ident, term_out, Idents};
     let mut s = String::new();
-    let mut used = Vec::new();
-    let ins: Vec<String> = f.inputs.iter().map(|v| ident(&v.name, &mut used)).collect();
-    let outs: Vec<String> = f
-        .outputs
-        .iter()
-        .map(|v| ident(&v.name, &mut used))
-        .collect();
-    let terms = |v: &super::fis::Variable| -> Vec<String> {
-        let mut u = Vec::new();
-        v.terms.iter().map(|t| ident(&t.name, &mut u)).collect()
-    };
+    let names = Idents::of(f);
     let _ = writeln!(s, "FUNCTION_BLOCK {}\n", ident(&f.name, &mut Vec::new()));
-    for (head, names) in [("VAR_INPUT", &ins), ("VAR_OUTPUT", &outs)] {
+    for (head, vars) in [("VAR_INPUT", &names.ins), ("VAR_OUTPUT", &names.outs)] {
         let _ = writeln!(s, "{head}");
-        for n in names {
+        for n in vars {
             let _ = writeln!(s, "  {n} : REAL;");
         }
         let _ = writeln!(s, "END_VAR\n");
@@ -317,17 +307,17 @@ pub fn to_fcl(f: &Fis) -> Result<String, String> {
         Defuzz::WtAver => "COGS",
         Defuzz::WtSum => return Err("wtsum has no FCL method".into()),
     };
-    for (block, vars, names) in [
-        ("FUZZIFY", &f.inputs, &ins),
-        ("DEFUZZIFY", &f.outputs, &outs),
+    for (block, vars, var_names, term_names) in [
+        ("FUZZIFY", &f.inputs, &names.ins, &names.in_terms),
+        ("DEFUZZIFY", &f.outputs, &names.outs, &names.out_terms),
     ] {
-        for (v, n) in vars.iter().zip(names) {
+        for ((v, n), terms) in vars.iter().zip(var_names).zip(term_names) {
             let _ = writeln!(
                 s,
                 "{block} {n}\n  RANGE := ({} .. {});",
                 v.range[0], v.range[1]
             );
-            for (t, tn) in v.terms.iter().zip(terms(v)) {
+            for (t, tn) in v.terms.iter().zip(terms) {
                 let (kind, p) = t.mf.to_matlab();
                 let body = match kind {
                     "trimf" => format!("({}, 0) ({}, 1) ({}, 0)", p[0], p[1], p[2]),
@@ -387,35 +377,8 @@ pub fn to_fcl(f: &Fis) -> Result<String, String> {
             AggMethod::Probor => "ASUM",
         }
     );
-    let (in_t, out_t): (Vec<Vec<String>>, Vec<Vec<String>>) = (
-        f.inputs.iter().map(terms).collect(),
-        f.outputs.iter().map(terms).collect(),
-    );
     for (k, r) in f.rules.iter().enumerate() {
-        let ifs: Vec<String> = r
-            .antecedent
-            .iter()
-            .enumerate()
-            .filter(|(_, i)| **i != 0)
-            .map(|(j, i)| {
-                format!(
-                    "{} IS {}{}",
-                    ins[j],
-                    if *i < 0 { "NOT " } else { "" },
-                    in_t[j][i.unsigned_abs() as usize - 1]
-                )
-            })
-            .collect();
-        let mut thens = Vec::new();
-        for (j, i) in r.consequent.iter().enumerate().filter(|(_, i)| **i != 0) {
-            if *i < 0 {
-                return Err(format!(
-                    "rule {}: a negated consequent has no FCL form",
-                    k + 1
-                ));
-            }
-            thens.push(format!("{} IS {}", outs[j], out_t[j][*i as usize - 1]));
-        }
+        let (ifs, thens) = names.clauses(k, r, ("IS", "NOT", "FCL"))?;
         let with = if r.weight == 1.0 {
             String::new()
         } else {
@@ -639,20 +602,13 @@ mod tests {
             let f = Fis::parse(&t).unwrap();
             let fcl = to_fcl(&f).unwrap_or_else(|e| panic!("{}: {e}", f.name));
             let back = parse_fcl(&fcl).unwrap_or_else(|p| panic!("{}: {p:?}", f.name));
-            let moot = |rules: &[super::super::fis::Rule]| -> Vec<(Vec<i32>, Vec<i32>, f64, bool)> {
+            let norm = |rules: &[super::super::fis::Rule]| {
                 rules
                     .iter()
-                    .map(|r| {
-                        (
-                            r.antecedent.clone(),
-                            r.consequent.clone(),
-                            r.weight,
-                            r.or && r.antecedent.iter().filter(|&&i| i != 0).count() > 1,
-                        )
-                    })
-                    .collect()
+                    .map(super::super::fis::Rule::normalised)
+                    .collect::<Vec<_>>()
             };
-            assert!(moot(&back.rules) == moot(&f.rules), "{}: rules", f.name);
+            assert!(norm(&back.rules) == norm(&f.rules), "{}: rules", f.name);
             assert_eq!(back.method_names(), f.method_names(), "{}", f.name);
             for (a, b) in back
                 .inputs

@@ -59,6 +59,17 @@ pub struct Rule {
     pub or: bool,
 }
 
+impl Rule {
+    /// The rule with OR kept only where it joins two or more antecedents: with one, AND and OR
+    /// mean the same (formats that write no connective there read it back as AND).
+    pub fn normalised(&self) -> Rule {
+        Rule {
+            or: self.or && self.antecedent.iter().filter(|&&i| i != 0).count() > 1,
+            ..self.clone()
+        }
+    }
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fis {
     pub name: String,

@@ -124,62 +124,61 @@ pub(crate) fn ident(name: &str, used: &mut Vec<String>) -> String {
     s
 }
 
-/// Writes the system as FLL; fails for what fuzzylite cannot hold (a negated consequent).
-pub fn to_fll(f: &Fis) -> Result<String, String> {
-    let mut s = String::new();
-    let mut used = Vec::new();
-    let _ = writeln!(s, "Engine: {}", ident(&f.name, &mut Vec::new()));
-    let sugeno = f.kind == FisType::Sugeno;
-    let var_names = |vars: &[Variable], used: &mut Vec<String>| -> Vec<String> {
-        vars.iter().map(|v| ident(&v.name, used)).collect()
-    };
-    let ins = var_names(&f.inputs, &mut used);
-    let outs = var_names(&f.outputs, &mut used);
-    let term_names = |v: &Variable| -> Vec<String> {
-        let mut u = Vec::new();
-        v.terms.iter().map(|t| ident(&t.name, &mut u)).collect()
-    };
-    let write_terms = |s: &mut String, v: &Variable| -> Result<(), String> {
-        for (t, name) in v.terms.iter().zip(term_names(v)) {
-            let (kind, p) = term_out(&t.mf)?;
-            let ps: Vec<String> = p.iter().map(|x| format!("{x}")).collect();
-            let _ = writeln!(s, "  term: {name} {kind} {}", ps.join(" "));
-        }
-        Ok(())
-    };
-    for (v, n) in f.inputs.iter().zip(&ins) {
-        let _ = writeln!(
-            s,
-            "InputVariable: {n}\n  enabled: true\n  range: {} {}\n  lock-range: false",
-            v.range[0], v.range[1]
-        );
-        write_terms(&mut s, v)?;
-    }
-    let [and, or, imp, agg, defuzz] = fll_methods(f);
-    for (v, n) in f.outputs.iter().zip(&outs) {
-        let defuzzifier = if sugeno {
-            format!("{defuzz} Automatic")
-        } else {
-            format!("{defuzz} {RESOLUTION}")
+/// A system's names as identifiers, as the FLL and FCL writers name things: the variables
+/// (unique over inputs and outputs) and each variable's terms.
+pub(crate) struct Idents {
+    pub ins: Vec<String>,
+    pub outs: Vec<String>,
+    pub in_terms: Vec<Vec<String>>,
+    pub out_terms: Vec<Vec<String>>,
+}
+
+impl Idents {
+    pub fn of(f: &Fis) -> Idents {
+        let mut used = Vec::new();
+        let mut vars = |vs: &[Variable]| -> Vec<String> {
+            vs.iter().map(|v| ident(&v.name, &mut used)).collect()
         };
-        let _ = writeln!(s, "OutputVariable: {n}\n  enabled: true\n  range: {} {}\n  lock-range: false\n  aggregation: {}\n  defuzzifier: {defuzzifier}\n  default: nan\n  lock-previous: false", v.range[0], v.range[1], if sugeno { "none" } else { agg });
-        write_terms(&mut s, v)?;
+        let (ins, outs) = (vars(&f.inputs), vars(&f.outputs));
+        let terms = |vs: &[Variable]| -> Vec<Vec<String>> {
+            vs.iter()
+                .map(|v| {
+                    let mut u = Vec::new();
+                    v.terms.iter().map(|t| ident(&t.name, &mut u)).collect()
+                })
+                .collect()
+        };
+        Idents {
+            ins,
+            outs,
+            in_terms: terms(&f.inputs),
+            out_terms: terms(&f.outputs),
+        }
     }
-    let _ = writeln!(s, "RuleBlock: rules\n  enabled: true\n  conjunction: {and}\n  disjunction: {or}\n  implication: {}\n  activation: General", if sugeno { "none" } else { imp });
-    let in_terms: Vec<Vec<String>> = f.inputs.iter().map(term_names).collect();
-    let out_terms: Vec<Vec<String>> = f.outputs.iter().map(term_names).collect();
-    for (k, r) in f.rules.iter().enumerate() {
-        let ifs: Vec<String> = r
+
+    /// Rule `k`'s clauses, `variable <is> [<not> ]term`, for its antecedents and its
+    /// consequents (`format` names the language in the error: a negated consequent has none).
+    pub fn clauses(
+        &self,
+        k: usize,
+        r: &Rule,
+        (is, not, format): (&str, &str, &str),
+    ) -> Result<(Vec<String>, Vec<String>), String> {
+        let ifs = r
             .antecedent
             .iter()
             .enumerate()
             .filter(|(_, ix)| **ix != 0)
             .map(|(j, ix)| {
+                let neg = if *ix < 0 {
+                    format!("{not} ")
+                } else {
+                    String::new()
+                };
                 format!(
-                    "{} is {}{}",
-                    ins[j],
-                    if *ix < 0 { "not " } else { "" },
-                    in_terms[j][ix.unsigned_abs() as usize - 1]
+                    "{} {is} {neg}{}",
+                    self.ins[j],
+                    self.in_terms[j][ix.unsigned_abs() as usize - 1]
                 )
             })
             .collect();
@@ -187,12 +186,55 @@ pub fn to_fll(f: &Fis) -> Result<String, String> {
         for (j, ix) in r.consequent.iter().enumerate().filter(|(_, ix)| **ix != 0) {
             if *ix < 0 {
                 return Err(format!(
-                    "rule {}: a negated consequent has no FLL form",
+                    "rule {}: a negated consequent has no {format} form",
                     k + 1
                 ));
             }
-            thens.push(format!("{} is {}", outs[j], out_terms[j][*ix as usize - 1]));
+            thens.push(format!(
+                "{} {is} {}",
+                self.outs[j],
+                self.out_terms[j][*ix as usize - 1]
+            ));
         }
+        Ok((ifs, thens))
+    }
+}
+
+/// Writes the system as FLL; fails for what fuzzylite cannot hold (a negated consequent).
+pub fn to_fll(f: &Fis) -> Result<String, String> {
+    let mut s = String::new();
+    let _ = writeln!(s, "Engine: {}", ident(&f.name, &mut Vec::new()));
+    let sugeno = f.kind == FisType::Sugeno;
+    let names = Idents::of(f);
+    let write_terms = |s: &mut String, v: &Variable, terms: &[String]| -> Result<(), String> {
+        for (t, name) in v.terms.iter().zip(terms) {
+            let (kind, p) = term_out(&t.mf)?;
+            let ps: Vec<String> = p.iter().map(|x| format!("{x}")).collect();
+            let _ = writeln!(s, "  term: {name} {kind} {}", ps.join(" "));
+        }
+        Ok(())
+    };
+    for ((v, n), terms) in f.inputs.iter().zip(&names.ins).zip(&names.in_terms) {
+        let _ = writeln!(
+            s,
+            "InputVariable: {n}\n  enabled: true\n  range: {} {}\n  lock-range: false",
+            v.range[0], v.range[1]
+        );
+        write_terms(&mut s, v, terms)?;
+    }
+    let [and, or, imp, agg, defuzz] = fll_methods(f);
+    for ((v, n), terms) in f.outputs.iter().zip(&names.outs).zip(&names.out_terms) {
+        let defuzzifier = if sugeno {
+            format!("{defuzz} Automatic")
+        } else {
+            format!("{defuzz} {RESOLUTION}")
+        };
+        let _ = writeln!(s, "OutputVariable: {n}\n  enabled: true\n  range: {} {}\n  lock-range: false\n  aggregation: {}\n  defuzzifier: {defuzzifier}\n  default: nan\n  lock-previous: false", v.range[0], v.range[1], if sugeno { "none" } else { agg });
+        write_terms(&mut s, v, terms)?;
+    }
+    let _ = writeln!(s, "RuleBlock: rules\n  enabled: true\n  conjunction: {and}\n  disjunction: {or}\n  implication: {}\n  activation: General", if sugeno { "none" } else { imp });
+    for (k, r) in f.rules.iter().enumerate() {
+        let (ifs, thens) = names.clauses(k, r, ("is", "not", "FLL"))?;
         let join = if r.or { " or " } else { " and " };
         let _ = writeln!(
             s,
@@ -586,18 +628,10 @@ mod tests {
         for name in crate::presets::names("fis") {
             let f = Fis::parse(crate::presets::get("fis", name).unwrap()).unwrap();
             let back = parse_fll(&to_fll(&f).unwrap()).unwrap_or_else(|p| panic!("{name}: {p:?}"));
-            // a rule with one antecedent has no connective to write (its AND or OR is moot)
-            let moot = |rules: &[Rule]| -> Vec<Rule> {
-                rules
-                    .iter()
-                    .map(|r| Rule {
-                        or: r.or && r.antecedent.iter().filter(|&&i| i != 0).count() > 1,
-                        ..r.clone()
-                    })
-                    .collect()
-            };
+            // a rule with one antecedent has no connective to write
+            let norm = |rules: &[Rule]| rules.iter().map(Rule::normalised).collect::<Vec<_>>();
             assert!(
-                moot(&back.rules) == moot(&f.rules),
+                norm(&back.rules) == norm(&f.rules),
                 "{name}: the rules differ"
             );
             assert_eq!(back.method_names(), f.method_names(), "{name}");

@@ -219,6 +219,8 @@ test('tuner: Tune with a small budget on the workers reports a best cost at most
   // the best run was drawn while it improved; open the result: an undoable edit, MFs before dashed
   assert.ok(await page.evaluate(() => window.handsim.app.tunedBest?.targets_total > 0));
   await page.click('[data-testid=fuzzy-tune-open]');
+  // opening reads the result in the worker before the edit's check starts: wait for the edit
+  await page.waitForFunction(() => window.handsim.fuzzy.undo.length > 0 && window.handsim.fuzzy.before !== null);
   await settled(page);
   const [a, b] = await page.evaluate(() => [window.handsim.fuzzy.text, window.handsim.fuzzy.tune.result.best]);
   assert.equal(a, b);

@@ -11,7 +11,7 @@ use crate::scenario::Scenario;
 pub fn rhs_4dof(n: usize) -> f64 {
     let text = crate::presets::get("scenarios", "fs-table-5-1-45kmh-4dof").expect("preset");
     let sc = Scenario::from_json(text, &[]).expect("preset is valid");
-    let x: State = [10.0, 2.0, 0.3, 12.5, 0.2, 0.3, 0.01, 0.02];
+    let x: State = crate::models::body_vector([10.0, 2.0, 0.3, 12.5, 0.2, 0.3, 0.01, 0.02]);
     let u = Inputs {
         steer_rad: 0.04,
         ..Default::default()

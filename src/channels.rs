@@ -7,7 +7,8 @@ use crate::driver::targets::PilotInputs;
 use crate::driver::Controls;
 use crate::math as m;
 use crate::models::{
-    Aux, Capabilities, Inputs, State, FL, IP, IPHI, IPSI, IR, IU, IV, IX, IY, MODELS, RL, RR,
+    Aux, Capabilities, Inputs, State, FL, IOMEGA, IP, IPHI, IPSI, IQ, IR, ITHETA, IU, IV, IX, IY,
+    IZ, MODELS, RL, RR,
 };
 use crate::tyre::Axle;
 use crate::vehicle::Vehicle;
@@ -85,6 +86,8 @@ pub enum Needs {
     Wheels,
     /// one tyre value per axle (a model without wheels)
     Axles,
+    /// a pitching body, with longitudinal tyre forces per wheel
+    Pitch,
 }
 
 impl Needs {
@@ -95,6 +98,7 @@ impl Needs {
             Needs::Speed => c.speed,
             Needs::Wheels => c.wheels,
             Needs::Axles => !c.wheels,
+            Needs::Pitch => c.pitch,
         }
     }
 }
@@ -148,9 +152,20 @@ fn per_wheel(
     labels: [&'static str; 4],
     value: fn(&Sample, usize) -> f64,
 ) -> impl Iterator<Item = Channel> {
+    per_wheel_of(WHEELS, names, unit, labels, value)
+}
+
+/// `per_wheel` for the models that meet `needs`.
+fn per_wheel_of(
+    needs: Needs,
+    names: [&'static str; 4],
+    unit: &'static str,
+    labels: [&'static str; 4],
+    value: fn(&Sample, usize) -> f64,
+) -> impl Iterator<Item = Channel> {
     (0..4).map(move |i| Channel {
         wheel: i,
-        ..ch(names[i], unit, labels[i], WHEELS, value)
+        ..ch(names[i], unit, labels[i], needs, value)
     })
 }
 
@@ -337,6 +352,51 @@ fn wheel_channels() -> Vec<Channel> {
     t
 }
 
+/// A pitching body's channels: pitch, heave, and each wheel's longitudinal force, slip ratio
+/// and spin.
+fn pitch_channels() -> Vec<Channel> {
+    const PITCH: Needs = Needs::Pitch;
+    let mut t = vec![
+        ch(
+            "pitch_deg",
+            "deg",
+            "Pitch angle (nose down +)",
+            PITCH,
+            |s, _| s.x[ITHETA].to_degrees(),
+        ),
+        ch("pitch_rate_degps", "deg/s", "Pitch rate", PITCH, |s, _| {
+            s.x[IQ].to_degrees()
+        }),
+        ch("heave_m", "m", "Heave (up +)", PITCH, |s, _| s.x[IZ]),
+    ];
+    t.extend(per_wheel_of(
+        PITCH,
+        wheels!("fx_", "_n"),
+        "N",
+        wheel_labels!("Longitudinal force"),
+        |s, i| s.aux.fx_n[i],
+    ));
+    t.extend(per_wheel_of(
+        PITCH,
+        wheels!("slip_ratio_", ""),
+        "-",
+        wheel_labels!("Slip ratio"),
+        |s, i| s.aux.slip_ratio[i],
+    ));
+    t.extend(per_wheel_of(
+        PITCH,
+        wheels!("wheel_speed_", "_radps"),
+        "rad/s",
+        wheel_labels!("Wheel spin"),
+        // without wheel spin the wheels roll: U / R
+        |s, i| match s.vehicle.wheel_spin {
+            Some(_) => s.x[IOMEGA + i],
+            None => s.x[IU] / s.vehicle.wheel_radius_m,
+        },
+    ));
+    t
+}
+
 /// A model without wheels: one value per axle (both tyres).
 fn axle_channels() -> Vec<Channel> {
     vec![
@@ -437,6 +497,7 @@ fn table() -> Vec<Channel> {
         body_channels(),
         roll_channels(),
         wheel_channels(),
+        pitch_channels(),
         axle_channels(),
         driver_channels(),
     ]

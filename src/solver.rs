@@ -7,7 +7,7 @@
 //! whole integration and stores every step in Vec-backed outputs.
 
 use crate::math as m;
-use crate::models::{State, NX};
+use crate::models::{State, StateSpan, NX, N_BODY};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Method {
@@ -60,12 +60,13 @@ const D5: f64 = 701980252875.0 / 199316789632.0;
 const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
-/// y + h * sum(c * k) over the `terms` (c, k), state by state.
+/// y + h * sum(c * k) over the `terms` (c, k), state by state, for the first `L` states (the
+/// others a model does not move: they stay as they are).
 #[inline]
-fn comb(y: &State, h: f64, terms: &[(f64, &State)]) -> State {
+fn comb<const L: usize>(y: &State, h: f64, terms: &[(f64, &State)]) -> State {
     let mut out = *y;
     for &(c, k) in terms {
-        for i in 0..NX {
+        for i in 0..L {
             out[i] += h * c * k[i];
         }
     }
@@ -106,7 +107,10 @@ pub struct Integrator {
     after_change: bool,
     k1: Option<State>,
     pub h_max: f64,
-    /// the states the dopri5 steps integrate
+    /// the states the model moves: the steps integrate the first `span.len` (the loops are
+    /// compiled for each length the models have: 8, 12 and 16), and the error norm's mean is
+    /// over the `span.moved` of them that move (the others stay 0 and add nothing to the sum)
+    pub span: StateSpan,
     // the state `advance_to` integrates (set by `start`): time, state, last accepted step
     t: f64,
     y: State,
@@ -131,6 +135,7 @@ impl Integrator {
             after_change: false,
             k1: None,
             h_max,
+            span: StateSpan { len: NX, moved: NX },
             t: 0.0,
             y: [0.0; NX],
             dense: None,
@@ -216,10 +221,10 @@ impl Integrator {
                 for s in 0..n {
                     let t = t0 + s as f64 * h;
                     let k1 = f(t, y);
-                    let k2 = f(t + h / 2.0, &comb(y, h, &[(0.5, &k1)]));
-                    let k3 = f(t + h / 2.0, &comb(y, h, &[(0.5, &k2)]));
-                    let k4 = f(t + h, &comb(y, h, &[(1.0, &k3)]));
-                    *y = comb(
+                    let k2 = f(t + h / 2.0, &comb::<NX>(y, h, &[(0.5, &k1)]));
+                    let k3 = f(t + h / 2.0, &comb::<NX>(y, h, &[(0.5, &k2)]));
+                    let k4 = f(t + h, &comb::<NX>(y, h, &[(1.0, &k3)]));
+                    *y = comb::<NX>(
                         y,
                         h,
                         &[
@@ -274,6 +279,23 @@ impl Integrator {
         span: f64,
         dense_after: f64,
     ) -> Result<(f64, State), String> {
+        match self.span.len {
+            N_BODY => self.dopri5_step_n::<N_BODY, F>(f, t, y, t_stop, span, dense_after),
+            12 => self.dopri5_step_n::<12, F>(f, t, y, t_stop, span, dense_after),
+            _ => self.dopri5_step_n::<NX, F>(f, t, y, t_stop, span, dense_after),
+        }
+    }
+
+    /// `dopri5_step` over the first `L` states.
+    fn dopri5_step_n<const L: usize, F: FnMut(f64, &State) -> State>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        y: &State,
+        t_stop: f64,
+        span: f64,
+        dense_after: f64,
+    ) -> Result<(f64, State), String> {
         let Method::Dopri5 {
             rel_tol: rtol,
             abs_tol: atol,
@@ -317,25 +339,25 @@ impl Integrator {
                     "step size underflow at t = {t:.4} s (the model may be diverging)"
                 ));
             }
-            let k2 = f(t + C2 * h, &comb(y, h, &[(A21, &k1)]));
-            let k3 = f(t + C3 * h, &comb(y, h, &[(A31, &k1), (A32, &k2)]));
+            let k2 = f(t + C2 * h, &comb::<L>(y, h, &[(A21, &k1)]));
+            let k3 = f(t + C3 * h, &comb::<L>(y, h, &[(A31, &k1), (A32, &k2)]));
             let k4 = f(
                 t + C4 * h,
-                &comb(y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
+                &comb::<L>(y, h, &[(A41, &k1), (A42, &k2), (A43, &k3)]),
             );
             let k5 = f(
                 t + C5 * h,
-                &comb(y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+                &comb::<L>(y, h, &[(A51, &k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
             );
             let k6 = f(
                 t + h,
-                &comb(
+                &comb::<L>(
                     y,
                     h,
                     &[(A61, &k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)],
                 ),
             );
-            let y1 = comb(
+            let y1 = comb::<L>(
                 y,
                 h,
                 &[(A71, &k1), (A73, &k3), (A74, &k4), (A75, &k5), (A76, &k6)],
@@ -343,13 +365,13 @@ impl Integrator {
             let k7 = f(t + h, &y1);
             self.stats.rhs_evals += 6;
             let mut err = 0.0;
-            for i in 0..NX {
+            for i in 0..L {
                 let e = h
                     * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]);
                 let sc = atol + rtol * y[i].abs().max(y1[i].abs());
                 err += m::sq(e / sc);
             }
-            let err = (err / NX as f64).sqrt();
+            let err = (err / self.span.moved as f64).sqrt();
             if !err.is_finite() {
                 self.stats.rejected += 1;
                 self.h = h * 0.2;

@@ -35,6 +35,34 @@ pub enum DriveModel {
     TractionLimit,
 }
 
+/// The pitch and heave suspension of the 6DOF model: each axle's vertical stiffness and
+/// damping at the wheels, and the share of the longitudinal load transfer its links carry.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PitchSuspension {
+    /// pitch moment of inertia of the sprung mass, kg m^2
+    pub iyy_kgm2: f64,
+    /// vertical stiffness of the front and rear axle (both wheels), N/m
+    pub ride_rate_n_per_m: [f64; 2],
+    /// vertical damping of the front and rear axle (both wheels), N s/m
+    pub ride_damping_ns_per_m: [f64; 2],
+    /// share (0..1) of the sprung mass's load transfer under braking that the links carry
+    /// instead of the springs
+    pub anti_dive: f64,
+    /// the same under traction
+    pub anti_squat: f64,
+    /// the body neither pitches nor heaves: the whole longitudinal load transfer is immediate
+    pub rigid: bool,
+}
+
+/// The wheels' spin as states: slip ratios, and brake and drive torques on the wheels.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WheelSpin {
+    /// rotational inertia of one wheel, kg m^2
+    pub wheel_inertia_kgm2: f64,
+    /// longitudinal slip stiffness per unit load, 1 per unit slip ratio: dFx/dkappa = this * Fz
+    pub slip_stiffness_per_load: f64,
+}
+
 #[derive(Clone, Debug, PartialEq)]
 pub struct Vehicle {
     pub mass_kg: f64,
@@ -78,6 +106,10 @@ pub struct Vehicle {
     /// camber force coefficient per axle (both tyres), N/rad, force = coefficient * camber,
     /// to the side the wheel leans; 0 by default
     pub camber_stiffness_n_per_rad: [f64; 2],
+    /// the 6DOF model's pitch and heave
+    pub pitch: PitchSuspension,
+    /// wheel spin (6DOF); None: brake and drive forces act on the tyres directly
+    pub wheel_spin: Option<WheelSpin>,
 }
 
 impl Vehicle {
@@ -107,6 +139,12 @@ impl Vehicle {
     /// d: CG height above the roll axis (roll moment arm), m.
     pub fn roll_arm_m(&self) -> f64 {
         self.cg_height_m - self.roll_axis_height_at_cg_m()
+    }
+    /// Height of the sprung mass's centre of gravity, m: the whole car's less the unsprung
+    /// masses' share (m h = m_s h_s + m_u h_u).
+    pub fn sprung_cg_height_m(&self) -> f64 {
+        let mu = self.unsprung_mass_front_kg + self.unsprung_mass_rear_kg;
+        (self.mass_kg * self.cg_height_m - mu * self.unsprung_cg_height_m) / self.sprung_mass_kg()
     }
     pub fn roll_stiffness_total_nm_per_rad(&self) -> f64 {
         self.roll_front.stiffness_nm_per_rad + self.roll_rear.stiffness_nm_per_rad

@@ -52,7 +52,11 @@ fn the_contract_channels_are_in_the_table_with_units() {
         "swa_deg",
     ] {
         let c = find(n).unwrap_or_else(|| panic!("{n} missing"));
-        assert_eq!(c["models"], serde_json::json!(["2dof", "4dof"]), "{n}");
+        assert_eq!(
+            c["models"],
+            serde_json::json!(["2dof", "4dof", "6dof"]),
+            "{n}"
+        );
         assert!(!c["label"].as_str().unwrap().is_empty(), "{n}");
     }
     for n in [
@@ -64,7 +68,20 @@ fn the_contract_channels_are_in_the_table_with_units() {
     ] {
         assert_eq!(
             find(n).unwrap()["models"],
-            serde_json::json!(["4dof"]),
+            serde_json::json!(["4dof", "6dof"]),
+            "{n}"
+        );
+    }
+    for n in [
+        "pitch_deg",
+        "pitch_rate_degps",
+        "heave_m",
+        "fx_fl_n",
+        "slip_ratio_rr",
+    ] {
+        assert_eq!(
+            find(n).unwrap()["models"],
+            serde_json::json!(["6dof"]),
             "{n}"
         );
     }

@@ -243,7 +243,7 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
     let sc4 = Scenario::from_json(text, &s4).unwrap();
     let mut rnd = uniform(12345);
     for _ in 0..1000 {
-        let x: State = [
+        let x: State = body_vector([
             rnd(-50.0, 50.0),
             rnd(-50.0, 50.0),
             rnd(-3.0, 3.0),
@@ -252,7 +252,7 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
             rnd(-0.6, 0.6),
             0.0,
             0.0,
-        ];
+        ]);
         let u = Inputs {
             steer_rad: rnd(-0.08, 0.08),
             ..Default::default()
@@ -297,7 +297,7 @@ fn load_transfer_loop_is_at_its_fixed_point() {
         let v = &sc.vehicle;
         let weight = v.mass_kg * 9.81;
         for _ in 0..2000 {
-            let x: State = [
+            let x: State = body_vector([
                 0.0,
                 0.0,
                 rnd(-3.0, 3.0),
@@ -306,7 +306,7 @@ fn load_transfer_loop_is_at_its_fixed_point() {
                 rnd(-0.8, 0.8),
                 rnd(-0.06, 0.06),
                 rnd(-0.5, 0.5),
-            ];
+            ]);
             let brake = rnd(0.0, 0.05 * weight);
             let u = Inputs {
                 steer_rad: rnd(-0.1, 0.1),
@@ -412,7 +412,7 @@ fn two_dof_moves_only_the_planar_states() {
     let mut r = uniform(7);
     for v in &cars {
         for _ in 0..500 {
-            let x: State = [
+            let x: State = body_vector([
                 r(-100.0, 100.0),
                 r(-100.0, 100.0),
                 r(-7.0, 7.0),
@@ -421,7 +421,7 @@ fn two_dof_moves_only_the_planar_states() {
                 r(-2.0, 2.0),
                 0.0,
                 0.0,
-            ];
+            ]);
             let u = Inputs {
                 steer_rad: r(-0.3, 0.3),
                 brake_n: [r(0.0, 900.0), r(0.0, 900.0), 0.0, 0.0],
@@ -449,7 +449,7 @@ fn rhs_is_pure() {
     ))
     .unwrap();
     let sc = Scenario::from_json(&text, &[]).unwrap();
-    let x: State = [1.0, 2.0, 0.3, 11.0, 0.2, 0.3, 0.02, 0.01];
+    let x: State = body_vector([1.0, 2.0, 0.3, 11.0, 0.2, 0.3, 0.02, 0.01]);
     let u = Inputs {
         steer_rad: 0.05,
         ..Default::default()

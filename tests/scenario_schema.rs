@@ -284,7 +284,7 @@ fn esc_is_for_open_loop_4dof_runs() {
     set(&mut s, "model", json!("2dof"));
     assert!(problems(s)
         .iter()
-        .any(|p| p.starts_with("esc needs the 4dof model")));
+        .any(|p| p.starts_with("esc needs the 4dof or 6dof model")));
     let mut s = preset("fs-table-5-1-45kmh-4dof");
     set(&mut s, "esc", json!({}));
     assert!(problems(s)

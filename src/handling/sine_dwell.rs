@@ -87,9 +87,9 @@ pub(super) fn run(base: &Base, p: &mut Params) -> Result<Outcome, String> {
     let max_swa = p.get("max_swa_deg", 270.0, 10.0, 1080.0)?;
     // the thesis's yaw-rate controller as the ESC (4DOF): 1 on, 0 off
     let esc_on = p.get("esc", 0.0, 0.0, 1.0)? >= 0.5;
-    if esc_on && base.model != "4dof" {
+    if esc_on && !crate::models::by_name(base.model).is_some_and(|m| m.caps.wheels) {
         return Err(format!(
-            "--param esc=1 needs the 4dof model (the ESC brakes single wheels), got {}",
+            "--param esc=1 needs the 4dof or 6dof model (the ESC brakes single wheels), got {}",
             base.model
         ));
     }

@@ -12,6 +12,7 @@ pub const SPEC: ModelSpec = ModelSpec {
         roll: false,
         speed: false,
         wheels: false,
+        pitch: false,
     },
     build: |v| Box::new(Bicycle2dof::new(v)),
 };
@@ -152,6 +153,7 @@ fn bicycle_2dof_on(
             lat_acc_mps2: lat,
             tyre_clamped: clamped,
             aligning_moment_nm: mz_tyres,
+            ..Aux::default()
         };
     }
     dx

@@ -1,13 +1,17 @@
 //! Vehicle models as pure right-hand sides f(x, inputs, params) -> dx/dt (CommonRoad style),
 //! each in its own module behind `VehicleModel`, listed once in `MODELS`.
 //!
-//! The state every model integrates is a planar body's (`BodyState`, SI, earth-fixed X/Y,
-//! body-fixed velocities, ISO axes: x forward, y left, yaw positive to the left); the solver
-//! sees it as the vector `[X, Y, psi, U, V, r, phi, p]`. A model that does not move a state
-//! (the 2DOF car's speed and roll) returns a derivative of exactly 0 for it, and says so in its
-//! `Capabilities`.
+//! The state every model integrates starts with a planar body's (`BodyState`, SI, earth-fixed
+//! X/Y, body-fixed velocities, ISO axes: x forward, y left, z up, yaw positive to the left,
+//! pitch positive nose down); the solver sees it as the vector `[X, Y, psi, U, V, r, phi, p,
+//! theta, q, z, w, omega_fl, omega_fr, omega_rl, omega_rr]`: pitch, heave and the wheels' spin
+//! follow the body's eight. A model that does not move a state (the 2DOF car's speed and roll,
+//! the 4DOF car's pitch) returns a derivative of exactly 0 for it, says so in its
+//! `Capabilities`, and counts only the states it moves (`VehicleModel::states`), so the
+//! solver's error norm is the same as if the others were not there.
 
 pub mod bicycle_2dof;
+pub mod pitch_6dof;
 pub mod roll_4dof;
 
 use crate::math as m;
@@ -17,7 +21,7 @@ use crate::vehicle::Vehicle;
 const AIR_DENSITY_KGPM3: f64 = 1.2;
 pub use roll_4dof::{load_transfer, LoadTransfer};
 
-pub const NX: usize = 8;
+pub const NX: usize = 16;
 pub type State = [f64; NX];
 pub const IX: usize = 0;
 pub const IY: usize = 1;
@@ -27,6 +31,25 @@ pub const IV: usize = 4;
 pub const IR: usize = 5;
 pub const IPHI: usize = 6;
 pub const IP: usize = 7;
+/// the planar body's and roll states: what the 2DOF and 4DOF models move
+pub const N_BODY: usize = 8;
+/// pitch angle (rad, positive nose down) and rate
+pub const ITHETA: usize = 8;
+pub const IQ: usize = 9;
+/// heave of the sprung mass's centre of gravity from its static height (m, positive up) and
+/// its rate
+pub const IZ: usize = 10;
+pub const IW: usize = 11;
+/// the spin of wheel i (FL, FR, RL, RR) is at `IOMEGA + i`, rad/s (positive rolling forward)
+pub const IOMEGA: usize = 12;
+
+/// The state vector with the body's eight states `body` (in `BodyState` order) and the
+/// others 0.
+pub fn body_vector(body: [f64; N_BODY]) -> State {
+    let mut x = [0.0; NX];
+    x[..N_BODY].copy_from_slice(&body);
+    x
+}
 
 /// Wheel order everywhere: front-left, front-right, rear-left, rear-right.
 pub const FL: usize = 0;
@@ -64,9 +87,10 @@ impl BodyState {
             roll_rate_radps: x[IP],
         }
     }
+    /// The state vector with these body states and the others (pitch, heave, wheels) 0.
     #[inline(always)]
     pub fn to_vector(&self) -> State {
-        [
+        body_vector([
             self.x_m,
             self.y_m,
             self.yaw_rad,
@@ -75,7 +99,7 @@ impl BodyState {
             self.yaw_rate_radps,
             self.roll_rad,
             self.roll_rate_radps,
-        ]
+        ])
     }
     /// body sideslip atan(V/U), rad
     pub fn sideslip_rad(&self) -> f64 {
@@ -145,6 +169,10 @@ pub struct Aux {
     /// self-aligning moment of all four tyres, N m (0 unless the tyre table has moments and the
     /// vehicle uses them)
     pub aligning_moment_nm: f64,
+    /// longitudinal force of each tyre along its wheel, N (models with pitch)
+    pub fx_n: [f64; 4],
+    /// slip ratio of each wheel, (R omega - u) / u (0 without wheel spin)
+    pub slip_ratio: [f64; 4],
 }
 
 /// What a model moves and resolves, for the run, the channels and the solver.
@@ -156,6 +184,16 @@ pub struct Capabilities {
     pub speed: bool,
     /// per-wheel loads, forces, brakes and drive (else one value per axle)
     pub wheels: bool,
+    /// the body pitches and heaves, and braking and traction shift load between the axles
+    pub pitch: bool,
+}
+
+/// The entries of the state vector a model moves: `moved` of the first `len` (the others
+/// stay 0).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StateSpan {
+    pub len: usize,
+    pub moved: usize,
 }
 
 /// One vehicle model of one vehicle, ready to run.
@@ -165,6 +203,19 @@ pub trait VehicleModel: Send {
     fn derivatives(&self, x: &State, u: &Inputs, aux: Option<&mut Aux>) -> State;
     /// the vehicle as the model uses it (the 2DOF car's tyres reduced to its static loads)
     fn vehicle(&self) -> &Vehicle;
+    /// the entries of the state vector the model moves
+    fn states(&self) -> StateSpan {
+        StateSpan {
+            len: N_BODY,
+            moved: N_BODY,
+        }
+    }
+    /// the state at the start of a run at speed `speed_mps`, straight ahead along +X
+    fn initial_state(&self, speed_mps: f64) -> State {
+        let mut x = [0.0; NX];
+        x[IU] = speed_mps;
+        x
+    }
 }
 
 /// A model in the registry: its scenario name, what it can do, and how it is built.
@@ -188,7 +239,7 @@ impl PartialEq for ModelSpec {
 }
 
 /// Every vehicle model: a new model is a module and a line here.
-pub static MODELS: &[ModelSpec] = &[bicycle_2dof::SPEC, roll_4dof::SPEC];
+pub static MODELS: &[ModelSpec] = &[bicycle_2dof::SPEC, roll_4dof::SPEC, pitch_6dof::SPEC];
 
 /// (name, label) of every model, for the scenario schema's options.
 pub fn options() -> &'static [(&'static str, &'static str)] {

@@ -16,6 +16,7 @@ pub const SPEC: ModelSpec = ModelSpec {
         roll: true,
         speed: true,
         wheels: true,
+        pitch: false,
     },
     build: |v| Box::new(Roll4dof::new(v)),
 };
@@ -114,7 +115,9 @@ fn roll_4dof(
     u: &Inputs,
     aux: Option<&mut Aux>,
 ) -> BodyState {
-    roll_4dof_on(v, k, x, u, aux, |af, ar| {
+    // its own instance of `roll_4dof_on` (not `roll_4dof_with`'s): one shared by both models is
+    // not inlined, +11 % instructions per 4DOF run
+    roll_4dof_on(v, k, x, u, None, aux, |af, ar| {
         [
             v.tyre.at_slip(Axle::Front, af),
             v.tyre.at_slip(Axle::Rear, ar),
@@ -122,13 +125,45 @@ fn roll_4dof(
     })
 }
 
-/// `roll_4dof` with the tyres' slip sections made by `sections(front slip, rear slip)` (rad).
+/// What a model with pitch adds to the 4DOF right-hand side.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Longitudinal {
+    /// added to each wheel's load, N: the pitch and heave suspension forces and the
+    /// longitudinal load transfer
+    pub dfz_n: [f64; 4],
+    /// each tyre's longitudinal force per newton of its load (wheel spin); None: the force is
+    /// the drive minus the brake force
+    pub fx_per_fz: Option<[f64; 4]>,
+}
+
+/// The 4DOF right-hand side with the loads and longitudinal forces of `extra` (None: the 4DOF
+/// model itself).
+#[inline(always)]
+pub(crate) fn roll_4dof_with(
+    v: &Vehicle,
+    k: &VehicleTerms,
+    x: &BodyState,
+    u: &Inputs,
+    extra: Option<&Longitudinal>,
+    aux: Option<&mut Aux>,
+) -> BodyState {
+    roll_4dof_on(v, k, x, u, extra, aux, |af, ar| {
+        [
+            v.tyre.at_slip(Axle::Front, af),
+            v.tyre.at_slip(Axle::Rear, ar),
+        ]
+    })
+}
+
+/// `roll_4dof_with` with the tyres' slip sections made by `sections(front slip, rear slip)`
+/// (rad).
 #[inline(always)]
 fn roll_4dof_on<'t>(
     v: &Vehicle,
     k: &VehicleTerms,
     x: &BodyState,
     u: &Inputs,
+    extra: Option<&Longitudinal>,
     aux: Option<&mut Aux>,
     sections: impl FnOnce(f64, f64) -> [WheelSlip<'t>; 2],
 ) -> BodyState {
@@ -154,13 +189,19 @@ fn roll_4dof_on<'t>(
     };
     let slip = [af, af, ar, ar];
     let (k_r, c_r) = v.rear_roll_at(phi);
-    let fx: [f64; 4] = std::array::from_fn(|i| u.drive_n[i] - u.brake_n[i]);
+    let mut fx: [f64; 4] = std::array::from_fn(|i| u.drive_n[i] - u.brake_n[i]);
+    let fx_per_fz = extra.and_then(|e| e.fx_per_fz);
     // The loads follow the lateral acceleration, which follows the tyre forces at those loads.
     // A table's force is piecewise linear in the load, so ay = g(ay) is a piecewise-linear
     // equation: Newton's method on the current pieces solves it exactly once no load leaves its
     // piece in the step (nearly always the first pass). Curved forces (Magic Formula, friction
     // ellipse) get LOAD_PASSES Newton passes.
-    let transfer = transfer_with_rear_roll(v, k, x, (k_r, c_r));
+    let mut transfer = transfer_with_rear_roll(v, k, x, (k_r, c_r));
+    if let Some(e) = extra {
+        for i in 0..4 {
+            transfer.base[i] += e.dfz_n[i];
+        }
+    }
     // body-y force over the mass; sums are taken per axle (left + right) first, so a mirrored
     // manoeuvre mirrors exactly
     let lateral = |f: [f64; 4], fx: [f64; 4]| {
@@ -178,6 +219,12 @@ fn roll_4dof_on<'t>(
     let sections = sections(af, ar);
     for pass in 0..LOAD_PASSES {
         let raw = transfer.at(ay);
+        if let Some(g) = fx_per_fz {
+            // a spinning wheel's force follows its load (held for this pass's Newton step)
+            for i in 0..4 {
+                fx[i] = g[i] * raw[i].max(0.0);
+            }
+        }
         let lines: [ForceLine; 4] = std::array::from_fn(|i| {
             if raw[i] <= 0.0 {
                 return ForceLine::lifted(raw[i]);
@@ -222,6 +269,11 @@ fn roll_4dof_on<'t>(
                 }
             });
             clamped = lines.iter().any(|l| l.clamped);
+            if let Some(g) = fx_per_fz {
+                for i in 0..4 {
+                    fx[i] = g[i] * fz[i];
+                }
+            }
             ay = lateral(fy, fx);
             break;
         }
@@ -267,6 +319,8 @@ fn roll_4dof_on<'t>(
             lat_acc_mps2: ay,
             tyre_clamped: clamped,
             aligning_moment_nm: mz_tyres,
+            fx_n: fx,
+            slip_ratio: [0.0; 4],
         };
     }
     dx

@@ -14,7 +14,7 @@ use crate::driver::speed_plan::SpeedPlan;
 use crate::driver::targets::PilotInputs;
 use crate::driver::{Controls, Driver, Observation};
 use crate::math as m;
-use crate::models::{Aux, BodyState, State, IPHI, IPSI, IR, IU, IX, IY, NX};
+use crate::models::{Aux, BodyState, State, IPHI, IPSI, IR, IU, IX, IY};
 use crate::results::{Columns, Recorder, Summary};
 use crate::scenario::{Manoeuvre, Scenario};
 use crate::solver::Integrator;
@@ -133,9 +133,9 @@ pub fn run_keeping(sc: &Scenario, clock_ms: &dyn Fn() -> f64, keep: Keep) -> Run
         }
         Keep::Summary => Columns::discarding_recorder(),
     };
-    let mut x: State = [0.0; NX];
-    x[IU] = sc.speed_mps;
+    let mut x: State = model.initial_state(sc.speed_mps);
     let mut integ = start_integrator(sc, x);
+    integ.span = model.states();
     let mut progress = PathProgress::new(sc);
     let mut tracking = tracking::Tracking::new(&sc.path_m);
     let mut tally = Tally {

@@ -345,13 +345,13 @@ fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
             let yaw = yaw_control.unwrap_or(false);
             if speed && !four {
                 r.bad(
-                    "driver.speed_control needs the 4dof model (the 2dof model has constant speed)",
+                    "driver.speed_control needs the 4dof or 6dof model (the 2dof model has constant speed)",
                 );
             } else if speed && !has_speed {
                 r.bad(format!("driver.speed_control needs a fuzzy system with input SpeedError and output Throttle ({name} has neither)"));
             }
             if yaw && !four {
-                r.bad("driver.yaw_control needs the 4dof model");
+                r.bad("driver.yaw_control needs the 4dof or 6dof model");
             } else if yaw && !has_yaw {
                 r.bad(format!("driver.yaw_control needs a fuzzy system with input YawError and outputs Pbif, Pbir, Pbof, Pbor ({name} has none)"));
             }

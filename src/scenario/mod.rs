@@ -209,6 +209,7 @@ impl Scenario {
         let mut r = Reader {
             problems: Vec::new(),
             rolls: spec.is_some_and(|m| m.caps.roll),
+            pitches: spec.is_some_and(|m| m.caps.pitch),
             speed_state: spec.is_some_and(|m| m.caps.speed),
             model: spec.map_or("", |m| m.name),
         };
@@ -294,7 +295,7 @@ fn build(r: &mut Reader, top: &Obj) -> Option<Scenario> {
             None
         }
         (true, false, false) => {
-            r.bad("esc needs the 4dof model (it brakes single wheels)");
+            r.bad("esc needs the 4dof or 6dof model (it brakes single wheels)");
             None
         }
         (true, false, true) => {
@@ -446,7 +447,7 @@ fn speed_schedule(
     }
     if !four {
         r.bad(format!(
-            "speed_schedule needs the 4dof model (the 2dof model has constant speed), got model {}",
+            "speed_schedule needs the 4dof or 6dof model (the 2dof model has constant speed), got model {}",
             top.get("model").map_or("none".into(), reader::short)
         ));
         return None;

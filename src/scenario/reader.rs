@@ -37,6 +37,8 @@ pub(super) struct Reader {
     pub problems: Vec<String>,
     /// the model rolls (keys a rolling model needs are required)
     pub rolls: bool,
+    /// the model pitches (the pitch suspension's checks apply)
+    pub pitches: bool,
     /// the model has speed as a state (throttle and brakes act on it)
     pub speed_state: bool,
     /// the scenario's model name ("" if it has none)

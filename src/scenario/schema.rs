@@ -191,9 +191,14 @@ impl Key {
 
 /// The Fuzzy Pilot's system when the scenario names none: D1 for the 2DOF car, D2 (with speed
 /// and yaw control) for the 4DOF car, as in the thesis.
-pub const DEFAULT_FIS: &[(&str, &str)] = &[("2dof", "path-2dof"), ("4dof", "yaw-control")];
+pub const DEFAULT_FIS: &[(&str, &str)] = &[
+    ("2dof", "path-2dof"),
+    ("4dof", "yaw-control"),
+    ("6dof", "yaw-control"),
+];
 
-const FOUR: &[(&str, &[&str])] = &[("model", &["4dof"])];
+const FOUR: &[(&str, &[&str])] = &[("model", &["4dof", "6dof"])];
+const SIX: &[(&str, &[&str])] = &[("model", &["6dof"])];
 const PATH: &[(&str, &[&str])] = &[("manoeuvre.kind", &["path"])];
 const FUZZY: &[(&str, &[&str])] = &[
     ("manoeuvre.kind", &["path"]),
@@ -202,7 +207,7 @@ const FUZZY: &[(&str, &[&str])] = &[
 const FUZZY_4: &[(&str, &[&str])] = &[
     ("manoeuvre.kind", &["path"]),
     ("driver.kind", &["fuzzy_pilot"]),
-    ("model", &["4dof"]),
+    ("model", &["4dof", "6dof"]),
 ];
 const LINEAR: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["linear"])];
 const TABLE: &[(&str, &[&str])] = &[("vehicle.tyre.kind", &["table"])];
@@ -214,7 +219,7 @@ const GEOMETRIC: &[(&str, &[&str])] = &[
 const GEOMETRIC_4: &[(&str, &[&str])] = &[
     ("manoeuvre.kind", &["path"]),
     ("driver.kind", &["pure_pursuit", "stanley", "preview"]),
-    ("model", &["4dof"]),
+    ("model", &["4dof", "6dof"]),
 ];
 const DOPRI: &[(&str, &[&str])] = &[("solver.method", &["dopri5", "ode45"])];
 
@@ -246,7 +251,7 @@ fn run_keys() -> Vec<Key> {
     vec![
         Key::new("name", Text, "Name", "shown in the page and the summary").default(IfAbsent::Text("")),
         Key::new("notes", Notes, "Notes", "free text for people (any JSON); not used by the run"),
-        Key::new("model", Choice, "Model", "the vehicle model: 2DOF bicycle (lateral velocity and yaw rate at constant speed) or 4DOF (speed, lateral velocity, yaw rate and roll)")
+        Key::new("model", Choice, "Model", "the vehicle model: 2DOF bicycle (lateral velocity and yaw rate at constant speed), 4DOF (speed, lateral velocity, yaw rate and roll) or 6DOF (the 4DOF with pitch and heave, longitudinal load transfer, and wheel spin as an option)")
             .required().options(crate::models::options()),
         Key::new("speed_kmh", Number, "Speed", "initial speed; constant in the 2DOF model and without speed control")
             .unit("km/h").required().within(1.0, 400.0).suggest(45.0),
@@ -260,7 +265,7 @@ fn run_keys() -> Vec<Key> {
         Key::new("solver", Object, "Solver", "the integrator"),
         Key::new("limits", Object, "Limits", "loss-of-control limits: a run that crosses one ends"),
         Key::new("wheel_pulses", List, "Wheel pulses", "4dof, open loop: brake or drive pulses on single wheels (HANDSIM ch. 4.4), each an object of the wheel_pulses[] keys"),
-        Key::new("speed_schedule", List, "Speed schedule", "4dof, open-loop manoeuvres: throttle and brake as points [t_s, throttle, brake_mpa] with increasing t, interpolated linearly and held beyond the ends; the throttle goes through the drive model, the pressure to all four wheels through the brake model"),
+        Key::new("speed_schedule", List, "Speed schedule", "4dof and 6dof, open-loop manoeuvres: throttle and brake as points [t_s, throttle, brake_mpa] with increasing t, interpolated linearly and held beyond the ends; the throttle goes through the drive model, the pressure to all four wheels through the brake model"),
         Key::new("speed_schedule[].t_s", Number, "Time", "time of the point; increasing from point to point").unit("s").at_least(0.0),
         Key::new("speed_schedule[].throttle", Number, "Throttle", "throttle position").within(0.0, 1.0),
         Key::new("speed_schedule[].brake_mpa", Number, "Brake pressure", "brake line pressure, at most vehicle.max_brake_pressure_mpa").unit("MPa").at_least(0.0),
@@ -389,6 +394,34 @@ fn vehicle_keys() -> Vec<Key> {
         .default(IfAbsent::RequiredFor4dof(1.0))
         .above(0.0)
         .when(FOUR),
+        Key::new(
+            "vehicle.iyy_kgm2",
+            Number,
+            "Pitch inertia Iyy",
+            "pitch moment of inertia of the sprung mass",
+        )
+        .unit("kg m²")
+        .default(IfAbsent::Derived("izz_kgm2 − ixx_kgm2 (a flat body), at least izz_kgm2 / 2"))
+        .above(0.0)
+        .when(SIX),
+        Key::new(
+            "vehicle.wheel_spin",
+            Boolean,
+            "Wheel spin",
+            "the wheels' spin as states: brake and drive torques act on the wheels, and each tyre's longitudinal force follows its slip ratio (combined with the lateral force by the friction ellipse if that is on); off: brake and drive forces act on the tyres directly",
+        )
+        .default(IfAbsent::Boolean(false))
+        .when(SIX),
+        Key::new(
+            "vehicle.wheel_inertia_kgm2",
+            Number,
+            "Wheel inertia",
+            "rotational inertia of one wheel (with wheel spin)",
+        )
+        .unit("kg m²")
+        .default(IfAbsent::Derived("a disc of a corner's unsprung mass (mass_kg / 40 without unsprung masses) and wheel_radius_m"))
+        .above(0.0)
+        .when(SIX),
         Key::new(
             "vehicle.a_m",
             Number,
@@ -572,7 +605,7 @@ fn vehicle_drive_keys() -> Vec<Key> {
         .unit("N m")
         .above(0.0)
         .suggest(300.0)
-        .when(&[("model", &["4dof"]), ("vehicle.drive", &["gain"])]),
+        .when(&[("model", &["4dof", "6dof"]), ("vehicle.drive", &["gain"])]),
         Key::new(
             "vehicle.road_friction",
             Number,
@@ -633,6 +666,7 @@ fn tyre_keys() -> Vec<Key> {
         Key::new("vehicle.tyre.magic_formula.e", Number, "E", "curvature factor").required().at_most(1.0).suggest(0.0).when(MAGIC),
         Key::new("vehicle.tyre.magic_formula.load_sensitivity", Number, "Load sensitivity", "change of μ per unit relative load change").def(0.0).within(-1.0, 1.0).when(MAGIC),
         Key::new("vehicle.tyre.magic_formula.fz_nominal_n", Number, "Nominal load Fz0", "the load at which μ holds").unit("N").required().above(0.0).suggest(3000.0).when(MAGIC),
+        Key::new("vehicle.tyre.longitudinal_slip_stiffness", Number, "Longitudinal slip stiffness", "with wheel spin, Fx = μ Fz tanh(this × κ / μ), μ the road friction: the slope at zero slip ratio κ per unit load (car tyres 15–30)").def(20.0).above(0.0).at_most(1000.0).when(SIX),
         Key::new("vehicle.tyre.camber_stiffness_front_n_per_rad", Number, "Camber force coef. front", "HANDSIM's Camber Force Coef., per axle: camber thrust = coefficient × camber").unit("N/rad").def(0.0).within(0.0, 1e7).when(FOUR),
         Key::new("vehicle.tyre.camber_stiffness_rear_n_per_rad", Number, "Camber force coef. rear", "the same for the rear axle").unit("N/rad").def(0.0).within(0.0, 1e7).when(FOUR),
     ]
@@ -664,6 +698,13 @@ fn suspension_keys() -> Vec<Key> {
         Key::new("vehicle.suspension.roll_steer_rear", Number, "Roll steer rear", roll_steer).unit("rad/rad").def(0.0).within(-1.0, 1.0).when(FOUR),
         Key::new("vehicle.suspension.camber_with_roll_front", Number, "Camber with roll front", camber).unit("rad/rad").def(0.0).within(-2.0, 2.0).when(FOUR),
         Key::new("vehicle.suspension.camber_with_roll_rear", Number, "Camber with roll rear", camber).unit("rad/rad").def(0.0).within(-2.0, 2.0).when(FOUR),
+        Key::new("vehicle.suspension.ride_rate_front_n_per_m", Number, "Ride rate front", "vertical stiffness of the front axle at the wheels (both wheels): heave and pitch").unit("N/m").default(IfAbsent::Derived("4 × roll coefficient × spring rate / track² (the roll springs' vertical rate)")).above(0.0).when(SIX),
+        Key::new("vehicle.suspension.ride_rate_rear_n_per_m", Number, "Ride rate rear", "the same for the rear axle").unit("N/m").default(IfAbsent::Derived("4 × roll coefficient × spring rate / track²")).above(0.0).when(SIX),
+        Key::new("vehicle.suspension.ride_damping_front_ns_per_m", Number, "Ride damping front", "vertical damping of the front axle at the wheels (both wheels)").unit("N s/m").default(IfAbsent::Derived("4 × roll coefficient × damper rate / track²")).at_least(0.0).when(SIX),
+        Key::new("vehicle.suspension.ride_damping_rear_ns_per_m", Number, "Ride damping rear", "the same for the rear axle").unit("N s/m").default(IfAbsent::Derived("4 × roll coefficient × damper rate / track²")).at_least(0.0).when(SIX),
+        Key::new("vehicle.suspension.anti_dive", Number, "Anti-dive", "share of the sprung mass's load transfer under braking that the suspension links carry instead of the springs: 1 − anti_dive of the pitch remains").def(0.0).within(0.0, 1.0).when(SIX),
+        Key::new("vehicle.suspension.anti_squat", Number, "Anti-squat", "the same under traction").def(0.0).within(0.0, 1.0).when(SIX),
+        Key::new("vehicle.suspension.rigid_pitch", Boolean, "Rigid in pitch and heave", "the body neither pitches nor heaves: the longitudinal load transfer m a_x h / L is immediate").default(IfAbsent::Boolean(false)).when(SIX),
         Key::new("vehicle.suspension.rear_roll_law", Choice, "Rear roll law", "\"ch4.3\": the rear roll stiffness and damping follow the roll-angle-dependent motion ratios of the ch. 4.3 code (seed 927-931); both vanish at zero roll").default(IfAbsent::Text("constant")).when(FOUR)
             .options(&[("constant", "constant"), ("ch4.3", "ch. 4.3 code (roll-dependent ratios)")]),
     ]
@@ -710,8 +751,8 @@ fn driver_keys() -> Vec<Key> {
         Key::new("driver.speed_plan.lat_acc_max_mps2", Number, "Lateral-acceleration limit", "the planned speed is at most sqrt(this / |κ|) on the reference path's curvature κ").unit("m/s²").default(IfAbsent::Derived("0.85 × g × the tyres' peak lateral friction (the lower axle's peak force over its static load); 8 m/s² for linear tyres")).above(0.0).at_most(50.0).when(PATH),
         Key::new("driver.speed_plan.accel_max_mps2", Number, "Acceleration limit", "the planned speed rises at most this fast along the path").unit("m/s²").def(2.0).above(0.0).at_most(30.0).when(PATH),
         Key::new("driver.speed_plan.decel_max_mps2", Number, "Braking limit", "the planned speed falls at most this fast along the path (braking before a corner)").unit("m/s²").def(4.0).above(0.0).at_most(30.0).when(PATH),
-        Key::new("esc", Object, "Yaw-rate control (ESC)", "4dof, open-loop manoeuvres: the Fuzzy Pilot's yaw-rate controller (ch. 7.3.2) brakes single wheels toward a neutral-steer reference car's yaw rate under the manoeuvre's steer, as an ESC; absent: off").when(&[("model", &["4dof"]), ("manoeuvre.kind", &["constant_steer", "step_steer", "sine_steer", "ramp_steer", "steer_table"])]).switch(),
-        Key::new("esc.fis", Preset("fis"), "ESC fuzzy system", "a preset under presets/fis/ or the .fis text; needs input YawError and outputs Pbif, Pbir, Pbof, Pbor (the path inputs are fed 0, the steering output unused)").default(IfAbsent::Text("yaw-control")).when(&[("model", &["4dof"])]),
+        Key::new("esc", Object, "Yaw-rate control (ESC)", "4dof and 6dof, open-loop manoeuvres: the Fuzzy Pilot's yaw-rate controller (ch. 7.3.2) brakes single wheels toward a neutral-steer reference car's yaw rate under the manoeuvre's steer, as an ESC; absent: off").when(&[("model", &["4dof", "6dof"]), ("manoeuvre.kind", &["constant_steer", "step_steer", "sine_steer", "ramp_steer", "steer_table"])]).switch(),
+        Key::new("esc.fis", Preset("fis"), "ESC fuzzy system", "a preset under presets/fis/ or the .fis text; needs input YawError and outputs Pbif, Pbir, Pbof, Pbor (the path inputs are fed 0, the steering output unused)").default(IfAbsent::Text("yaw-control")).when(&[("model", &["4dof", "6dof"])]),
         Key::new("driver.speed_error_unit", Choice, "SpeedError unit", "SpeedError = U − U_target in this unit").default(IfAbsent::Text("m_per_s")).when(FUZZY_4)
             .options(&[("m_per_s", "m/s"), ("km_per_h", "km/h"), ("fraction", "fraction of the target")]),
     ]

@@ -4,7 +4,10 @@
 use super::reader::{short, Obj, Reader};
 use crate::presets;
 use crate::tyre::{MagicFormula, Tyre, TyreTable, TyreTableFile, G_MPS2};
-use crate::vehicle::{axle_roll, rocker_n_phi_m, AxleRoll, DriveModel, RearRollLaw, Vehicle};
+use crate::vehicle::{
+    axle_roll, rocker_n_phi_m, AxleRoll, DriveModel, PitchSuspension, RearRollLaw, Vehicle,
+    WheelSpin,
+};
 use serde_json::Value;
 
 /// The table at `v` (a preset name or an object), its forces and moments times `scale`.
@@ -137,12 +140,21 @@ fn build_tyre(r: &mut Reader, t: &Obj) -> Option<Tyre> {
     }
 }
 
-/// Roll stiffness and damping per axle and the rear roll law, from `vehicle.suspension`.
-fn build_suspension(
-    r: &mut Reader,
-    s: &Obj,
-    track_m: (f64, f64),
-) -> Option<(AxleRoll, AxleRoll, RearRollLaw)> {
+/// What `vehicle.suspension` gives: roll stiffness and damping per axle, the rear roll law,
+/// and the vertical rates of the same springs and dampers (the 6DOF model's default ride rates).
+struct Suspension {
+    front: AxleRoll,
+    rear: AxleRoll,
+    law: RearRollLaw,
+    /// the springs' and dampers' vertical rates per axle (N/m, N s/m): a roll coefficient c
+    /// turns a spring rate k into the roll stiffness c k, which a vertical axle rate K gives
+    /// as K t^2 / 4 (eq. 6.5 with both springs at the wheels), so K = 4 c k / t^2
+    ride_rate_n_per_m: [f64; 2],
+    ride_damping_ns_per_m: [f64; 2],
+}
+
+/// `Suspension` from `vehicle.suspension`.
+fn build_suspension(r: &mut Reader, s: &Obj, track_m: (f64, f64)) -> Option<Suspension> {
     r.unknown_keys(s, |_| Ok(()));
     let n = |r: &mut Reader, name: &str| r.num(s, name);
     let (kf, kr) = (
@@ -221,7 +233,29 @@ fn build_suspension(
         }
         _ => RearRollLaw::Constant,
     };
-    Some((front, rear, law))
+    // the springs' share of the roll stiffness (the bar's is roll only; the ch. 4.3 rear and
+    // the auxiliary damper act only as the body rolls)
+    let (springs_r, dampers_r) = match law {
+        RearRollLaw::Ch43 { .. } => (coef_r * kr, coef_r * cr),
+        RearRollLaw::Constant => (
+            rear.stiffness_nm_per_rad - arbr,
+            rear.damping_nms_per_rad - 2.0 * n_phi * n_phi * aux,
+        ),
+    };
+    let vertical = |roll: f64, t: f64| (4.0 * roll / (t * t)).max(0.0);
+    Some(Suspension {
+        ride_rate_n_per_m: [
+            vertical(front.stiffness_nm_per_rad - arbf, track_m.0),
+            vertical(springs_r, track_m.1),
+        ],
+        ride_damping_ns_per_m: [
+            vertical(front.damping_nms_per_rad, track_m.0),
+            vertical(dampers_r, track_m.1),
+        ],
+        front,
+        rear,
+        law,
+    })
 }
 
 /// The vehicle object (a preset name already replaced by its object).
@@ -315,7 +349,14 @@ pub(super) fn build_vehicle(r: &mut Reader, v: &Obj) -> Option<Vehicle> {
     let fr = num(r, "rolling_resistance_coeff");
     let cda = num(r, "drag_area_m2");
     let ellipse = r.flag(v, "friction_ellipse");
-    let (roll_front, roll_rear, rear_roll_law) = roll?;
+    let pitch = build_pitch(r, v, &sus, izz, ixx, roll.as_ref());
+    let wheel_spin = build_wheel_spin(r, v, &tyre_obj, mass_kg, (muf, mur), wheel_radius_m);
+    let Suspension {
+        front: roll_front,
+        rear: roll_rear,
+        law: rear_roll_law,
+        ..
+    } = roll?;
     let v = Vehicle {
         mass_kg: mass_kg?,
         izz_kgm2: izz?,
@@ -347,6 +388,8 @@ pub(super) fn build_vehicle(r: &mut Reader, v: &Obj) -> Option<Vehicle> {
         roll_steer: roll_steer?,
         camber_with_roll: camber_with_roll?,
         camber_stiffness_n_per_rad: camber_stiffness?,
+        pitch: pitch?,
+        wheel_spin: wheel_spin?,
     };
     if four {
         let d = v.roll_arm_m();
@@ -363,4 +406,89 @@ pub(super) fn build_vehicle(r: &mut Reader, v: &Obj) -> Option<Vehicle> {
         }
     }
     Some(v)
+}
+
+/// The 6DOF model's pitch and heave suspension: the keys given, else the springs' and
+/// dampers' vertical rates and a pitch inertia of Izz - Ixx.
+fn build_pitch(
+    r: &mut Reader,
+    v: &Obj,
+    sus: &Obj,
+    izz: Option<f64>,
+    ixx: Option<f64>,
+    derived: Option<&Suspension>,
+) -> Option<PitchSuspension> {
+    let given = |r: &mut Reader, o: &Obj, name: &str, derived: Option<f64>| {
+        if o.has(name) {
+            r.num(o, name)
+        } else {
+            derived
+        }
+    };
+    // a flat body's perpendicular-axis relation Izz = Ixx + Iyy; at least Izz / 2, as Ixx is
+    // the sprung mass's alone and the 2DOF presets leave it at 1
+    let iyy = given(
+        r,
+        v,
+        "iyy_kgm2",
+        izz.zip(ixx).map(|(z, x)| (z - x).max(0.5 * z)),
+    );
+    let rate = |i: usize| derived.map(|d| d.ride_rate_n_per_m[i]);
+    let damping = |i: usize| derived.map(|d| d.ride_damping_ns_per_m[i]);
+    let kf = given(r, sus, "ride_rate_front_n_per_m", rate(0));
+    let kr = given(r, sus, "ride_rate_rear_n_per_m", rate(1));
+    let cf = given(r, sus, "ride_damping_front_ns_per_m", damping(0));
+    let cr = given(r, sus, "ride_damping_rear_ns_per_m", damping(1));
+    let anti_dive = r.num(sus, "anti_dive");
+    let anti_squat = r.num(sus, "anti_squat");
+    let rigid = r.flag(sus, "rigid_pitch");
+    let p = PitchSuspension {
+        iyy_kgm2: iyy?,
+        ride_rate_n_per_m: [kf?, kr?],
+        ride_damping_ns_per_m: [cf?, cr?],
+        anti_dive: anti_dive?,
+        anti_squat: anti_squat?,
+        rigid: rigid?,
+    };
+    if r.pitches && !p.rigid {
+        for (i, axle) in ["front", "rear"].iter().enumerate() {
+            if !(p.ride_rate_n_per_m[i] > 0.0) {
+                r.bad(format!("the 6dof model needs a {axle} ride rate > 0, got {} N/m from the {axle} springs: give vehicle.suspension.spring_rate_{axle}_n_per_m or ride_rate_{axle}_n_per_m, or set rigid_pitch", p.ride_rate_n_per_m[i]));
+            }
+        }
+    }
+    Some(p)
+}
+
+/// Wheel spin, if `vehicle.wheel_spin` is on: each wheel a disc of its corner's unsprung mass
+/// unless `wheel_inertia_kgm2` is given.
+fn build_wheel_spin(
+    r: &mut Reader,
+    v: &Obj,
+    tyre: &Obj,
+    mass_kg: Option<f64>,
+    (muf, mur): (Option<f64>, Option<f64>),
+    radius_m: Option<f64>,
+) -> Option<Option<WheelSpin>> {
+    let on = r.flag(v, "wheel_spin")?;
+    let stiffness = r.num(tyre, "longitudinal_slip_stiffness");
+    let inertia = if v.has("wheel_inertia_kgm2") {
+        r.num(v, "wheel_inertia_kgm2")
+    } else {
+        // a corner's unsprung mass (a tenth of a quarter of the car if none is given) as a
+        // disc of the wheel's radius
+        let corner = match (muf, mur, mass_kg) {
+            (Some(f), Some(b), _) if f + b > 0.0 => Some((f + b) / 4.0),
+            (_, _, Some(m)) => Some(m / 40.0),
+            _ => None,
+        };
+        corner.zip(radius_m).map(|(c, rw)| 0.5 * c * rw * rw)
+    };
+    if !on {
+        return Some(None);
+    }
+    Some(Some(WheelSpin {
+        wheel_inertia_kgm2: inertia?,
+        slip_stiffness_per_load: stiffness?,
+    }))
 }

@@ -85,8 +85,9 @@ impl WheelSlip<'_> {
         }
     }
 
-    /// `force_n` with the line it lies on in the load (`ForceLine`).
-    #[inline]
+    /// `force_n` with the line it lies on in the load (`ForceLine`). (Always inlined: it is in
+    /// the load loop of the 4DOF and 6DOF models, each of which would otherwise call it.)
+    #[inline(always)]
     pub fn force_line(&self, fz_n: f64) -> ForceLine {
         match self {
             WheelSlip::Force(f) => ForceLine {

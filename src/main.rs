@@ -6,6 +6,7 @@
 //! KEY=START:STOP:STEP, got ...") and the binary free of a large dependency.
 
 mod driver_report;
+mod model_report;
 mod report;
 mod test_report;
 
@@ -39,6 +40,7 @@ const USAGE: &str = "usage:
   handsim report [OUT.md]                         (regenerates docs/reproduction.md)
   handsim report drivers [OUT.md]                 (regenerates docs/driver-comparison.md)
   handsim report tests [OUT.md]                   (regenerates docs/tests.md)
+  handsim report models [OUT.md]                  (regenerates docs/models.md)
 A preset name (e.g. fs-table-5-1-45kmh-2dof) may stand for SCENARIO.json.";
 
 struct Fail(String);
@@ -86,6 +88,16 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
                 .get(2)
                 .cloned()
                 .unwrap_or_else(|| "docs/tests.md".into());
+            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
+            println!("wrote {path}");
+            Ok(())
+        }
+        Some("report") if args.get(1).is_some_and(|a| a == "models") => {
+            let md = model_report::models_markdown()?;
+            let path = args
+                .get(2)
+                .cloned()
+                .unwrap_or_else(|| "docs/models.md".into());
             std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
             println!("wrote {path}");
             Ok(())

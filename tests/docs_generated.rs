@@ -43,3 +43,18 @@ fn tests_md_equals_what_the_runs_give() {
         "docs/tests.md differs from the runs: run `handsim report tests`"
     );
 }
+
+#[path = "../src/model_report.rs"]
+mod model_report;
+
+/// docs/models.md is computed from runs: it must equal what `handsim report models` writes now.
+#[test]
+fn models_md_equals_what_the_runs_give() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/models.md");
+    let file = std::fs::read_to_string(path).unwrap();
+    let want = model_report::models_markdown().unwrap();
+    assert!(
+        file == want,
+        "docs/models.md differs from the runs: run `handsim report models`"
+    );
+}

@@ -7,8 +7,13 @@ export { RUN_COLORS };
 
 // label and unit of each channel, from the core's channel table (`setChannelTable` at boot)
 export const CHANNELS = {};
+// the models that have each channel
+export const CHANNEL_MODELS = {};
 export function setChannelTable(list) {
-  for (const c of list) CHANNELS[c.name] = c.unit && c.unit !== '-' ? `${c.label} (${c.unit})` : c.label;
+  for (const c of list) {
+    CHANNELS[c.name] = c.unit && c.unit !== '-' ? `${c.label} (${c.unit})` : c.label;
+    CHANNEL_MODELS[c.name] = c.models;
+  }
 }
 export const DEFAULT_PLOTS = ['yaw_rate_degps', 'lat_acc_mps2', 'swa_deg', 'sideslip_deg'];
 

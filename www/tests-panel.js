@@ -2,6 +2,7 @@
 // vehicle and model, one click each or all at once, with a scorecard, each test's own plot and
 // a CSV export. The test list, the metrics and the verdicts all come from the core.
 import { RUN_COLORS, font } from './ui.js';
+import { CHANNEL_MODELS } from './plots.js';
 
 /** What the scorecard shows of each test: [metric key, label, unit, digits]. */
 const SHOWN = {
@@ -152,10 +153,10 @@ export class TestsPanel {
     }
   }
 
-  /** Every test, the sine with dwell with the ESC off and (4DOF) on. */
+  /** Every test, the sine with dwell with the ESC off and (models with per-wheel brakes) on. */
   async runAll() {
     this.status('running');
-    const four = this.scenario().model === '4dof';
+    const four = (CHANNEL_MODELS.brake_fl_mpa ?? []).includes(this.scenario().model);
     const plan = this.tests.flatMap((t) => (t.name === 'sine-with-dwell' ? [[t.name, { esc: 0 }], ...(four ? [[t.name, { esc: 1 }]] : [])] : [[t.name, this.params(t.name)]]));
     this.results = [];
     const t0 = performance.now();

@@ -65,7 +65,8 @@ test('page loads, the worker reports ready, a run is drawn, no console errors', 
 
 test('wasm in the worker gives the same numbers as the native CLI (<= 1e-12 relative)', async () => {
   const scen = JSON.parse(fs.readFileSync(path.join(ROOT, '../shared/contract/constant_steer.json'), 'utf8'));
-  for (const sc of [scen, JSON.parse(fs.readFileSync(path.join(ROOT, 'presets/scenarios/fs-table-5-1-45kmh-4dof.json'), 'utf8'))]) {
+  const preset = (name) => JSON.parse(fs.readFileSync(path.join(ROOT, `presets/scenarios/${name}.json`), 'utf8'));
+  for (const sc of [scen, preset('fs-table-5-1-45kmh-4dof'), preset('brake-in-turn-60kmh-6dof')]) {
     const ref = native(sc);
     const { page, errors } = await openPage(env.browser, `${env.srv.url}#s=${b64url(sc)}`);
     await waitStatus(page, 'done');
@@ -504,4 +505,25 @@ test('plots against distance travelled: runs at two speeds on one distance axis,
   assert.ok(Math.abs(cur.x - at(t, d, 5)) < 0.02 * at(t, d, 5), `cursor at ${cur.x} m against ${at(t, d, 5)} m`);
   await shot(page, 'plots-distance.png');
   assert.deepEqual(errors, []);
+});
+
+test('the model picker offers the 6DOF model from the core, and a 6DOF run has pitch, heave and slip-ratio channels', async () => {
+  const { page, errors } = await openPage(env.browser, env.srv.url);
+  await waitStatus(page, 'ready');
+  const options = await page.$$eval('#p-model option', (os) => os.map((o) => o.value));
+  assert.deepEqual(options.filter((o) => o.endsWith('dof')), ['2dof', '4dof', '6dof']);
+  await page.selectOption('#p-model', '6dof');
+  await page.click('[data-testid=run]');
+  await page.waitForFunction(() => window.handsim.app.runs.at(-1)?.names.includes('pitch_deg'));
+  await waitStatus(page, 'done');
+  const got = await page.evaluate(() => {
+    const r = window.handsim.app.runs.at(-1);
+    const col = (n) => Array.from(r.columns[r.names.indexOf(n)]);
+    return { names: r.names, pitch: col('pitch_deg') };
+  });
+  for (const n of ['pitch_deg', 'pitch_rate_degps', 'heave_m', 'fx_fl_n', 'slip_ratio_rr']) assert.ok(got.names.includes(n), n);
+  assert.ok(got.pitch.some((v) => v !== 0), 'the body pitches');
+  await shot(page, 'model-6dof.png');
+  assert.deepEqual(errors, []);
+  await page.close();
 });

@@ -59,7 +59,7 @@ def test_api_shapes():
     assert "fs-table-5-1-45kmh-2dof" in kinds["scenarios"] and "path-2dof" in kinds["fis"]
     schema = handsim.schema()
     assert schema["speed_kmh"]["unit"] == "km/h" and schema["driver.kind"]["type"] == "choice"
-    assert any(c["name"] == "roll_deg" and c["models"] == ["4dof"] for c in handsim.channels())
+    assert any(c["name"] == "roll_deg" and c["models"] == ["4dof", "6dof"] for c in handsim.channels())
     # a JSON file, a preset name and its text give the same run
     path = os.path.join(ROOT, "presets", "scenarios", "fs-table-5-1-45kmh-2dof.json")
     a, b = handsim.run(path), handsim.run(open(path).read())

@@ -700,6 +700,16 @@ fn yaw_control(w: &mut String) -> Result<(), String> {
         );
         format!("driver.fis={}", serde_json::Value::from(text))
     };
+    // the slalom car's brake gain, N m per MPa
+    let gain = {
+        let text = presets::get("scenarios", "yaw-slalom-30kmh-with-yaw-control")
+            .ok_or("no slalom preset")?;
+        Scenario::from_json(text, &[])
+            .map_err(|e| e.0)?
+            .vehicle
+            .brake_gain_nm_per_pa
+            * 1e6
+    };
     let readings: Vec<(&str, Vec<String>)> = vec![
         (
             "default (YawError in rad/s, D2 by centroid, 10 ms controller)",
@@ -718,6 +728,26 @@ fn yaw_control(w: &mut String) -> Result<(), String> {
         ),
         ("D2 by mean of maximum (every output)", vec![d2_with("mom")]),
         ("D2 by bisector (every output)", vec![d2_with("bisector")]),
+        (
+            "reference: the car's own 2DOF (not neutral steer)",
+            vec!["driver.yaw_reference=as_given".into()],
+        ),
+        (
+            "YawError fed the error's rate",
+            vec!["driver.yaw_error_input=rate".into()],
+        ),
+        (
+            "brakes on the front wheels only",
+            vec!["driver.yaw_brake_wheels=front".into()],
+        ),
+        (
+            "brake gain a quarter",
+            vec![format!("vehicle.brake_gain_nm_per_mpa={}", gain / 4.0)],
+        ),
+        (
+            "brake gain four times",
+            vec![format!("vehicle.brake_gain_nm_per_mpa={}", gain * 4.0)],
+        ),
     ];
     // per reading: the changes of the deviation RMS at 30 and 40 km/h, and whether the
     // controlled car still hit every target the uncontrolled one hit
@@ -779,7 +809,7 @@ fn yaw_control(w: &mut String) -> Result<(), String> {
         .expect("the default keeps its targets");
     let (fa, fb, sb) = default_40.expect("the default reading ran");
     if reproducing.is_empty() {
-        let _ = writeln!(w, "\n**Verdict: not reproduced.** No reading tried makes the path beyond 60 m at 40 km/h at least a fifth closer to the targets with yaw control, while improving it at 30 km/h and keeping every target; among those that keep them the largest reduction at 40 km/h is {:+.0} % ({}){}. The controller acts (the yaw error and the brake pressure above), but in the default reading it moves the path beyond 60 m by {:.1} cm RMS on a slalom whose targets the uncontrolled car already hits. The reference car is a neutral-steer 2DOF of the same mass and wheelbase (ch. 7.3.2), not a parameter here.", best.2, best.0, if lost.is_empty() { String::new() } else { format!("; {} loses targets with control", lost.join(", ")) }, 100.0 * (fb.dev_rms_m - fa.dev_rms_m).abs());
+        let _ = writeln!(w, "\n**Verdict: not reproduced.** No reading tried makes the path beyond 60 m at 40 km/h at least a fifth closer to the targets with yaw control, while improving it at 30 km/h and keeping every target; among those that keep them the largest reduction at 40 km/h is {:+.0} % ({}){}. The controller acts (the yaw error and the brake pressure above), but in the default reading it moves the path beyond 60 m by {:.1} cm RMS on a slalom whose targets the uncontrolled car already hits.", best.2, best.0, if lost.is_empty() { String::new() } else { format!("; {} {} targets with control", lost.join(", "), if lost.len() == 1 { "loses" } else { "lose" }) }, 100.0 * (fb.dev_rms_m - fa.dev_rms_m).abs());
     } else {
         let _ = writeln!(
             w,

@@ -10,8 +10,8 @@ use super::reference_path::PathShape;
 use super::targets::PilotInputs;
 use crate::models::{State, IR, IU};
 use crate::scenario::{
-    DriverCfg, DriverKind, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, TargetAdvance,
-    YawErrorUnit,
+    BrakeWheels, DriverCfg, DriverKind, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit,
+    TargetAdvance, YawErrorInput, YawErrorUnit, YawReference,
 };
 use crate::vehicle::Vehicle;
 
@@ -46,6 +46,9 @@ impl Esc {
             speed_control: false,
             yaw_control: true,
             yaw_error_unit: YawErrorUnit::RadPerS,
+            yaw_reference: YawReference::Neutral,
+            yaw_error_input: YawErrorInput::Error,
+            yaw_brake_wheels: BrakeWheels::All,
             speed_error_unit: SpeedErrorUnit::MPerS,
             incremental_rate_per_s: 1.0,
         };
@@ -64,7 +67,7 @@ impl Esc {
         };
         Esc {
             pilot: FuzzyPilot::new(&common, &fp).expect("esc system validated in scenario"),
-            reference: ReferenceCar::new(vehicle, speed_mps, dt_s),
+            reference: ReferenceCar::new(vehicle, speed_mps, dt_s, true),
         }
     }
 

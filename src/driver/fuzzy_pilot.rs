@@ -9,7 +9,10 @@ use super::targets::PilotInputs;
 use super::{Controls, Driver, Observation};
 use crate::fuzzy::{Engine, Fis};
 use crate::models::{State, IR, IU};
-use crate::scenario::{DriverCfg, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorUnit};
+use crate::scenario::{
+    BrakeWheels, DriverCfg, FuzzyPilotCfg, NoRule, OutputMode, SpeedErrorUnit, YawErrorInput,
+    YawErrorUnit, YawReference,
+};
 use crate::vehicle::Vehicle;
 
 /// The variables the pilot feeds to and reads from its system, by name, with their units (a
@@ -49,6 +52,8 @@ pub struct FuzzyPilot {
     x: Vec<f64>,
     y: Vec<f64>,
     last: Controls,
+    /// the yaw-rate error of the last sample (for `YawErrorInput::Rate`)
+    last_yaw_error: Option<f64>,
 }
 
 /// Measurements the controller needs besides the path geometry.
@@ -86,6 +91,7 @@ impl FuzzyPilot {
             steering_wheel_limit_deg: common.steering_wheel_limit_deg,
             sample_time_s: common.sample_time_s,
             last: Controls::default(),
+            last_yaw_error: None,
         };
         Ok(p)
     }
@@ -109,10 +115,17 @@ impl FuzzyPilot {
         if let (Some(i), true) = (self.i_yaw, self.cfg.yaw_control) {
             // positive = the car yaws less than the neutral-steer reference (in the turn's sense)
             let e = (fb.yaw_rate_ref_radps - fb.yaw_rate_radps) * dir;
+            let fed = match self.cfg.yaw_error_input {
+                YawErrorInput::Error => e,
+                YawErrorInput::Rate => {
+                    let before = self.last_yaw_error.replace(e).unwrap_or(e);
+                    (e - before) / self.sample_time_s
+                }
+            };
             self.x[i] = if self.cfg.yaw_error_unit == YawErrorUnit::DegPerS {
-                e.to_degrees()
+                fed.to_degrees()
             } else {
-                e
+                fed
             };
         }
         if let (Some(i), true) = (self.i_speed_err, self.cfg.speed_control) {
@@ -164,11 +177,15 @@ impl FuzzyPilot {
         ) {
             (Some([bif, bir, bof, bor]), true) => {
                 let p = |o: usize| self.y[o].max(0.0);
+                let rear = |o: usize| match self.cfg.yaw_brake_wheels {
+                    BrakeWheels::All => p(o),
+                    BrakeWheels::Front => 0.0,
+                };
                 // inner = left in a left turn
                 if dir >= 0.0 {
-                    [p(bif), p(bof), p(bir), p(bor)]
+                    [p(bif), p(bof), rear(bir), rear(bor)]
                 } else {
-                    [p(bof), p(bif), p(bor), p(bir)]
+                    [p(bof), p(bif), rear(bor), rear(bir)]
                 }
             }
             _ => [0.0; 4],
@@ -196,9 +213,10 @@ impl FuzzyPilotDriver {
     ) -> FuzzyPilotDriver {
         FuzzyPilotDriver {
             pilot: FuzzyPilot::new(common, cfg).expect("driver validated in scenario"),
-            reference: cfg
-                .yaw_control
-                .then(|| ReferenceCar::new(vehicle, speed_mps, dt_s)),
+            reference: cfg.yaw_control.then(|| {
+                let neutral = cfg.yaw_reference == YawReference::Neutral;
+                ReferenceCar::new(vehicle, speed_mps, dt_s, neutral)
+            }),
         }
     }
 }
@@ -221,5 +239,77 @@ impl Driver for FuzzyPilotDriver {
     }
     fn reference(&self) -> Option<&State> {
         self.reference.as_ref().map(|r| r.state())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scenario::{DriverKind, Scenario};
+
+    /// The slalom preset's pilot (yaw control on) with `sets`.
+    fn pilot(sets: &[&str]) -> FuzzyPilot {
+        let text = crate::presets::get("scenarios", "yaw-slalom-30kmh-with-yaw-control").unwrap();
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        let sc = Scenario::from_json(text, &sets).unwrap();
+        let d = sc.driver.unwrap();
+        let DriverKind::FuzzyPilot(cfg) = &d.kind else {
+            panic!("a fuzzy pilot")
+        };
+        FuzzyPilot::new(&d, cfg).unwrap()
+    }
+
+    const AT_TARGET: PilotInputs = PilotInputs {
+        error1_deg: 2.0,
+        error2_deg: 10.0,
+        distance_m: 8.0,
+        x1_body_m: 8.0,
+    };
+
+    fn feedback(yaw_rate_radps: f64) -> Feedback {
+        Feedback {
+            speed_mps: 30.0 / 3.6,
+            target_speed_mps: 30.0 / 3.6,
+            yaw_rate_radps,
+            yaw_rate_ref_radps: 0.3,
+        }
+    }
+
+    /// `yaw_error_input = rate` feeds (e_k - e_k-1) / T: 0 at the first sample, then the change
+    /// of the error over the sample time; `error` feeds the error itself.
+    #[test]
+    fn the_yaw_error_input_is_the_error_or_its_rate() {
+        let mut p = pilot(&[]);
+        let i = p.i_yaw.unwrap();
+        p.step(&AT_TARGET, &feedback(0.28));
+        assert!((p.x[i] - 0.02).abs() < 1e-15, "{}", p.x[i]);
+        let mut p = pilot(&["driver.yaw_error_input=rate"]);
+        let t = p.sample_time_s;
+        p.step(&AT_TARGET, &feedback(0.28));
+        assert_eq!(p.x[i], 0.0);
+        p.step(&AT_TARGET, &feedback(0.25));
+        // the error went from 0.02 to 0.05 rad/s in one sample
+        assert!(
+            (p.x[i] - 0.03 / t).abs() < 1e-9,
+            "{} against {}",
+            p.x[i],
+            0.03 / t
+        );
+    }
+
+    /// `yaw_brake_wheels = front` applies the system's front outputs as they are and no rear
+    /// pressure.
+    #[test]
+    fn front_only_braking_drops_the_rear_outputs() {
+        let (mut all, mut front) = (pilot(&[]), pilot(&["driver.yaw_brake_wheels=front"]));
+        let fb = feedback(0.1);
+        let (a, f) = (all.step(&AT_TARGET, &fb), front.step(&AT_TARGET, &fb));
+        assert!(
+            a.brake_mpa[2] + a.brake_mpa[3] > 0.0,
+            "the rear brakes act: {:?}",
+            a.brake_mpa
+        );
+        assert_eq!(f.brake_mpa[..2], a.brake_mpa[..2]);
+        assert_eq!(f.brake_mpa[2..], [0.0, 0.0]);
     }
 }

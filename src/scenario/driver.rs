@@ -20,6 +20,30 @@ pub enum YawErrorUnit {
     RadPerS,
     DegPerS,
 }
+/// The yaw controller's reference car (ch. 7.2 reading, `driver.yaw_reference`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum YawReference {
+    /// the thesis's: a 2DOF copy with the centre of gravity at mid-wheelbase
+    Neutral,
+    /// a 2DOF copy of the car as it is (its own understeer)
+    AsGiven,
+}
+/// What the controller's YawError input is (`driver.yaw_error_input`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum YawErrorInput {
+    /// the reference's yaw rate minus the car's
+    Error,
+    /// that error's change per second over the controller sample
+    Rate,
+}
+/// Which wheels the pilot's brake outputs act on (`driver.yaw_brake_wheels`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BrakeWheels {
+    /// all four: Pbif, Pbir, Pbof, Pbor
+    All,
+    /// the front pair only (Pbif, Pbof): the rear outputs are not applied
+    Front,
+}
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SpeedErrorUnit {
     MPerS,
@@ -129,6 +153,9 @@ pub struct FuzzyPilotCfg {
     pub speed_control: bool,
     pub yaw_control: bool,
     pub yaw_error_unit: YawErrorUnit,
+    pub yaw_reference: YawReference,
+    pub yaw_error_input: YawErrorInput,
+    pub yaw_brake_wheels: BrakeWheels,
     pub speed_error_unit: SpeedErrorUnit,
     pub incremental_rate_per_s: f64,
 }
@@ -371,6 +398,18 @@ fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
         "deg_per_s" => YawErrorUnit::DegPerS,
         _ => YawErrorUnit::RadPerS,
     });
+    let yaw_reference = r.choice(d, "yaw_reference").map(|o| match o {
+        "as_given" => YawReference::AsGiven,
+        _ => YawReference::Neutral,
+    });
+    let yaw_error_input = r.choice(d, "yaw_error_input").map(|o| match o {
+        "rate" => YawErrorInput::Rate,
+        _ => YawErrorInput::Error,
+    });
+    let yaw_brake_wheels = r.choice(d, "yaw_brake_wheels").map(|o| match o {
+        "front" => BrakeWheels::Front,
+        _ => BrakeWheels::All,
+    });
     let speed_error_unit = r.choice(d, "speed_error_unit").map(|o| match o {
         "km_per_h" => SpeedErrorUnit::KmPerH,
         "fraction" => SpeedErrorUnit::Fraction,
@@ -388,6 +427,9 @@ fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
         speed_control,
         yaw_control,
         yaw_error_unit: yaw_error_unit?,
+        yaw_reference: yaw_reference?,
+        yaw_error_input: yaw_error_input?,
+        yaw_brake_wheels: yaw_brake_wheels?,
         speed_error_unit: speed_error_unit?,
         incremental_rate_per_s: rate?,
     })

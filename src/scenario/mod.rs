@@ -14,8 +14,9 @@ pub mod schema;
 mod vehicle;
 
 pub use driver::{
-    DriverCfg, DriverKind, FuzzyPilotCfg, GeometricCfg, NoRule, OutputMode, SpeedErrorUnit,
-    SpeedPlanCfg, SteeringLawCfg, TargetAdvance, YawErrorUnit,
+    BrakeWheels, DriverCfg, DriverKind, FuzzyPilotCfg, GeometricCfg, NoRule, OutputMode,
+    SpeedErrorUnit, SpeedPlanCfg, SteeringLawCfg, TargetAdvance, YawErrorInput, YawErrorUnit,
+    YawReference,
 };
 pub use manoeuvre::Manoeuvre;
 

@@ -734,6 +734,12 @@ fn driver_keys() -> Vec<Key> {
         Key::new("driver.points", Integer, "Output samples", "samples of the fuzzy output sets (MATLAB's default 101)").def(101.0).within(2.0, 100000.0).when(FUZZY),
         Key::new("driver.speed_control", Boolean, "Speed control (4DOF)", "fuzzy throttle and brakes hold speed_kmh (ch. 7.3.1); needs a system with input SpeedError and output Throttle").default(IfAbsent::Derived("on for 4dof with a system that has SpeedError and Throttle")).when(FUZZY_4),
         Key::new("driver.yaw_control", Boolean, "Yaw-rate control by braking (4DOF)", "fuzzy single-wheel braking toward the yaw rate of a 2DOF neutral-steer reference car (ch. 7.3.2); needs a system with input YawError").default(IfAbsent::Boolean(false)).when(FUZZY_4),
+        Key::new("driver.yaw_reference", Choice, "Yaw reference car", "the 2DOF car whose yaw rate the yaw controller asks for: the thesis's neutral-steer copy (centre of gravity at mid-wheelbase, ch. 7.2), or a copy of the car as it is").default(IfAbsent::Text("neutral")).when(FUZZY_4)
+            .options(&[("neutral", "neutral steer (ch. 7.2)"), ("as_given", "the car's own 2DOF")]),
+        Key::new("driver.yaw_error_input", Choice, "YawError input", "what the system's YawError input is fed: the yaw-rate error, or its change per second over the controller sample").default(IfAbsent::Text("error")).when(FUZZY_4)
+            .options(&[("error", "the yaw-rate error"), ("rate", "the error's rate")]),
+        Key::new("driver.yaw_brake_wheels", Choice, "Braked wheels", "the wheels the system's brake outputs act on: all four (Pbif, Pbir, Pbof, Pbor), or the front pair only").default(IfAbsent::Text("all")).when(FUZZY_4)
+            .options(&[("all", "all four"), ("front", "front pair only")]),
         Key::new("driver.yaw_error_unit", Choice, "YawError unit", "the unit of the yaw-rate error fed to the system; D2's break points (±0.02-0.1) make sense in rad/s").default(IfAbsent::Text("rad_per_s")).when(FUZZY_4)
             .options(&[("rad_per_s", "rad/s"), ("deg_per_s", "deg/s")]),
         Key::new("driver.path_shape", Choice, "Reference path", "the path through the start and the targets that the geometric laws follow and the speed plan reads its curvature from: a cubic spline through every point (leaving the start along +x), or the straight segments").default(IfAbsent::Text("spline")).when(PATH)

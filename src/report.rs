@@ -401,6 +401,77 @@ fn target_advance(w: &mut String) -> Result<(), String> {
     Ok(())
 }
 
+/// Every reading on the evidence the target-advance default was decided by: the mean |distance
+/// difference| over Table 5.2 and B1 Table 2 (both models, 18 rows) and the targets hit over
+/// them. (Tyre readings are the Formula Student car's: B1's rows keep B1's tyre.)
+fn evidence_table(w: &mut String, readings: &[(&str, &[&str])]) -> Result<(), String> {
+    let _ = writeln!(w, "\nThe same readings on the evidence that decides `driver.target_advance` (above): every row of Table 5.2 and B1 Table 2 in both models, each preset with the reading's keys (B1's rows keep B1's tyre).\n");
+    let _ = writeln!(
+        w,
+        "| reading | mean \\|distance diff\\|, Table 5.2 / B1 / both | targets hit |\n|---|---|---|"
+    );
+    let mut rows: Vec<(&str, f64, usize)> = Vec::new();
+    for &(label, sets) in readings {
+        let all: Vec<String> = sets.iter().map(|k| k.to_string()).collect();
+        let no_tyre: Vec<String> = all
+            .iter()
+            .filter(|k| !k.starts_with("vehicle.tyre."))
+            .cloned()
+            .collect();
+        let (mut t52, mut b1, mut hit, mut total) = (0.0f64, 0.0f64, 0usize, 0usize);
+        for &(v, d2, _, d4, _) in TABLE_5_2 {
+            for (m, d) in [("2dof", d2), ("4dof", d4)] {
+                let o = run_preset(&format!("fs-table-5-1-{}-{m}", kmh(v)), &all)?;
+                t52 += pct(o.summary.distance_m, d).abs() / (2 * TABLE_5_2.len()) as f64;
+                hit += o.summary.targets_reached;
+                total += o.summary.targets_total;
+            }
+        }
+        for &(v, _, p2, _, p3) in B1_TABLE_2 {
+            for (m, d) in [("2dof", p2), ("4dof", p3)] {
+                let o = run_preset(&format!("b1-passenger-path-{}-{m}", kmh(v)), &no_tyre)?;
+                b1 += pct(o.summary.distance_m, d).abs() / (2 * B1_TABLE_2.len()) as f64;
+                hit += o.summary.targets_reached;
+                total += o.summary.targets_total;
+            }
+        }
+        let (n52, nb1) = ((2 * TABLE_5_2.len()) as f64, (2 * B1_TABLE_2.len()) as f64);
+        let both = (t52 * n52 + b1 * nb1) / (n52 + nb1);
+        let _ = writeln!(
+            w,
+            "| {label} | {t52:.1} % / {b1:.1} % / {both:.1} % | {hit} of {total} |"
+        );
+        rows.push((label, both, hit));
+    }
+    // the rule every default is held to: more targets hit over the 18 rows, then closer to the
+    // tables by at least the table's resolution (0.1 percentage point); nearer than that is a
+    // tie, which the reasons below decide
+    let (d_label, d_both, d_hit) = rows[0];
+    let better: Vec<String> = rows
+        .iter()
+        .skip(1)
+        .filter(|r| r.2 > d_hit || (r.2 == d_hit && r.1 <= d_both - 0.1))
+        .map(|r| format!("{} ({:.1} %, {} targets)", r.0, r.1, r.2))
+        .collect();
+    let ties: Vec<&str> = rows
+        .iter()
+        .skip(1)
+        .filter(|r| r.2 == d_hit && (r.1 - d_both).abs() < 0.1)
+        .map(|r| r.0)
+        .collect();
+    let _ = writeln!(w, "\nThe rule for every default: more targets hit over these rows, then a mean |diff| lower by at least 0.1 percentage point (the table's resolution); nearer than that is a tie.");
+    if better.is_empty() {
+        let _ = writeln!(w, "No reading hits more targets than the default ({d_hit}), or as many while closer than its {d_both:.1} %: every default stands on this evidence. Tied with it: {}; the reasons below decide those.", ties.join(", "));
+    } else {
+        let _ = writeln!(
+            w,
+            "Better than the default ({d_label}: {d_both:.1} %, {d_hit} targets) by that rule: {}.",
+            better.join("; ")
+        );
+    }
+    Ok(())
+}
+
 /// The report's section: the contested readings (GUIDE), each a parameter, measured.
 fn readings(w: &mut String) -> Result<(), String> {
     let _ = writeln!(
@@ -536,7 +607,23 @@ fn readings(w: &mut String) -> Result<(), String> {
         best.0,
         best.1
     );
-    let _ = writeln!(w, "\nThe defaults stay: the middle of the output range when no rule fires is what MATLAB's evalfis (and so the thesis's Fuzzy Logic Controller block) outputs, \"hold\" is not; a reach radius of 2 m shortens the path by counting a target reached 2 m before the car gets there (it is then missed by up to 2 m, over our 1 m hit threshold); the 10 ms controller sample equals the output step, and the thesis's \"at every time step\" (seed 1447) is approached by 5 ms, which drives the same line (table above).");
+    evidence_table(w, readings)?;
+    let unwrapped = scores
+        .iter()
+        .find(|s| s.label == "Error2 not wrapped")
+        .ok_or("no unwrapped reading")?;
+    let wrap_words = if unwrapped.mean_diff == default.mean_diff
+        && unwrapped.worst_miss_m == default.worst_miss_m
+    {
+        ", and on these paths the unwrapped reading drives the same distances with the same misses (table above)"
+            .to_string()
+    } else {
+        format!(
+            "; unwrapped, the mean |diff| at 45 and 50 km/h is {:.1} % against {:.1} %",
+            unwrapped.mean_diff, default.mean_diff
+        )
+    };
+    let _ = writeln!(w, "\nThe defaults stay: the middle of the output range when no rule fires is what MATLAB's evalfis (and so the thesis's Fuzzy Logic Controller block) outputs, \"hold\" is not; a reach radius of 2 m shortens the path by counting a target reached 2 m before the car gets there (it is then missed by up to 2 m, over our 1 m hit threshold); the 10 ms controller sample equals the output step, and the thesis's \"at every time step\" (seed 1447) is approached by 5 ms, which drives the same line (table above); Error2 wrapped to (-180, 180] is the difference of two headings as an angle{}.", wrap_words);
 
     let _ = writeln!(
         w,

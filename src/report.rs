@@ -636,8 +636,20 @@ fn readings(w: &mut String) -> Result<(), String> {
             "driver.speed_control=false".into(),
         ],
     )?;
+    let d1_pi = run_preset(
+        "fs-table-5-1-45kmh-4dof",
+        &[
+            "driver.fis=path-2dof".into(),
+            "driver.speed_controller=pi".into(),
+        ],
+    )?;
     let d2_45 = run_preset("fs-table-5-1-45kmh-4dof", &[])?;
-    let _ = writeln!(w, "- **4DOF at 45 km/h ({:+.1} % with D2)**: the 4DOF runs use D2 (the thesis's 4DOF system), whose Error1/Error2 sets are narrower than D1's (zero +-1.5 deg, Low peaking at 0.5 deg): it steers harder at each target and drives a longer line. The same 4DOF car driven by D1 covers {:.2} m at 45 km/h ({:+.1} %), like our 2DOF runs, but not like for like: D1 has no speed outputs, so speed control is off and the car slows to {:.1} km/h. The thesis's 4DOF distance equals its 2DOF one at 45 km/h, which fits D1 rather than D2 there.", pct(d2_45.summary.distance_m, 283.31), d1_45.summary.distance_m, pct(d1_45.summary.distance_m, 283.31), d1_45.columns.get("speed_kmh").and_then(|c| c.last().copied()).unwrap_or(f64::NAN));
+    let slowest = |o: &RunOutput| {
+        o.columns.get("speed_kmh").map_or(f64::NAN, |c| {
+            c.iter().cloned().fold(f64::INFINITY, f64::min)
+        })
+    };
+    let _ = writeln!(w, "- **4DOF at 45 km/h ({:+.1} % with D2)**: the 4DOF runs use D2 (the thesis's 4DOF system), whose Error1/Error2 sets are narrower than D1's (zero +-1.5 deg, Low peaking at 0.5 deg): it steers harder at each target and drives a longer line ({}). The same 4DOF car driven by D1, like for like with its speed held by the PI speed controller (`driver.speed_controller=pi`: D1 has no speed rules; the speed stays above {:.1} km/h), covers {:.2} m ({:+.1} %, {}), like our 2DOF runs; with speed control off it slows to {:.1} km/h and covers {:.2} m ({:+.1} %). The thesis's 4DOF distance equals its 2DOF one at 45 km/h, which fits D1 rather than D2 there.", pct(d2_45.summary.distance_m, TABLE_5_2[0].3), hits(&d2_45), slowest(&d1_pi), d1_pi.summary.distance_m, pct(d1_pi.summary.distance_m, TABLE_5_2[0].3), hits(&d1_pi), slowest(&d1_45), d1_45.summary.distance_m, pct(d1_45.summary.distance_m, TABLE_5_2[0].3));
     // the 60 km/h rows, described from their runs
     let mut at60 = Vec::new();
     for (m, d) in [("2dof", TABLE_5_2[4].1), ("4dof", TABLE_5_2[4].3)] {
@@ -815,6 +827,14 @@ fn yaw_control(w: &mut String) -> Result<(), String> {
         ),
         ("D2 by mean of maximum (every output)", vec![d2_with("mom")]),
         ("D2 by bisector (every output)", vec![d2_with("bisector")]),
+        (
+            "SpeedError in km/h",
+            vec!["driver.speed_error_unit=km_per_h".into()],
+        ),
+        (
+            "SpeedError as a fraction of the speed",
+            vec!["driver.speed_error_unit=fraction".into()],
+        ),
         (
             "reference: the car's own 2DOF (not neutral steer)",
             vec!["driver.yaw_reference=as_given".into()],

@@ -296,3 +296,33 @@ fn esc_is_for_open_loop_4dof_runs() {
         .iter()
         .any(|p| p.contains("needs input YawError")));
 }
+
+/// D1 has no speed rules: speed control with it needs `driver.speed_controller = "pi"`, and the
+/// message says so; with the PI the pilot holds the speed on the 4DOF car (a smoke test of the
+/// wiring: the PI itself is the geometric laws', checked in tests/drivers.rs).
+#[test]
+fn speed_control_with_a_system_without_speed_rules_takes_the_pi() {
+    let mut s = preset("fs-table-5-1-45kmh-4dof");
+    set(&mut s, "driver.fis", json!("path-2dof"));
+    set(&mut s, "driver.speed_control", json!(true));
+    let p = problems(s.clone());
+    assert!(
+        p.iter()
+            .any(|p| p.contains("needs a fuzzy system with input SpeedError")
+                && p.contains("driver.speed_controller \"pi\"")),
+        "{p:?}"
+    );
+    set(&mut s, "driver.speed_controller", json!("pi"));
+    assert_eq!(problems(s.clone()), Vec::<String>::new());
+    let sc = handsim_core::scenario::Scenario::from_value(s).unwrap();
+    let out = handsim_core::run::run(&sc, &|| 0.0);
+    let speed = out.columns.get("speed_kmh").unwrap();
+    let slowest = speed.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(slowest > 44.0, "the speed held: slowest {slowest} km/h");
+    assert!(out
+        .columns
+        .get("throttle")
+        .unwrap()
+        .iter()
+        .any(|&t| t > 0.0));
+}

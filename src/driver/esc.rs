@@ -49,6 +49,7 @@ impl Esc {
             yaw_reference: YawReference::Neutral,
             yaw_error_input: YawErrorInput::Error,
             yaw_brake_wheels: BrakeWheels::All,
+            speed_pi: None,
             speed_error_unit: SpeedErrorUnit::MPerS,
             incremental_rate_per_s: 1.0,
         };

@@ -5,6 +5,7 @@
 //! front/rear, relative to the turn).
 
 use super::reference_car::ReferenceCar;
+use super::speed_pi::SpeedPi;
 use super::targets::PilotInputs;
 use super::{Controls, Driver, Observation};
 use crate::fuzzy::{Engine, Fis};
@@ -128,7 +129,8 @@ impl FuzzyPilot {
                 fed
             };
         }
-        if let (Some(i), true) = (self.i_speed_err, self.cfg.speed_control) {
+        let fuzzy_speed = self.cfg.speed_control && self.cfg.speed_pi.is_none();
+        if let (Some(i), true) = (self.i_speed_err, fuzzy_speed) {
             let e = fb.speed_mps - fb.target_speed_mps;
             self.x[i] = match self.cfg.speed_error_unit {
                 SpeedErrorUnit::MPerS => e,
@@ -141,13 +143,10 @@ impl FuzzyPilot {
         }
         // only the outputs this configuration uses are computed
         let mut wanted = 1u64 << self.o_steer;
-        if let (Some(o), true) = (self.o_throttle, self.cfg.speed_control) {
+        if let (Some(o), true) = (self.o_throttle, fuzzy_speed) {
             wanted |= 1 << o;
         }
-        if let (Some(b), true) = (
-            self.o_brakes,
-            self.cfg.speed_control || self.cfg.yaw_control,
-        ) {
+        if let (Some(b), true) = (self.o_brakes, fuzzy_speed || self.cfg.yaw_control) {
             wanted |= b.iter().fold(0u64, |m, &o| m | 1 << o);
         }
         let st = self.engine.eval_outputs(&self.x, &mut self.y, wanted);
@@ -167,14 +166,11 @@ impl FuzzyPilot {
             };
         }
         c.swa_deg = c.swa_deg.clamp(-lim, lim);
-        c.throttle = match (self.o_throttle, self.cfg.speed_control) {
+        c.throttle = match (self.o_throttle, fuzzy_speed) {
             (Some(o), true) => self.y[o].clamp(0.0, 1.0),
             _ => 0.0,
         };
-        c.brake_mpa = match (
-            self.o_brakes,
-            self.cfg.speed_control || self.cfg.yaw_control,
-        ) {
+        c.brake_mpa = match (self.o_brakes, fuzzy_speed || self.cfg.yaw_control) {
             (Some([bif, bir, bof, bor]), true) => {
                 let p = |o: usize| self.y[o].max(0.0);
                 let rear = |o: usize| match self.cfg.yaw_brake_wheels {
@@ -199,6 +195,8 @@ impl FuzzyPilot {
 pub struct FuzzyPilotDriver {
     pilot: FuzzyPilot,
     reference: Option<ReferenceCar>,
+    /// the PI that holds the speed instead of the system's speed rules
+    speed_pi: Option<SpeedPi>,
 }
 
 impl FuzzyPilotDriver {
@@ -217,6 +215,10 @@ impl FuzzyPilotDriver {
                 let neutral = cfg.yaw_reference == YawReference::Neutral;
                 ReferenceCar::new(vehicle, speed_mps, dt_s, neutral)
             }),
+            speed_pi: cfg
+                .speed_pi
+                .filter(|_| cfg.speed_control)
+                .map(|g| SpeedPi::with_gains(g, vehicle, common.sample_time_s)),
         }
     }
 }
@@ -230,7 +232,16 @@ impl Driver for FuzzyPilotDriver {
             yaw_rate_radps: x[IR],
             yaw_rate_ref_radps: self.reference.as_ref().map_or(0.0, |r| r.state()[IR]),
         };
-        self.pilot.step(obs.target, &fb)
+        let mut c = self.pilot.step(obs.target, &fb);
+        if let Some(pi) = self.speed_pi.as_mut() {
+            // the PI's throttle, and its pressure where the yaw control brakes less
+            let (throttle, brakes) = pi.step(fb.speed_mps, fb.target_speed_mps);
+            c.throttle = throttle;
+            for (b, p) in c.brake_mpa.iter_mut().zip(brakes) {
+                *b = b.max(p);
+            }
+        }
+        c
     }
     fn advance(&mut self, t0_s: f64, t1_s: f64, steer_rad: f64) {
         if let Some(r) = self.reference.as_mut() {

@@ -23,9 +23,18 @@ const MAX_INTEGRAL_MPS2: f64 = 3.0;
 
 impl SpeedPi {
     pub fn new(cfg: &GeometricCfg, v: &Vehicle, sample_time_s: f64) -> SpeedPi {
+        SpeedPi::with_gains(
+            (cfg.speed_gain_per_s, cfg.speed_integral_gain_per_s2),
+            v,
+            sample_time_s,
+        )
+    }
+
+    /// The controller with gain (1/s) and integral gain (1/s^2) `gains`.
+    pub fn with_gains((gain, integral): (f64, f64), v: &Vehicle, sample_time_s: f64) -> SpeedPi {
         SpeedPi {
-            gain_per_s: cfg.speed_gain_per_s,
-            integral_gain_per_s2: cfg.speed_integral_gain_per_s2,
+            gain_per_s: gain,
+            integral_gain_per_s2: integral,
             sample_time_s,
             mass_kg: v.mass_kg,
             full_drive_n: v.drive_force_n(1.0),

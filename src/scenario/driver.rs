@@ -156,6 +156,9 @@ pub struct FuzzyPilotCfg {
     pub yaw_reference: YawReference,
     pub yaw_error_input: YawErrorInput,
     pub yaw_brake_wheels: BrakeWheels,
+    /// with speed control: the geometric laws' PI speed controller's (gain 1/s, integral gain
+    /// 1/s^2) instead of the system's speed rules (`driver.speed_controller = "pi"`)
+    pub speed_pi: Option<(f64, f64)>,
     pub speed_error_unit: SpeedErrorUnit,
     pub incremental_rate_per_s: f64,
 }
@@ -366,8 +369,10 @@ fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
     }
     let speed_control = r.flag(d, "speed_control");
     let yaw_control = r.flag(d, "yaw_control");
+    let pi = r.choice(d, "speed_controller") == Some("pi");
     let (speed_control, yaw_control) = match caps {
         Some((has_speed, has_yaw, name)) => {
+            let has_speed = has_speed || pi;
             let speed = speed_control.unwrap_or(four && has_speed);
             let yaw = yaw_control.unwrap_or(false);
             if speed && !four {
@@ -375,7 +380,7 @@ fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
                     "driver.speed_control needs the 4dof or 6dof model (the 2dof model has constant speed)",
                 );
             } else if speed && !has_speed {
-                r.bad(format!("driver.speed_control needs a fuzzy system with input SpeedError and output Throttle ({name} has neither)"));
+                r.bad(format!("driver.speed_control needs a fuzzy system with input SpeedError and output Throttle ({name} has neither), or driver.speed_controller \"pi\""));
             }
             if yaw && !four {
                 r.bad("driver.yaw_control needs the 4dof or 6dof model");
@@ -417,6 +422,20 @@ fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
     });
     let points = r.num(d, "points");
     let rate = r.num(d, "incremental_rate_per_s");
+    // the PI's gains are the geometric laws' defaults (their keys are those laws')
+    let pi_gains = |key: &str| match crate::scenario::schema::schema()
+        .get(key)
+        .map(|k| &k.default)
+    {
+        Some(crate::scenario::schema::IfAbsent::Number(g)) => *g,
+        _ => unreachable!("{key} has a numeric default"),
+    };
+    let speed_pi = pi.then(|| {
+        (
+            pi_gains("driver.speed_gain_per_s"),
+            pi_gains("driver.speed_integral_gain_per_s2"),
+        )
+    });
     let (fis, fis_name) = loaded?;
     Some(FuzzyPilotCfg {
         fis: std::sync::Arc::new(fis),
@@ -430,6 +449,7 @@ fn fuzzy_pilot(r: &mut Reader, d: &Obj) -> Option<FuzzyPilotCfg> {
         yaw_reference: yaw_reference?,
         yaw_error_input: yaw_error_input?,
         yaw_brake_wheels: yaw_brake_wheels?,
+        speed_pi,
         speed_error_unit: speed_error_unit?,
         incremental_rate_per_s: rate?,
     })

@@ -649,7 +649,27 @@ fn readings(w: &mut String) -> Result<(), String> {
             c.iter().cloned().fold(f64::INFINITY, f64::min)
         })
     };
-    let _ = writeln!(w, "- **4DOF at 45 km/h ({:+.1} % with D2)**: the 4DOF runs use D2 (the thesis's 4DOF system), whose Error1/Error2 sets are narrower than D1's (zero +-1.5 deg, Low peaking at 0.5 deg): it steers harder at each target and drives a longer line ({}). The same 4DOF car driven by D1, like for like with its speed held by the PI speed controller (`driver.speed_controller=pi`: D1 has no speed rules; the speed stays above {:.1} km/h), covers {:.2} m ({:+.1} %, {}), like our 2DOF runs; with speed control off it slows to {:.1} km/h and covers {:.2} m ({:+.1} %). The thesis's 4DOF distance equals its 2DOF one at 45 km/h, which fits D1 rather than D2 there.", pct(d2_45.summary.distance_m, TABLE_5_2[0].3), hits(&d2_45), slowest(&d1_pi), d1_pi.summary.distance_m, pct(d1_pi.summary.distance_m, TABLE_5_2[0].3), hits(&d1_pi), slowest(&d1_45), d1_45.summary.distance_m, pct(d1_45.summary.distance_m, TABLE_5_2[0].3));
+    // Error1's zero half-width and Low+ peak of a system, deg
+    let error1_sets = |name: &str| -> Result<(f64, f64), String> {
+        let text = presets::get("fis", name).ok_or(format!("no preset {name}"))?;
+        let f = handsim_core::fuzzy::Fis::parse(text).map_err(|p| format!("{p:?}"))?;
+        let e1 = f
+            .inputs
+            .iter()
+            .find(|v| v.name == "Error1")
+            .ok_or("no Error1")?;
+        let param = |term: &str, i: usize| {
+            e1.terms
+                .iter()
+                .find(|t| t.name == term)
+                .map(|t| t.mf.to_matlab().1[i])
+                .ok_or(format!("{name} has no Error1 term {term}"))
+        };
+        Ok((param("zero", 2)?, param("Low+", 1)?))
+    };
+    let ((d2_zero, d2_low), (d1_zero, d1_low)) =
+        (error1_sets("yaw-control")?, error1_sets("path-2dof")?);
+    let _ = writeln!(w, "- **4DOF at 45 km/h ({:+.1} % with D2)**: the 4DOF runs use D2 (the thesis's 4DOF system), whose Error1 sets are narrower than D1's (zero ±{d2_zero} deg against ±{d1_zero}, Low+ peaking at {d2_low} deg against {d1_low}): it steers harder at each target and drives a longer line ({}). The same 4DOF car driven by D1, like for like with its speed held by the PI speed controller (`driver.speed_controller=pi`: D1 has no speed rules; the speed stays above {:.1} km/h), covers {:.2} m ({:+.1} %, {}), like our 2DOF runs; with speed control off it slows to {:.1} km/h and covers {:.2} m ({:+.1} %). The thesis's 4DOF distance equals its 2DOF one at 45 km/h, which fits D1 rather than D2 there.", pct(d2_45.summary.distance_m, TABLE_5_2[0].3), hits(&d2_45), slowest(&d1_pi), d1_pi.summary.distance_m, pct(d1_pi.summary.distance_m, TABLE_5_2[0].3), hits(&d1_pi), slowest(&d1_45), d1_45.summary.distance_m, pct(d1_45.summary.distance_m, TABLE_5_2[0].3));
     // the 60 km/h rows, described from their runs
     let mut at60 = Vec::new();
     for (m, d) in [("2dof", TABLE_5_2[4].1), ("4dof", TABLE_5_2[4].3)] {
@@ -1144,7 +1164,18 @@ fn car_201(w: &mut String) -> Result<(), String> {
         .map(|((a, b), (c, d))| handsim_core::math::hypot(a - c, b - d))
         .fold(0.0, f64::max);
     let _ = writeln!(w, "| path gain with a 10000 Ns/m auxiliary damper, 3 deg at 43 km/h, 4 s (seed 1856) | up to 0.07 m | {gain:.4} m | {:+.0} % |", pct(gain, 0.07));
-    let _ = writeln!(w, "\nThe auxiliary damper acts only while the body rolls (it adds roll damping, not stiffness): in a constant-steer test the roll transient is over within about 0.3 s, and with our roll-damping reading (C_phi enters the load transfer 6.3/6.4 and the roll equation 3.27) the path changes by millimetres. The thesis's 7 cm suggests a larger transient load transfer through the damper than our reading gives; Car-201's unsprung masses and its real roll inertia are not given, and the garbled C5 code (which uses the front damping on the rear lines) may be what produced the thesis's figure. Not tuned away.\n");
+    // when the roll with the damper settles: within 2 % of its final value from then on
+    let (t1, roll1) = (
+        o1.columns.get("t_s").ok_or("no t_s")?,
+        o1.columns.get("roll_deg").ok_or("no roll_deg")?,
+    );
+    let end = *roll1.last().ok_or("an empty run")?;
+    let settled = roll1
+        .iter()
+        .rposition(|r| (r - end).abs() > 0.02 * end.abs())
+        .map_or(0.0, |i| t1[(i + 1).min(t1.len() - 1)]);
+    let _ = write!(w, "\nThe auxiliary damper acts only while the body rolls (it adds roll damping, not stiffness): in this constant-steer test the roll is within 2 % of its final value from {settled:.2} s on, and with our roll-damping reading (C_phi enters the load transfer 6.3/6.4 and the roll equation 3.27) the path changes by {:.1} mm at most.", gain * 1000.0);
+    let _ = writeln!(w, " The thesis's 7 cm suggests a larger transient load transfer through the damper than our reading gives; Car-201's unsprung masses and its real roll inertia are not given, and the garbled C5 code (which uses the front damping on the rear lines) may be what produced the thesis's figure. Not tuned away.\n");
     car_201_paths(w)?;
     car_201_load_transfer(w)?;
     Ok(())

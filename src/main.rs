@@ -49,6 +49,14 @@ impl From<ScenarioError> for Fail {
         Fail(e.0)
     }
 }
+/// Writes a generated document `md` to `path` (or `default`) and says so.
+fn write_doc(md: String, path: Option<&String>, default: &str) -> Result<(), Fail> {
+    let path = path.map_or(default, String::as_str);
+    std::fs::write(path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
+    println!("wrote {path}");
+    Ok(())
+}
+
 impl From<String> for Fail {
     fn from(e: String) -> Self {
         Fail(e)
@@ -82,60 +90,35 @@ fn dispatch(args: &[String]) -> Result<(), Fail> {
                 "fis needs eval, check, surface or convert\n{USAGE}"
             ))),
         },
-        Some("report") if args.get(1).is_some_and(|a| a == "tests") => {
-            let md = test_report::tests_markdown()?;
-            let path = args
-                .get(2)
-                .cloned()
-                .unwrap_or_else(|| "docs/tests.md".into());
-            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
-            println!("wrote {path}");
-            Ok(())
-        }
-        Some("report") if args.get(1).is_some_and(|a| a == "models") => {
-            let md = model_report::models_markdown()?;
-            let path = args
-                .get(2)
-                .cloned()
-                .unwrap_or_else(|| "docs/models.md".into());
-            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
-            println!("wrote {path}");
-            Ok(())
-        }
-        Some("report") if args.get(1).is_some_and(|a| a == "drivers") => {
-            let md = driver_report::drivers_markdown()?;
-            let path = args
-                .get(2)
-                .cloned()
-                .unwrap_or_else(|| "docs/driver-comparison.md".into());
-            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
-            println!("wrote {path}");
-            Ok(())
-        }
-        Some("report") => {
-            let md = report::reproduction_markdown()?;
-            let path = args
-                .get(1)
-                .cloned()
-                .unwrap_or_else(|| "docs/reproduction.md".into());
-            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
-            println!("wrote {path}");
-            Ok(())
-        }
+        Some("report") => match args.get(1).map(String::as_str) {
+            Some("tests") => {
+                write_doc(test_report::tests_markdown()?, args.get(2), "docs/tests.md")
+            }
+            Some("models") => write_doc(
+                model_report::models_markdown()?,
+                args.get(2),
+                "docs/models.md",
+            ),
+            Some("drivers") => write_doc(
+                driver_report::drivers_markdown()?,
+                args.get(2),
+                "docs/driver-comparison.md",
+            ),
+            _ => write_doc(
+                report::reproduction_markdown()?,
+                args.get(1),
+                "docs/reproduction.md",
+            ),
+        },
         Some("schema") => {
             println!("{}", handsim_core::scenario::schema::schema().to_json());
             Ok(())
         }
-        Some("docs") => {
-            let path = args
-                .get(1)
-                .cloned()
-                .unwrap_or_else(|| "docs/scenario.md".into());
-            let md = handsim_core::scenario::doc::scenario_markdown();
-            std::fs::write(&path, md).map_err(|e| Fail(format!("cannot write {path}: {e}")))?;
-            println!("wrote {path}");
-            Ok(())
-        }
+        Some("docs") => write_doc(
+            handsim_core::scenario::doc::scenario_markdown(),
+            args.get(1),
+            "docs/scenario.md",
+        ),
         Some("channels") => {
             println!("{}", handsim_core::channels::to_json());
             Ok(())

@@ -114,12 +114,12 @@ impl Pitch6dof {
     fn slip_ratios(&self, x: &State, body: &BodyState, steer_rad: f64) -> [f64; 4] {
         let v = &self.vehicle;
         let steer = [
-            steer_rad + v.roll_steer[0] * body.roll_rad,
-            v.roll_steer[1] * body.roll_rad,
+            m::sin_cos(steer_rad + v.roll_steer[0] * body.roll_rad),
+            m::sin_cos(v.roll_steer[1] * body.roll_rad),
         ];
         std::array::from_fn(|i| {
             let (px, py) = self.terms.wheel_pos_m[i];
-            let (s, c) = m::sin_cos(steer[i / 2]);
+            let (s, c) = steer[i / 2];
             let along = (body.u_mps - body.yaw_rate_radps * py) * c
                 + (body.v_mps + body.yaw_rate_radps * px) * s;
             (v.wheel_radius_m * x[IOMEGA + i] - along) / along.abs().max(SLIP_SPEED_FLOOR_MPS)

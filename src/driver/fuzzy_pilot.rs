@@ -308,6 +308,45 @@ mod tests {
         );
     }
 
+    /// The pressure and the wheel from D2's yaw rules worked by hand. A yaw error of -0.15 rad/s
+    /// (the car yaws more than the reference) is HIGH[-] with degree 1 and nothing else, whose
+    /// rule asks Pbof HARD, trapmf [7 9.5 13 13]: its centroid is (1.25 x 8.667 + 3.5 x 11.25)
+    /// / 4.75 = 10.570 MPa; -0.04 is MODERATE[-] alone, Pbof MODERATE [3 5.5 7 9.5], centroid
+    /// 6.25 by symmetry; +0.15 is HIGH[+], Pbif HARD. Every other pressure is ZERO [-0.1 0 0.1],
+    /// 0.031 MPa on the 101 points of [-0.1, 13]. The outer wheel is the right one in a left
+    /// turn and the left one in a right turn. Tolerance: the centroid on 101 points (0.131 MPa
+    /// apart) against the integral, a few hundredths.
+    #[test]
+    fn yaw_rules_brake_the_outer_front_when_over_yawing_at_the_hand_computed_level() {
+        let level = |e: f64, turn: f64| {
+            let mut p = pilot(&[]);
+            let fb = Feedback {
+                yaw_rate_radps: (0.3 - e) * turn,
+                yaw_rate_ref_radps: 0.3 * turn,
+                ..feedback(0.0)
+            };
+            p.step(&AT_TARGET, &fb).brake_mpa
+        };
+        let near = |got: f64, want: f64| (got - want).abs() < 0.04;
+        for (e, wheel_left, wheel_right, want) in [
+            (-0.15, 1, 0, 10.570),
+            (-0.04, 1, 0, 6.25),
+            (0.15, 0, 1, 10.570),
+        ] {
+            // left turn: FR is outer; right turn: FL
+            for (turn, braked) in [(1.0, wheel_left), (-1.0, wheel_right)] {
+                let b = level(e, turn);
+                assert!(near(b[braked], want), "e {e} turn {turn}: {b:?}");
+                for (i, p) in b.iter().enumerate().filter(|(i, _)| *i != braked) {
+                    assert!(
+                        near(*p, 0.031),
+                        "e {e} turn {turn}: wheel {i} at {p}: {b:?}"
+                    );
+                }
+            }
+        }
+    }
+
     /// `yaw_brake_wheels = front` applies the system's front outputs as they are and no rear
     /// pressure.
     #[test]

@@ -91,6 +91,12 @@ fn iso4138_understeer_gradient_is_the_linear_cars() {
     let want = linear_car().k().to_degrees() * G_MPS2;
     let got = metric(&o, "understeer_gradient_deg_per_g");
     assert!((got / want - 1.0).abs() < 0.01, "{got} vs {want} deg/g");
+    // √(L/K) in km/h: half K's tolerance
+    let car = linear_car();
+    let vch = (car.l() / car.k()).sqrt() * 3.6;
+    let got = metric(&o, "characteristic_speed_kmh");
+    assert!((got / vch - 1.0).abs() < 0.005, "{got} vs {vch} km/h");
+    assert!(o.metrics.get("critical_speed_kmh").is_none());
     // and by the constant-steer-angle method
     let got = metric(&o, "understeer_gradient_constant_steer_deg_per_g");
     assert!(

@@ -326,3 +326,61 @@ fn speed_control_with_a_system_without_speed_rules_takes_the_pi() {
         .iter()
         .any(|&t| t > 0.0));
 }
+
+/// Physics, not the schema, says these quantities must be positive: a mass, an inertia, a
+/// track, a radius, a stiffness, a friction coefficient, a duration or a radius to hit can't be
+/// 0 or negative. The list is written here by hand, so a bound dropped from the schema (or
+/// one that let 0 through) fails it: 0 and a negative value are each refused with a message
+/// naming the key, the range and the value, and a small positive value is accepted.
+#[test]
+fn quantities_physics_needs_positive_refuse_zero_and_negative_values() {
+    const POSITIVE: &[&str] = &[
+        "vehicle.mass_kg",
+        "vehicle.izz_kgm2",
+        "vehicle.ixx_kgm2",
+        "vehicle.iyy_kgm2",
+        "vehicle.track_front_m",
+        "vehicle.track_rear_m",
+        "vehicle.wheel_radius_m",
+        "vehicle.steering_ratio",
+        "vehicle.road_friction",
+        "vehicle.wheel_inertia_kgm2",
+        "vehicle.tyre.cornering_stiffness_front_n_per_rad",
+        "vehicle.tyre.cornering_stiffness_rear_n_per_rad",
+        "vehicle.tyre.magic_formula.mu",
+        "vehicle.tyre.magic_formula.fz_nominal_n",
+        "vehicle.suspension.ride_rate_front_n_per_m",
+        "vehicle.suspension.ride_rate_rear_n_per_m",
+        "duration_s",
+        "driver.hit_radius_m",
+        "driver.reach_radius_m",
+        "driver.speed_plan.lat_acc_max_mps2",
+    ];
+    let sc = schema();
+    for path in POSITIVE {
+        let k = sc
+            .keys
+            .iter()
+            .find(|k| k.path == *path)
+            .unwrap_or_else(|| panic!("{path} is not a key"));
+        let base = base_for(k);
+        for bad in [0.0, -1.0] {
+            let mut s = base.clone();
+            set(&mut s, path, json!(bad));
+            let p = problems(s);
+            let head = format!("{path} must be > 0");
+            let tail = format!(", got {bad}");
+            assert!(
+                p.iter().any(|m| m.starts_with(&head) && m.ends_with(&tail)),
+                "{path} = {bad}: {p:?}"
+            );
+        }
+        let mut s = base.clone();
+        set(&mut s, path, json!(0.01));
+        assert!(
+            !problems(s.clone()).iter().any(|m| m.starts_with(path)),
+            "{path} = 0.01: {:?}",
+            problems(s)
+        );
+    }
+}

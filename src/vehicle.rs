@@ -272,3 +272,26 @@ pub fn rocker_n_phi_m(name: &str) -> Option<f64> {
         _ => None,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The rockers' n_φ as ch. 6.6 prints them (seed 1899, 1936) and the factors it derives
+    /// from them against the original 0.3537 m: 2.54 for rocker A and 4.096 for rocker B.
+    /// Tolerance: n_φ printed to 3 digits (±0.0005) moves a factor by 2 n/n0² × 0.0005 (0.0045
+    /// for A, 0.0057 for B), plus half the last printed digit of the factor.
+    #[test]
+    fn the_rockers_give_the_thesis_damping_factors() {
+        let n = |r: &str| rocker_n_phi_m(r).unwrap();
+        assert_eq!((n("original"), n("a"), n("b")), (0.3537, 0.564, 0.716));
+        let n0 = n("original");
+        for (r, printed, digit) in [("a", 2.54, 0.01), ("b", 4.096, 0.001)] {
+            let tol = 2.0 * n(r) / (n0 * n0) * 0.0005 + digit / 2.0;
+            let f = (n(r) / n0).powi(2);
+            assert!((f - printed).abs() <= tol, "rocker {r}: {f} vs {printed}");
+        }
+        assert_eq!(rocker_n_phi_m("rocker-b"), rocker_n_phi_m("b"));
+        assert_eq!(rocker_n_phi_m("c"), None);
+    }
+}

@@ -3,6 +3,7 @@
 use handsim_core::models::*;
 use handsim_core::run::run;
 use handsim_core::scenario::Scenario;
+use handsim_core::vehicle::RearRollLaw;
 use nalgebra::{Matrix2, Vector2};
 use serde_json::json;
 
@@ -317,7 +318,40 @@ fn load_transfer_loop_is_at_its_fixed_point() {
             let mut aux = Aux::default();
             derivatives("4dof", v, &x, &u, Some(&mut aux));
             let ay = aux.lat_acc_mps2;
-            let loads = load_transfer(v, &x).at(ay);
+            // each wheel's load written out here (6.1-6.4, the GUIDE's reading): half its axle's
+            // static load, and across the axle (m_s,axle h_rc + m_u,axle h_u) a_y + K φ + C ṗ
+            // over the track; m_s,axle is the sprung mass's share by the CG's position
+            let (phi, p) = (x[IPHI], x[IP]);
+            let l = v.a_m + v.b_m;
+            let ms = v.mass_kg - v.unsprung_mass_front_kg - v.unsprung_mass_rear_kg;
+            let (k_r, c_r) = match v.rear_roll_law {
+                RearRollLaw::Constant => (
+                    v.roll_rear.stiffness_nm_per_rad,
+                    v.roll_rear.damping_nms_per_rad,
+                ),
+                _ => unreachable!("these cars keep their rear roll rates"),
+            };
+            let across = |m_s: f64, h_rc: f64, m_u: f64, k: f64, c: f64, t: f64| {
+                ((m_s * h_rc + m_u * v.unsprung_cg_height_m) * ay + k * phi + c * p) / t
+            };
+            let df = across(
+                ms * v.b_m / l,
+                v.roll_centre_front_m,
+                v.unsprung_mass_front_kg,
+                v.roll_front.stiffness_nm_per_rad,
+                v.roll_front.damping_nms_per_rad,
+                v.track_front_m,
+            );
+            let dr = across(
+                ms * v.a_m / l,
+                v.roll_centre_rear_m,
+                v.unsprung_mass_rear_kg,
+                k_r,
+                c_r,
+                v.track_rear_m,
+            );
+            let (hf, hr) = (weight * v.b_m / l / 2.0, weight * v.a_m / l / 2.0);
+            let loads = [hf - df, hf + df, hr - dr, hr + dr];
             let (s, c) = u.steer_rad.sin_cos();
             let mut lateral = 0.0;
             for (i, load) in loads.iter().enumerate() {

@@ -254,8 +254,13 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
             0.0,
             0.0,
         ]);
+        // the same longitudinal force at both front wheels (drive minus brake): 3.19's
+        // (Fxf - Fbf) sin(delta), with no moment across the track
+        let (drive, brake) = (rnd(0.0, 800.0), rnd(0.0, 800.0));
         let u = Inputs {
             steer_rad: rnd(-0.08, 0.08),
+            drive_n: [drive, drive, 0.0, 0.0],
+            brake_n: [brake, brake, 0.0, 0.0],
             ..Default::default()
         };
         let (mut a4, mut a2) = (Aux::default(), Aux::default());
@@ -269,6 +274,26 @@ fn four_dof_with_stiff_roll_and_linear_tyres_is_two_dof() {
                 d2[i]
             );
         }
+        // and 3.19 with 3.28's a (Fxf - Fbf) sin(delta) written out, the linear axle forces
+        // Cf alpha_f and Cr alpha_r by hand
+        let v = &sc4.vehicle;
+        let (cf, cr) = v.axle_cornering_stiffness_n_per_rad();
+        let (uu, vv, r, delta) = (x[IU], x[IV], x[IR], u.steer_rad);
+        let fyf = cf * (delta - (vv + v.a_m * r) / uu);
+        let fyr = cr * (-(vv - v.b_m * r) / uu);
+        let fxf = 2.0 * (drive - brake);
+        let lat = (fyr + fyf * delta.cos() + fxf * delta.sin()) / v.mass_kg - r * uu;
+        let yaw = (v.a_m * (fyf * delta.cos() + fxf * delta.sin()) - v.b_m * fyr) / v.izz_kgm2;
+        assert!(
+            (d2[IV] - lat).abs() <= 1e-12 * (1.0 + lat.abs()),
+            "{} vs {lat}",
+            d2[IV]
+        );
+        assert!(
+            (d2[IR] - yaw).abs() <= 1e-12 * (1.0 + yaw.abs()),
+            "{} vs {yaw}",
+            d2[IR]
+        );
     }
 }
 

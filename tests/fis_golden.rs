@@ -98,12 +98,12 @@ fn toolkit_examples() {
     );
 }
 
+/// The thesis's systems with MATLAB's bracketed term names and with the names Octave's toolkit
+/// accepts (tests/golden/fis/octnames/, copied from the shared fuzzy-system folder) read as the
+/// same rules and membership functions.
 #[test]
 fn bracket_names_and_octave_names_read_the_same() {
-    let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/fis");
-    if !shared.exists() {
-        return;
-    }
+    let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/fis/octnames");
     for (a, b) in [
         ("path_2dof.fis", "path_2dof_octnames.fis"),
         ("yaw_control.fis", "yaw_control_octnames.fis"),
@@ -111,6 +111,17 @@ fn bracket_names_and_octave_names_read_the_same() {
         let fa = Fis::parse(&std::fs::read_to_string(shared.join(a)).unwrap()).unwrap();
         let fb = Fis::parse(&std::fs::read_to_string(shared.join(b)).unwrap()).unwrap();
         assert_eq!(fa.rules, fb.rules);
+        let names = |f: &Fis| -> Vec<String> {
+            f.inputs
+                .iter()
+                .flat_map(|v| v.terms.iter().map(|t| t.name.clone()))
+                .collect()
+        };
+        assert_ne!(
+            names(&fa),
+            names(&fb),
+            "{a} and {b} differ in their term names"
+        );
         for (va, vb) in fa.inputs.iter().zip(&fb.inputs) {
             assert_eq!(
                 va.terms.iter().map(|t| &t.mf).collect::<Vec<_>>(),

@@ -1130,7 +1130,7 @@ window.handsimTrack = {
     return { x: r.left + x, y: r.top + y };
   },
 };
-window.handsim = { app, bridge, track, plots, CHANNELS, get fuzzy() { return fuzzy; }, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep, showView };
+window.handsim = { app, bridge, track, plots, CHANNELS, get fuzzy() { return fuzzy; }, get sweepPlots() { return sweepPlots; }, getPath, sweepOnWorkers, LESSONS, showLesson, setupStep, showView };
 boot();
 // works offline after one visit (a failure to register costs nothing but that)
 if ('serviceWorker' in navigator) navigator.serviceWorker.register('sw.js').catch(() => {});

@@ -39,7 +39,7 @@ test('page loads, the worker reports ready, a run is drawn, no console errors', 
   await waitStatus(page, 'done');
   const s = JSON.parse(await page.getAttribute('[data-testid=summary]', 'data-summary'));
   assert.equal(s.targets_total, 7);
-  // the track canvas has the run drawn (non-background pixels along the path)
+  // one run kept (its pixels on the track: page-checks.test.mjs)
   const drawn = await page.evaluate(() => window.handsim.app.runs.length);
   assert.equal(drawn, 1);
   const plots = await page.locator('.plot-cell canvas').count();
@@ -126,7 +126,8 @@ test('a bad link shows an error and the default preset, never a blank page', asy
     const status = await page.textContent('[data-testid=status]');
     const box = await page.textContent('#error-box');
     assert.notEqual(status, 'done', `status for ${bad.slice(0, 30)}`);
-    assert.ok(box.length > 10, `error shown for ${bad.slice(0, 30)}: ${box}`);
+    // each message word for word: page-checks.test.mjs
+    assert.match(box, /^The link.* The default scenario is shown instead\.$/s, `error shown for ${bad.slice(0, 30)}: ${box}`);
     const name = await page.textContent('#scenario-name');
     assert.ok(name.length > 3);
     const html = await page.evaluate(() => document.body.innerHTML.includes('<script>alert'));
@@ -253,6 +254,7 @@ test('sweep view: speed sweep with progress, and the 1920x1080 layout', async ()
   await waitStatus(page, 'done', 60000);
   const v = await page.evaluate(() => document.getElementById('sweep-progress').value);
   assert.equal(v, 1);
+  // four plots (their numbers against the CLI's: page-checks.test.mjs)
   assert.ok((await page.locator('#sweep-plots canvas').count()) >= 4);
   await shot(page, 'sweep.png');
   // the view's sweep, spread over several workers, gives the rows of one worker, in order

@@ -291,6 +291,25 @@ mod tests {
             let f = (n(r) / n0).powi(2);
             assert!((f - printed).abs() <= tol, "rocker {r}: {f} vs {printed}");
         }
+        // Table 6.4 (seed 1952-1956): an original-design rate and its rocker A and B
+        // equivalents, rate / factor; tolerance: the printed whole newton-seconds per metre and
+        // n_phi's rounding (a relative 2 x 0.0005 / n)
+        for (orig, a, b) in [
+            (750.0, 295.0, 183.0),
+            (1500.0, 589.0, 366.0),
+            (3000.0, 1179.0, 732.0),
+            (6000.0, 2358.0, 1464.0),
+            (10000.0, 3930.0, 2441.0),
+        ] {
+            for (r, printed) in [("a", a), ("b", b)] {
+                let ours = orig / (n(r) / n0).powi(2);
+                let tol = 0.5 + printed * 2.0 * 0.0005 / n(r);
+                assert!(
+                    (ours - printed).abs() <= tol,
+                    "{orig} as rocker {r}: {ours} vs {printed}"
+                );
+            }
+        }
         assert_eq!(rocker_n_phi_m("rocker-b"), rocker_n_phi_m("b"));
         assert_eq!(rocker_n_phi_m("c"), None);
     }

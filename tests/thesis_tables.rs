@@ -1,7 +1,10 @@
-//! Regression guards on the reproduction of the thesis's tables (their numbers typed in
-//! src/report.rs from the seed, with line numbers; not our output). The limits are our goals,
-//! not the thesis's accuracy: a pass says the differences in docs/reproduction.md have not grown,
-//! not that ours agree with the thesis.
+//! The reproduction of the thesis's tables. The tests named `regression_guard_*` hold today's
+//! differences from the tables (their numbers typed in src/report.rs from the seed, with line
+//! numbers; not our output) within limits of ours: a pass says the differences in
+//! docs/reproduction.md have not grown, not that ours agree with the thesis, which states no
+//! accuracy. The others check the thesis's own statements (every target hit up to 40 km/h on
+//! both models, misses and paths growing above 45 km/h), and that docs/reproduction.md, which
+//! judges agreement by those statements, is what the runs give.
 // the report's code and the thesis's numbers it types, compiled into this test
 #[path = "../src/report.rs"]
 #[allow(dead_code)]
@@ -24,7 +27,7 @@ fn formula_student_all_targets_within_1m_up_to_40kmh() {
 }
 
 #[test]
-fn table_5_2_two_dof_within_5_percent_45_to_55() {
+fn regression_guard_table_5_2_two_dof_within_5_percent_45_to_55() {
     for &(v, d2, t2, _, _) in TABLE_5_2.iter().filter(|r| r.0 <= 55.0) {
         let o = run_preset(&format!("fs-table-5-1-{}-2dof", kmh(v)), &[]).unwrap();
         assert!(
@@ -41,7 +44,7 @@ fn table_5_2_two_dof_within_5_percent_45_to_55() {
 }
 
 #[test]
-fn table_5_2_four_dof_within_5_percent_45_to_55() {
+fn regression_guard_table_5_2_four_dof_within_5_percent_45_to_55() {
     for &(v, _, _, d4, _) in TABLE_5_2.iter().filter(|r| r.0 <= 55.0) {
         let o = run_preset(&format!("fs-table-5-1-{}-4dof", kmh(v)), &[]).unwrap();
         assert!(
@@ -72,7 +75,7 @@ fn misses_and_path_grow_above_45kmh() {
 }
 
 #[test]
-fn b1_table_2_path_lengths_2dof() {
+fn regression_guard_b1_table_2_path_lengths_2dof() {
     // goal 3 %: met at 10, 20, 50 km/h. 60 km/h misses it under both target-advance rules
     // (-3.2 % behind, -3.6 % crossing; docs/reproduction.md), so there the limit is only a
     // regression guard, not evidence of agreement

@@ -146,6 +146,50 @@ fn the_measured_understeer_gradient_is_the_steady_states() {
     }
 }
 
+/// The gain channels at the end of a long constant steer are the steady state's ratios to the
+/// road-wheel steer: yaw rate r/δ, sideslip atan(V/U)/δ and path curvature r/hypot(U, V)/δ,
+/// from the exact steady state above (tolerance as there: the solver's 1e-6 on r and V).
+#[test]
+fn gain_channels_are_the_steady_states_ratios_to_the_steer() {
+    let (m, a, b, cf, cr) = (300.0, 0.887, 0.755, 35000.0, 45000.0);
+    for (steer, kmh) in [(2.0, 40.0), (-3.0, 60.0)] {
+        let (u, delta) = (kmh / 3.6, f64::to_radians(steer));
+        let (r, _) = steady_state(m, a, b, cf, cr, u, delta);
+        // V from the yaw equation: a Cf cos δ α_f = b Cr α_r, both slips linear in V
+        let c = cf * delta.cos();
+        let v = (a * c * (delta - a * r / u) - b * cr * (b * r / u)) / (a * c / u - b * cr / u);
+        let sets = [
+            "vehicle.izz_kgm2=250".to_string(),
+            "duration_s=10".into(),
+            format!("manoeuvre.steer_deg={steer}"),
+            format!("speed_kmh={kmh}"),
+        ];
+        let sc = scenario(
+            "handsim-default-constant-steer",
+            &sets.iter().map(|s| s.as_str()).collect::<Vec<_>>(),
+        );
+        let o = run(&sc, &|| 0.0);
+        let last = |ch: &str| *o.columns.get(ch).unwrap().last().unwrap();
+        assert!(
+            close(last("yaw_gain_per_s"), r / delta, 1e-5),
+            "{} vs {}",
+            last("yaw_gain_per_s"),
+            r / delta
+        );
+        assert!(
+            close(last("sideslip_gain"), (v / u).atan() / delta, 1e-4),
+            "{} vs {}",
+            last("sideslip_gain"),
+            (v / u).atan() / delta
+        );
+        assert!(close(
+            last("curvature_gain_per_m"),
+            r / u.hypot(v) / delta,
+            1e-5
+        ));
+    }
+}
+
 /// The closest approach of the polyline through the samples to a point.
 fn closest(xs: &[f64], ys: &[f64], p: [f64; 2]) -> f64 {
     let mut best = f64::INFINITY;

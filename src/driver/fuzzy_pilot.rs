@@ -347,6 +347,48 @@ mod tests {
         }
     }
 
+    /// The pilot finds its variables by name: the same system with its outputs in another
+    /// order (SteerAngle last) gives the same controls, sample after sample.
+    #[test]
+    fn outputs_are_found_by_name_in_any_order() {
+        let text = crate::presets::get("scenarios", "yaw-slalom-30kmh-with-yaw-control").unwrap();
+        let sc = Scenario::from_json(text, &[]).unwrap();
+        let d = sc.driver.unwrap();
+        let DriverKind::FuzzyPilot(cfg) = &d.kind else {
+            panic!("a fuzzy pilot")
+        };
+        let mut fis = Fis::clone(&cfg.fis);
+        fis.outputs.rotate_left(1);
+        for r in &mut fis.rules {
+            r.consequent.rotate_left(1);
+        }
+        assert_eq!(fis.outputs.last().unwrap().name, "SteerAngle");
+        let moved = FuzzyPilotCfg {
+            fis: std::sync::Arc::new(fis),
+            ..cfg.clone()
+        };
+        let (mut a, mut b) = (
+            FuzzyPilot::new(&d, cfg).unwrap(),
+            FuzzyPilot::new(&d, &moved).unwrap(),
+        );
+        for (i, r) in [0.1, 0.25, 0.3, 0.35, 0.5].iter().enumerate() {
+            let g = PilotInputs {
+                error1_deg: 10.0 - 4.0 * i as f64,
+                ..AT_TARGET
+            };
+            let fb = Feedback {
+                speed_mps: 31.0 / 3.6,
+                ..feedback(*r)
+            };
+            let (ca, cb) = (a.step(&g, &fb), b.step(&g, &fb));
+            assert!(ca.swa_deg != 0.0);
+            assert_eq!(
+                (ca.swa_deg, ca.throttle, ca.brake_mpa),
+                (cb.swa_deg, cb.throttle, cb.brake_mpa)
+            );
+        }
+    }
+
     /// `yaw_brake_wheels = front` applies the system's front outputs as they are and no rear
     /// pressure.
     #[test]

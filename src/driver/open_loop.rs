@@ -156,3 +156,41 @@ impl<'a> OpenLoop<'a> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The loop stops the solver where an input jumps or bends: a step's time, a sine's end,
+    /// a ramp's top, every wheel pulse's start and end and every schedule point, written here
+    /// from the scenario's own numbers.
+    #[test]
+    fn breaks_are_where_the_inputs_jump_or_bend() {
+        let sc = |m: &str, extra: &str| {
+            let text = format!(
+                r#"{{"model": "4dof", "speed_kmh": 40, "duration_s": 6, "vehicle": "carsimed-1700",
+                   "manoeuvre": {m} {extra}}}"#
+            );
+            Scenario::from_json(&text, &[]).unwrap()
+        };
+        let breaks = |s: &Scenario| OpenLoop::new(s, &s.vehicle, true).breaks_s();
+        let s = sc(
+            r#"{"kind": "step_steer", "steer_deg": 2, "step_time_s": 0.7}"#,
+            "",
+        );
+        assert_eq!(breaks(&s), [0.7]);
+        let s = sc(
+            r#"{"kind": "sine_steer", "amplitude_deg": 2, "period_s": 1.5, "cycles": 2}"#,
+            "",
+        );
+        assert_eq!(breaks(&s), [3.0]);
+        let s = sc(
+            r#"{"kind": "constant_steer", "steer_deg": 1}"#,
+            r#", "wheel_pulses": [
+                {"wheel": "rl", "kind": "drive", "start_s": 0.5, "duration_s": 1.25, "force_n": 600},
+                {"wheel": "fr", "kind": "brake", "start_s": 2.0, "duration_s": 0.5, "pressure_mpa": 3}],
+               "speed_schedule": [[0, 0, 0], [4, 0.5, 0]]"#,
+        );
+        assert_eq!(breaks(&s), [0.5, 1.75, 2.0, 2.5, 0.0, 4.0]);
+    }
+}

@@ -355,6 +355,27 @@ mod tests {
         .unwrap()
     }
 
+    /// A negated consequent ("then y is not low") takes 1 - mu of its term (evalfis). Worked by
+    /// hand on the 101 points y_i = i/100 of [0, 1]: low = trimf [0 0 1] is 1 - y, so the rule at
+    /// full strength gives y itself, whose centroid is sum(i^2) / (100 sum(i)) = 338350 / 505000
+    /// = 0.67 exactly; under every aggregation, one rule aggregates to itself.
+    #[test]
+    fn a_negated_consequent_takes_one_minus_its_term() {
+        for agg in ["max", "sum", "probor"] {
+            let text = format!(
+                "[System]\nName='neg'\nType='mamdani'\nVersion=2.0\nNumInputs=1\nNumOutputs=1\n\
+                 NumRules=1\nAndMethod='min'\nOrMethod='max'\nImpMethod='prod'\nAggMethod='{agg}'\n\
+                 DefuzzMethod='centroid'\n\n[Input1]\nName='x'\nRange=[0 1]\nNumMFs=1\n\
+                 MF1='all':'trapmf',[-1 0 1 2]\n\n[Output1]\nName='y'\nRange=[0 1]\nNumMFs=1\n\
+                 MF1='low':'trimf',[0 0 1]\n\n[Rules]\n1, -1 (1) : 1\n"
+            );
+            let mut e = Engine::new(Fis::parse(&text).unwrap(), 101).unwrap();
+            let mut o = [0.0];
+            e.eval(&[0.5], &mut o);
+            assert!((o[0] - 0.67).abs() < 1e-12, "{agg}: {}", o[0]);
+        }
+    }
+
     #[test]
     fn symmetric_and_no_rule() {
         let mut e = d1();

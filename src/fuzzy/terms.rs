@@ -483,6 +483,21 @@ impl MembershipFn {
 mod tests {
     use super::*;
 
+    /// smf with a >= b is MATLAB's step at the midpoint (smf.m: y = x >= (a + b)/2): [3 3]
+    /// steps at 3 and [5 1] at 3, with the S curve's halves elsewhere: 0.5 at the middle of
+    /// [2 4], 2 (0.5/2)^2 = 0.125 a quarter of the way.
+    #[test]
+    fn smf_steps_at_the_midpoint_when_its_ends_cross() {
+        for (a, b) in [(3.0, 3.0), (5.0, 1.0)] {
+            assert_eq!(smf(2.999, a, b), 0.0, "[{a} {b}]");
+            assert_eq!(smf(3.0, a, b), 1.0, "[{a} {b}]");
+            assert_eq!(smf(-10.0, a, b), 0.0, "[{a} {b}]");
+        }
+        assert_eq!(smf(3.0, 2.0, 4.0), 0.5);
+        assert_eq!(smf(2.5, 2.0, 4.0), 0.125);
+        assert_eq!(smf(3.5, 2.0, 4.0), 0.875);
+    }
+
     #[test]
     fn shoulders_as_matlab() {
         // 'all' of the thesis: trapmf [0 0 12 12] is 1 on [0, 12], 0 outside.

@@ -158,3 +158,53 @@ fn bicycle_2dof_on(
     }
     dx
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A front-wheel force F along the steered wheels adds F sin(delta) to the lateral force
+    /// and a F sin(delta) to the yaw moment (3.19, and 3.28's bicycle terms); a rear force
+    /// adds nothing (the 2DOF car's rear wheels point straight ahead and its speed is held).
+    #[test]
+    fn front_longitudinal_forces_act_through_the_steer() {
+        let text = crate::presets::get("vehicles", "handsim-default").unwrap();
+        let sc = crate::scenario::Scenario::from_value(serde_json::json!({
+            "model": "2dof", "speed_kmh": 40, "duration_s": 1,
+            "vehicle": serde_json::from_str::<serde_json::Value>(text).unwrap(),
+            "manoeuvre": {"kind": "constant_steer", "steer_deg": 2}
+        }))
+        .unwrap();
+        let v = &sc.vehicle;
+        let x = body_vector([0.0, 0.0, 0.1, 11.0, 0.2, 0.15, 0.0, 0.0]);
+        let delta = 0.05;
+        let at = |drive: [f64; 4], brake: [f64; 4]| {
+            let u = Inputs {
+                steer_rad: delta,
+                drive_n: drive,
+                brake_n: brake,
+                ..Default::default()
+            };
+            derivatives("2dof", v, &x, &u, None)
+        };
+        let none = at([0.0; 4], [0.0; 4]);
+        let front = at([300.0, 300.0, 0.0, 0.0], [0.0, 100.0, 0.0, 0.0]);
+        let f = 500.0 * delta.sin();
+        let near = |a: f64, b: f64| (a - b).abs() <= 1e-12 * (1.0 + b.abs());
+        assert!(
+            near(front[IV] - none[IV], f / v.mass_kg),
+            "{}",
+            front[IV] - none[IV]
+        );
+        assert!(
+            near(front[IR] - none[IR], v.a_m * f / v.izz_kgm2),
+            "{}",
+            front[IR] - none[IR]
+        );
+        let rear = at([0.0, 0.0, 400.0, 400.0], [0.0, 0.0, 50.0, 0.0]);
+        assert_eq!(
+            (rear[IV], rear[IR], rear[IU]),
+            (none[IV], none[IR], none[IU])
+        );
+    }
+}

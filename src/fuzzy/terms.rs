@@ -483,11 +483,12 @@ impl MembershipFn {
 mod tests {
     use super::*;
 
-    /// smf with a >= b is MATLAB's step at the midpoint (smf.m: y = x >= (a + b)/2): [3 3]
+    /// smf with a >= b is MATLAB's step at the midpoint (smf.m: y = x >= (a + b)/2; zmf.m the
+    /// mirror, x <= (a + b)/2): [3 3]
     /// steps at 3 and [5 1] at 3, with the S curve's halves elsewhere: 0.5 at the middle of
     /// [2 4], 2 (0.5/2)^2 = 0.125 a quarter of the way.
     #[test]
-    fn smf_steps_at_the_midpoint_when_its_ends_cross() {
+    fn smf_and_zmf_step_at_the_midpoint_when_their_ends_cross() {
         for (a, b) in [(3.0, 3.0), (5.0, 1.0)] {
             assert_eq!(smf(2.999, a, b), 0.0, "[{a} {b}]");
             assert_eq!(smf(3.0, a, b), 1.0, "[{a} {b}]");
@@ -496,6 +497,15 @@ mod tests {
         assert_eq!(smf(3.0, 2.0, 4.0), 0.5);
         assert_eq!(smf(2.5, 2.0, 4.0), 0.125);
         assert_eq!(smf(3.5, 2.0, 4.0), 0.875);
+        // zmf, its mirror: 1 - 2 (0.5/2)^2 = 0.875 a quarter of the way, 0.125 three quarters
+        for (a, b) in [(3.0, 3.0), (5.0, 1.0)] {
+            assert_eq!(zmf(3.0, a, b), 1.0, "[{a} {b}]");
+            assert_eq!(zmf(3.001, a, b), 0.0, "[{a} {b}]");
+        }
+        assert_eq!(zmf(2.5, 2.0, 4.0), 0.875);
+        assert_eq!(zmf(3.0, 2.0, 4.0), 0.5);
+        assert_eq!(zmf(3.5, 2.0, 4.0), 0.125);
+        assert_eq!((zmf(1.0, 2.0, 4.0), zmf(5.0, 2.0, 4.0)), (1.0, 0.0));
     }
 
     #[test]

@@ -33,6 +33,16 @@ fn cli_summary(preset: &str, sets: &[&str]) -> Value {
     serde_json::from_slice(&out.stdout).unwrap()
 }
 
+/// The summary of `preset` with `sets`, from the library's run or from `handsim run --summary`
+/// (two kinds of test: each figure is checked through both).
+fn summary(preset: &str, sets: &[&str], cli: bool) -> Value {
+    if cli {
+        cli_summary(preset, sets)
+    } else {
+        serde_json::to_value(run(&scenario(preset, sets), &|| 0.0).summary).unwrap()
+    }
+}
+
 fn close(got: f64, want: f64, rel: f64) -> bool {
     (got - want).abs() <= rel * want.abs()
 }
@@ -49,6 +59,15 @@ fn k_linear(m: f64, a: f64, b: f64, cf: f64, cr: f64) -> f64 {
 /// deg/g, critical speed √(−L/K) = 18.42 m/s = 66.30 km/h. Rounding of those digits: 1e-4.
 #[test]
 fn understeer_gradient_and_characteristic_or_critical_speed_are_the_bicycles() {
+    linear_figures(false);
+}
+
+#[test]
+fn handsim_run_prints_the_bicycles_understeer_gradient_and_characteristic_speed() {
+    linear_figures(true);
+}
+
+fn linear_figures(cli: bool) {
     let k = k_linear(300.0, 0.887, 0.755, 35000.0, 45000.0);
     assert!(close(k.to_degrees() * G_MPS2, 0.19104, 1e-4));
     let under = ["vehicle.izz_kgm2=250"];
@@ -69,8 +88,8 @@ fn understeer_gradient_and_characteristic_or_critical_speed_are_the_bicycles() {
         (&under[..], k, 1.642, "understeer"),
         (&over[..], ko, 2.5, "oversteer"),
     ] {
-        let lib = serde_json::to_value(run(&scenario(preset, sets), &|| 0.0).summary).unwrap();
-        for s in [lib, cli_summary(preset, sets)] {
+        {
+            let s = summary(preset, sets, cli);
             let f = |key: &str| s[key].as_f64().unwrap_or_else(|| panic!("{key}: {s}"));
             assert!(close(
                 f("understeer_gradient_linear_deg_per_g"),
@@ -118,6 +137,15 @@ fn steady_state(m: f64, a: f64, b: f64, cf: f64, cr: f64, u: f64, delta: f64) ->
 /// well within 1e-3 after 10 s of a mode that settles in tenths of a second.
 #[test]
 fn the_measured_understeer_gradient_is_the_steady_states() {
+    measured_gradient(false);
+}
+
+#[test]
+fn handsim_run_prints_the_steady_states_measured_understeer_gradient() {
+    measured_gradient(true);
+}
+
+fn measured_gradient(cli: bool) {
     for (steer, kmh) in [(2.0, 40.0), (-3.0, 60.0)] {
         let (m, a, b, cf, cr) = (300.0, 0.887, 0.755, 35000.0, 45000.0);
         let (u, delta) = (kmh / 3.6, f64::to_radians(steer));
@@ -131,8 +159,8 @@ fn the_measured_understeer_gradient_is_the_steady_states() {
         ];
         let sets: Vec<&str> = sets.iter().map(|s| s.as_str()).collect();
         let preset = "handsim-default-constant-steer";
-        let lib = serde_json::to_value(run(&scenario(preset, &sets), &|| 0.0).summary).unwrap();
-        for s in [lib, cli_summary(preset, &sets)] {
+        {
+            let s = summary(preset, &sets, cli);
             let f = |key: &str| s[key].as_f64().unwrap();
             let got = f("understeer_gradient_deg_per_g");
             assert!(
@@ -211,6 +239,15 @@ fn closest(xs: &[f64], ys: &[f64], p: [f64; 2]) -> f64 {
 /// lies between it and 1.5 times it (a count that used a wider radius would differ).
 #[test]
 fn targets_hit_are_the_closest_approaches_within_the_hit_radius() {
+    hits(false);
+}
+
+#[test]
+fn handsim_run_prints_the_targets_hit_within_the_hit_radius() {
+    hits(true);
+}
+
+fn hits(cli: bool) {
     let preset = "fs-table-5-1-50kmh-2dof";
     let sets = ["driver.hit_radius_m=0.6"];
     let sc = scenario(preset, &sets);
@@ -225,8 +262,8 @@ fn targets_hit_are_the_closest_approaches_within_the_hit_radius() {
         "a miss between the radius and 1.5 times it: {misses:?}"
     );
     let hits = misses.iter().filter(|m| **m <= 0.6).count();
-    let lib = serde_json::to_value(&out.summary).unwrap();
-    for s in [lib, cli_summary(preset, &sets)] {
+    {
+        let s = summary(preset, &sets, cli);
         assert_eq!(s["targets_reached"], hits, "{s}");
         assert_eq!(s["targets_total"], misses.len());
         for (got, want) in s["miss_m"].as_array().unwrap().iter().zip(&misses) {

@@ -306,6 +306,7 @@ fn load_transfer_loop_is_at_its_fixed_point() {
         ("fs-table-5-1", "vehicle.tyre.table=\"avon\""),
         ("fs-table-5-1", "vehicle.tyre.table=\"goodyear-fsae\""),
         ("carsimed-1700", "vehicle.tyre.table=\"dunlop-d8\""),
+        ("carsimed-1700", "vehicle.friction_ellipse=true"),
         (
             "carsimed-1700",
             "vehicle.tyre={\"kind\":\"magic_formula\",\"magic_formula\":{\"b\":10,\"c\":1.9,\"mu\":1.0,\"e\":0.97,\"load_sensitivity\":-0.1,\"fz_nominal_n\":4000}}",
@@ -391,17 +392,22 @@ fn load_transfer_loop_is_at_its_fixed_point() {
                 } else {
                     handsim_core::tyre::Axle::Rear
                 };
-                let f = if fz > 0.0 {
+                let fx = u.drive_n[i] - u.brake_n[i];
+                let mut f = if fz > 0.0 {
                     v.tyre.wheel_force_n(axle, aux.slip_rad[i], fz).0
                 } else {
                     0.0
                 };
+                if v.friction_ellipse {
+                    // the friction ellipse: |Fy| <= sqrt((mu Fz)^2 - Fx^2)
+                    let cap = ((v.road_friction * fz).powi(2) - fx * fx).max(0.0).sqrt();
+                    f = f.clamp(-cap, cap);
+                }
                 assert!(
                     (aux.fy_n[i] - f).abs() <= 1e-9 * weight,
                     "{tyre} wheel {i}: force {} vs {f} at load {fz}",
                     aux.fy_n[i]
                 );
-                let fx = u.drive_n[i] - u.brake_n[i];
                 lateral += if i < 2 { f * c + fx * s } else { f };
             }
             assert!(

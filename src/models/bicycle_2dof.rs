@@ -201,6 +201,20 @@ mod tests {
             "{}",
             front[IR] - none[IR]
         );
+        // the lateral acceleration it reports is V' + r U, with the force in it
+        let mut aux = Aux::default();
+        let u = Inputs {
+            steer_rad: delta,
+            drive_n: [300.0, 300.0, 0.0, 0.0],
+            brake_n: [0.0, 100.0, 0.0, 0.0],
+            ..Default::default()
+        };
+        derivatives("2dof", v, &x, &u, Some(&mut aux));
+        assert!(
+            near(aux.lat_acc_mps2, front[IV] + x[IR] * x[IU]),
+            "{}",
+            aux.lat_acc_mps2
+        );
         let rear = at([0.0, 0.0, 400.0, 400.0], [0.0, 0.0, 50.0, 0.0]);
         assert_eq!(
             (rear[IV], rear[IR], rear[IU]),

@@ -3,6 +3,7 @@
 //! yaws it out of the turn; a car that yaws less (understeer) at the inner front. Checked on
 //! the channels of 4DOF runs under the `esc` controller, turning left and right, and by the yaw
 //! moment the brake forces put on the car, computed here from the wheels' positions.
+mod common;
 use handsim_core::run::{run, RunOutput};
 use handsim_core::scenario::Scenario;
 
@@ -10,19 +11,18 @@ use handsim_core::scenario::Scenario;
 /// CG moved back (a 1.7 m, b 0.9 m) so that it oversteers while the brakes slow it (later in
 /// the run it yaws less than its reference, which keeps the first speed: both signs occur).
 fn esc_run(steer_deg: f64) -> (RunOutput, Scenario) {
-    let sets: Vec<String> = [
-        "model=4dof",
-        "esc={}",
-        "vehicle.izz_kgm2=250",
-        "vehicle.a_m=1.7",
-        "vehicle.b_m=0.9",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .chain([format!("manoeuvre.steer_deg={steer_deg}")])
-    .collect();
-    let text = handsim_core::presets::get("scenarios", "handsim-default-constant-steer").unwrap();
-    let sc = Scenario::from_json(text, &sets).unwrap();
+    let steer = format!("manoeuvre.steer_deg={steer_deg}");
+    let sc = common::preset_scenario(
+        "handsim-default-constant-steer",
+        &[
+            "model=4dof",
+            "esc={}",
+            "vehicle.izz_kgm2=250",
+            "vehicle.a_m=1.7",
+            "vehicle.b_m=0.9",
+            &steer,
+        ],
+    );
     (run(&sc, &|| 0.0), sc)
 }
 

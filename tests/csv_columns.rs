@@ -1,23 +1,10 @@
 //! Every column of the CSV files the CLI writes against what it names: `handsim run --out`'s
 //! columns equal the run's channels to the last bit, and `handsim sweep`'s columns equal each
 //! run's summary, with time and distance read independently off the run's last sample.
+mod common;
+use common::{handsim_stdout as handsim, preset_scenario as scenario};
 use handsim_core::run::run;
-use handsim_core::scenario::Scenario;
 use std::collections::HashMap;
-use std::process::Command;
-
-fn handsim(args: &[&str]) -> String {
-    let out = Command::new(env!("CARGO_BIN_EXE_handsim"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).unwrap()
-}
 
 /// Header names and the columns under them.
 fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
@@ -32,14 +19,6 @@ fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
         }
     }
     (names, cols)
-}
-
-fn scenario(preset: &str, sets: &[String]) -> Scenario {
-    Scenario::from_json(
-        handsim_core::presets::get("scenarios", preset).unwrap(),
-        sets,
-    )
-    .unwrap()
 }
 
 #[test]

@@ -3,34 +3,18 @@
 //! cars' printed data, the measured gradient against the linear car's exact steady state, and
 //! the targets hit against closest approaches recomputed from the run's own x, y channels.
 //! Each figure is read both from the library's summary and from `handsim run --summary`.
+mod common;
+use common::preset_scenario as scenario;
 use handsim_core::run::run;
-use handsim_core::scenario::Scenario;
 use handsim_core::tyre::G_MPS2;
 use serde_json::Value;
-use std::process::Command;
-
-fn scenario(preset: &str, sets: &[&str]) -> Scenario {
-    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    Scenario::from_json(
-        handsim_core::presets::get("scenarios", preset).unwrap(),
-        &sets,
-    )
-    .unwrap()
-}
 
 fn cli_summary(preset: &str, sets: &[&str]) -> Value {
-    let mut c = Command::new(env!("CARGO_BIN_EXE_handsim"));
-    c.args(["run", preset, "--summary"]);
+    let mut args = vec!["run", preset, "--summary"];
     for s in sets {
-        c.args(["--set", s]);
+        args.extend(["--set", s]);
     }
-    let out = c.output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).unwrap()
+    serde_json::from_str(&common::handsim_stdout(&args)).unwrap()
 }
 
 /// The summary of `preset` with `sets`, from the library's run or from `handsim run --summary`
@@ -88,28 +72,26 @@ fn linear_figures(cli: bool) {
         (&under[..], k, 1.642, "understeer"),
         (&over[..], ko, 2.5, "oversteer"),
     ] {
-        {
-            let s = summary(preset, sets, cli);
-            let f = |key: &str| s[key].as_f64().unwrap_or_else(|| panic!("{key}: {s}"));
+        let s = summary(preset, sets, cli);
+        let f = |key: &str| s[key].as_f64().unwrap_or_else(|| panic!("{key}: {s}"));
+        assert!(close(
+            f("understeer_gradient_linear_deg_per_g"),
+            k.to_degrees() * G_MPS2,
+            1e-12
+        ));
+        assert_eq!(s["steer_characteristic"], characteristic);
+        if k > 0.0 {
             assert!(close(
-                f("understeer_gradient_linear_deg_per_g"),
-                k.to_degrees() * G_MPS2,
+                f("characteristic_speed_kmh"),
+                (l / k).sqrt() * 3.6,
                 1e-12
             ));
-            assert_eq!(s["steer_characteristic"], characteristic);
-            if k > 0.0 {
-                assert!(close(
-                    f("characteristic_speed_kmh"),
-                    (l / k).sqrt() * 3.6,
-                    1e-12
-                ));
-                assert!(close(f("characteristic_speed_kmh"), 250.22, 1e-4));
-                assert!(s.get("critical_speed_kmh").is_none());
-            } else {
-                assert!(close(f("critical_speed_kmh"), (-l / k).sqrt() * 3.6, 1e-12));
-                assert!(close(f("critical_speed_kmh"), 66.30, 1e-4));
-                assert!(s.get("characteristic_speed_kmh").is_none());
-            }
+            assert!(close(f("characteristic_speed_kmh"), 250.22, 1e-4));
+            assert!(s.get("critical_speed_kmh").is_none());
+        } else {
+            assert!(close(f("critical_speed_kmh"), (-l / k).sqrt() * 3.6, 1e-12));
+            assert!(close(f("critical_speed_kmh"), 66.30, 1e-4));
+            assert!(s.get("characteristic_speed_kmh").is_none());
         }
     }
 }
@@ -159,18 +141,16 @@ fn measured_gradient(cli: bool) {
         ];
         let sets: Vec<&str> = sets.iter().map(|s| s.as_str()).collect();
         let preset = "handsim-default-constant-steer";
-        {
-            let s = summary(preset, &sets, cli);
-            let f = |key: &str| s[key].as_f64().unwrap();
-            let got = f("understeer_gradient_deg_per_g");
-            assert!(
-                close(got, want.to_degrees() * G_MPS2, 1e-3),
-                "{got} vs {}",
-                want.to_degrees() * G_MPS2
-            );
-            assert!(close(f("yaw_rate_ss_degps"), r.to_degrees(), 1e-5));
-            assert!(close(f("lat_acc_ss_mps2"), ay, 1e-5));
-        }
+        let s = summary(preset, &sets, cli);
+        let f = |key: &str| s[key].as_f64().unwrap();
+        let got = f("understeer_gradient_deg_per_g");
+        assert!(
+            close(got, want.to_degrees() * G_MPS2, 1e-3),
+            "{got} vs {}",
+            want.to_degrees() * G_MPS2
+        );
+        assert!(close(f("yaw_rate_ss_degps"), r.to_degrees(), 1e-5));
+        assert!(close(f("lat_acc_ss_mps2"), ay, 1e-5));
     }
 }
 
@@ -262,18 +242,20 @@ fn hits(cli: bool) {
         "a miss between the radius and 1.5 times it: {misses:?}"
     );
     let hits = misses.iter().filter(|m| **m <= 0.6).count();
-    {
-        let s = summary(preset, &sets, cli);
-        assert_eq!(s["targets_reached"], hits, "{s}");
-        assert_eq!(s["targets_total"], misses.len());
-        for (got, want) in s["miss_m"].as_array().unwrap().iter().zip(&misses) {
-            // the summary rounds to 0.1 mm
-            assert!(
-                (got.as_f64().unwrap() - want).abs() <= 0.5e-4 + 1e-12,
-                "{got} vs {want}"
-            );
-        }
-        // the path was driven to its end: completed if its last target is hit
-        assert_eq!(s["completed"], *misses.last().unwrap() <= 0.6, "{s}");
+    let s = if cli {
+        cli_summary(preset, &sets)
+    } else {
+        serde_json::to_value(&out.summary).unwrap()
+    };
+    assert_eq!(s["targets_reached"], hits, "{s}");
+    assert_eq!(s["targets_total"], misses.len());
+    for (got, want) in s["miss_m"].as_array().unwrap().iter().zip(&misses) {
+        // the summary rounds to 0.1 mm
+        assert!(
+            (got.as_f64().unwrap() - want).abs() <= 0.5e-4 + 1e-12,
+            "{got} vs {want}"
+        );
     }
+    // the path was driven to its end: completed if its last target is hit
+    assert_eq!(s["completed"], *misses.last().unwrap() <= 0.6, "{s}");
 }

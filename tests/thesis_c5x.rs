@@ -9,20 +9,17 @@ use handsim_core::run::run;
 use handsim_core::scenario::Scenario;
 use serde_json::{json, Value};
 
-fn scenario(
-    model: &str,
-    vehicle: &str,
-    kmh: f64,
-    manoeuvre: Value,
-    dur: f64,
-    sets: &[&str],
-) -> Scenario {
-    let base = json!({
+/// The open-loop run of `vehicle` under `model`, at the tight solver.
+fn base(model: &str, vehicle: &str, kmh: f64, manoeuvre: Value, dur: f64) -> Value {
+    json!({
         "model": model, "speed_kmh": kmh, "duration_s": dur, "solver": {"method": "accurate"},
         "vehicle": vehicle, "manoeuvre": manoeuvre
-    });
+    })
+}
+
+fn scenario(base: Value, sets: &[&str]) -> Scenario {
     let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-    Scenario::from_json(&base.to_string(), &sets).unwrap()
+    Scenario::from_json(&base.to_string(), &sets).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The largest difference of each golden column as a fraction of its peak.
@@ -60,19 +57,18 @@ const TWO: &[(&str, f64)] = &[
 /// Tolerance: both solvers at relative 1e-10 or tighter; 1e-6 of the peak, as for C5.
 #[test]
 fn four_dof_with_aligning_moments_and_wheel_pulses_matches_octave() {
-    let base = json!({
-        "model": "4dof", "speed_kmh": 40, "duration_s": 4, "solver": {"method": "accurate"},
-        "vehicle": "carsimed-1700", "manoeuvre": {"kind": "constant_steer", "steer_deg": 3},
-        "wheel_pulses": [
-            {"wheel": "rl", "kind": "drive", "start_s": 0.5, "duration_s": 1.0, "force_n": 600},
-            {"wheel": "fr", "kind": "brake", "start_s": 2.0, "duration_s": 1.0, "pressure_mpa": 10}
-        ]
-    });
-    let sc = Scenario::from_json(
-        &base.to_string(),
-        &["vehicle.tyre.aligning_moment=true".into()],
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    let mut run = base(
+        "4dof",
+        "carsimed-1700",
+        40.0,
+        json!({"kind": "constant_steer", "steer_deg": 3}),
+        4.0,
+    );
+    run["wheel_pulses"] = json!([
+        {"wheel": "rl", "kind": "drive", "start_s": 0.5, "duration_s": 1.0, "force_n": 600},
+        {"wheel": "fr", "kind": "brake", "start_s": 2.0, "duration_s": 1.0, "pressure_mpa": 10}
+    ]);
+    let sc = scenario(run, &["vehicle.tyre.aligning_moment=true"]);
     check(
         "c5x/carsimed_dunlop_moments_pulses_40kmh.csv",
         &sc,
@@ -84,11 +80,13 @@ fn four_dof_with_aligning_moments_and_wheel_pulses_matches_octave() {
 #[test]
 fn four_dof_with_roll_steer_and_camber_matches_octave() {
     let sc = scenario(
-        "4dof",
-        "fs-table-5-1",
-        40.0,
-        common::steer_manoeuvre(1.5, true, 2.0),
-        5.0,
+        base(
+            "4dof",
+            "fs-table-5-1",
+            40.0,
+            common::steer_manoeuvre(1.5, true, 2.0),
+            5.0,
+        ),
         &[
             "vehicle.suspension.roll_steer_front=-0.1",
             "vehicle.suspension.roll_steer_rear=0.05",
@@ -110,20 +108,19 @@ fn four_dof_with_roll_steer_and_camber_matches_octave() {
 #[test]
 fn two_dof_on_table_tyres_with_and_without_aligning_moments_matches_octave() {
     let sc = scenario(
-        "2dof",
-        "fs-table-5-1",
-        40.0,
-        common::steer_manoeuvre(1.5, true, 2.0),
-        5.0,
+        base(
+            "2dof",
+            "fs-table-5-1",
+            40.0,
+            common::steer_manoeuvre(1.5, true, 2.0),
+            5.0,
+        ),
         &[],
     );
     check("c4x/fs_avon_table_sine_40kmh.csv", &sc, TWO, 1e-7);
+    let constant = json!({"kind": "constant_steer", "steer_deg": 3});
     let sc = scenario(
-        "2dof",
-        "carsimed-1700",
-        40.0,
-        json!({"kind": "constant_steer", "steer_deg": 3}),
-        4.0,
+        base("2dof", "carsimed-1700", 40.0, constant, 4.0),
         &["vehicle.tyre.aligning_moment=true"],
     );
     check(

@@ -258,16 +258,22 @@ mod tests {
     use super::*;
     use crate::scenario::{DriverKind, Scenario};
 
-    /// The slalom preset's pilot (yaw control on) with `sets`.
-    fn pilot(sets: &[&str]) -> FuzzyPilot {
+    /// The slalom preset's driver and its pilot's configuration (yaw control on) with `sets`.
+    fn pilot_cfg(sets: &[&str]) -> (DriverCfg, FuzzyPilotCfg) {
         let text = crate::presets::get("scenarios", "yaw-slalom-30kmh-with-yaw-control").unwrap();
         let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        let sc = Scenario::from_json(text, &sets).unwrap();
-        let d = sc.driver.unwrap();
+        let d = Scenario::from_json(text, &sets).unwrap().driver.unwrap();
         let DriverKind::FuzzyPilot(cfg) = &d.kind else {
             panic!("a fuzzy pilot")
         };
-        FuzzyPilot::new(&d, cfg).unwrap()
+        let cfg = cfg.clone();
+        (d, cfg)
+    }
+
+    /// The slalom preset's pilot with `sets`.
+    fn pilot(sets: &[&str]) -> FuzzyPilot {
+        let (d, cfg) = pilot_cfg(sets);
+        FuzzyPilot::new(&d, &cfg).unwrap()
     }
 
     const AT_TARGET: PilotInputs = PilotInputs {
@@ -351,12 +357,7 @@ mod tests {
     /// order (SteerAngle last) gives the same controls, sample after sample.
     #[test]
     fn outputs_are_found_by_name_in_any_order() {
-        let text = crate::presets::get("scenarios", "yaw-slalom-30kmh-with-yaw-control").unwrap();
-        let sc = Scenario::from_json(text, &[]).unwrap();
-        let d = sc.driver.unwrap();
-        let DriverKind::FuzzyPilot(cfg) = &d.kind else {
-            panic!("a fuzzy pilot")
-        };
+        let (d, cfg) = pilot_cfg(&[]);
         let mut fis = Fis::clone(&cfg.fis);
         fis.outputs.rotate_left(1);
         for r in &mut fis.rules {
@@ -368,7 +369,7 @@ mod tests {
             ..cfg.clone()
         };
         let (mut a, mut b) = (
-            FuzzyPilot::new(&d, cfg).unwrap(),
+            FuzzyPilot::new(&d, &cfg).unwrap(),
             FuzzyPilot::new(&d, &moved).unwrap(),
         );
         for (i, r) in [0.1, 0.25, 0.3, 0.35, 0.5].iter().enumerate() {

@@ -62,3 +62,27 @@ pub fn golden_engine(name: &str) -> (Engine, Vec<f64>, usize) {
     let n_in = fis.inputs.len();
     (Engine::new(fis, 101).unwrap(), ranges, n_in)
 }
+
+/// The scenario preset `preset` with `--set` overrides.
+pub fn preset_scenario(preset: &str, sets: &[&str]) -> handsim_core::scenario::Scenario {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    handsim_core::scenario::Scenario::from_json(
+        handsim_core::presets::get("scenarios", preset).unwrap(),
+        &sets,
+    )
+    .unwrap_or_else(|e| panic!("{preset}: {e}"))
+}
+
+/// What `handsim ARGS...` prints, the command having succeeded.
+pub fn handsim_stdout(args: &[&str]) -> String {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_handsim"))
+        .args(args)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "handsim {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).unwrap()
+}

@@ -25,7 +25,9 @@ const USAGE: &str = "usage:
                                                   (NAME: iso4138-constant-radius, iso7401-step,
                                                   iso7401-frequency, iso3888-1, iso3888-2, sine-with-dwell)
   handsim tune SCENARIO.json [SCENARIO.json...] --out TUNED.fis [--fis START] [--budget N]
-              [--seed S] [--weights] [--no-mfs] [--output-scale] [--set KEY=VALUE]...
+              [--seed S] [--method de|cmaes] [--population N]
+              [--miss-penalty S_PER_M] [--weights] [--no-mfs] [--output-scale]
+              [--set KEY=VALUE]...
                                                   (tunes the Fuzzy Pilot's system on the scenarios)
   handsim compare SCENARIO.json [--drivers KIND,KIND,...] [--set KEY=VALUE]...
                                                   (default: every driver.kind)
@@ -277,16 +279,23 @@ fn cmd_test(args: &[String]) -> Result<(), Fail> {
     Ok(())
 }
 
-/// `handsim tune`: differential evolution over the Fuzzy Pilot's system on the scenarios'
-/// closed-loop cost; writes the best system and prints `{cost_start, cost_best, evaluations,
+/// `handsim tune`: a derivative-free search (`--method de|cmaes`) over the Fuzzy Pilot's system
+/// on the scenarios' closed-loop cost; writes the best system and prints `{cost_start, cost_best, evaluations,
 /// seed}`. The population of each generation runs on all cores.
 fn cmd_tune(args: &[String]) -> Result<(), Fail> {
-    use handsim_core::tune::{
-        check_scenarios, differential_evolution, drive_cost, Encoding, TuneOptions,
-    };
+    use handsim_core::tune::{check_scenarios, drive_cost, search, Encoding, Method, TuneOptions};
     let (pos, flags) = parse_flags(
         args,
-        &["--set", "--out", "--fis", "--budget", "--seed"],
+        &[
+            "--set",
+            "--out",
+            "--fis",
+            "--budget",
+            "--seed",
+            "--method",
+            "--population",
+            "--miss-penalty",
+        ],
         &["--weights", "--no-mfs", "--output-scale"],
     )?;
     if pos.is_empty() {
@@ -320,13 +329,37 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
     };
     let budget = whole_flag(&flags, "--budget", 1, 10_000_000, 600)?;
     let seed = whole_flag(&flags, "--seed", 0, usize::MAX, 1)? as u64;
+    let miss_penalty = match flags.iter().rfind(|f| f.0 == "--miss-penalty") {
+        None => handsim_core::tune::MISS_PENALTY_S_PER_M,
+        Some((_, v)) => v
+            .parse::<f64>()
+            .ok()
+            .filter(|p| *p >= 0.0 && p.is_finite())
+            .ok_or_else(|| {
+                Fail(format!(
+                    "--miss-penalty must be a number of seconds per metre >= 0, got '{v}'"
+                ))
+            })?,
+    };
+    let population = whole_flag(&flags, "--population", 4, 100_000, 0)?;
+    let method = match flags.iter().rfind(|f| f.0 == "--method") {
+        None => Method::default(),
+        Some((_, m)) => Method::from_name(m).ok_or_else(|| {
+            let names: Vec<&str> = Method::NAMES.iter().map(|n| n.0).collect();
+            Fail(format!(
+                "--method expects one of {}, got '{m}'",
+                names.join(", ")
+            ))
+        })?,
+    };
     let opts = TuneOptions {
         budget,
         seed,
         membership_functions: !flags.iter().any(|f| f.0 == "--no-mfs"),
         rule_weights: flags.iter().any(|f| f.0 == "--weights"),
         output_scale: flags.iter().any(|f| f.0 == "--output-scale"),
-        population: 0,
+        population,
+        method,
     };
     let enc = Encoding::new(&start, &opts);
     if enc.dim() == 0 {
@@ -344,7 +377,7 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
                     let (enc, scenarios) = (&enc, &scenarios);
                     s.spawn(move || {
                         c.iter()
-                            .map(|x| drive_cost(&enc.decode(x), scenarios))
+                            .map(|x| drive_cost(&enc.decode(x), scenarios, miss_penalty))
                             .collect::<Vec<_>>()
                     })
                 })
@@ -359,7 +392,7 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
     let mut progress = |evals: usize, best: f64| {
         eprintln!("handsim tune: {evals} evaluations, best cost {best:.3}")
     };
-    let tuned = differential_evolution(
+    let tuned = search(
         &enc.start(),
         &enc.lower,
         &enc.upper,
@@ -379,6 +412,8 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
             "cost_best": tuned.cost_best,
             "evaluations": tuned.evaluations,
             "seed": seed,
+            "miss_penalty_s_per_m": miss_penalty,
+            "method": Method::NAMES.iter().find(|n| n.1 == method).map(|n| n.0),
             "seconds": t0.elapsed().as_secs_f64(),
             "parameters": enc.dim(),
         })

@@ -285,10 +285,42 @@ fn tuning_scenarios(
     Ok(out)
 }
 
-/// The closed-loop cost of `tune::drive_cost` for one system (`.fis` text) on the scenario at
-/// each speed: what each of the page's workers computes for its share of a generation.
+/// What the page's Tune form offers, from the core: the searches
+/// (`{methods: [{value, label}]}`) and the cost's default miss penalty, s/m.
 #[wasm_bindgen]
-pub fn tune_cost(scenario_json: &str, speeds_kmh: &[f64], fis_text: &str) -> Result<f64, JsValue> {
+pub fn tune_options() -> String {
+    let labels = [
+        (
+            crate::tune::Method::DifferentialEvolution,
+            "differential evolution",
+        ),
+        (crate::tune::Method::Cmaes, "CMA-ES"),
+    ];
+    let methods: Vec<serde_json::Value> = crate::tune::Method::NAMES
+        .iter()
+        .map(|(name, m)| {
+            let label = labels.iter().find(|l| l.0 == *m).map_or(*name, |l| l.1);
+            serde_json::json!({ "value": name, "label": label })
+        })
+        .collect();
+    serde_json::json!({
+        "methods": methods,
+        "miss_penalty_s_per_m": crate::tune::MISS_PENALTY_S_PER_M,
+        "unfinished_penalty_s": crate::tune::UNFINISHED_PENALTY_S,
+    })
+    .to_string()
+}
+
+/// The closed-loop cost of `tune::drive_cost` for one system (`.fis` text) on the scenario at
+/// each speed, with `miss_penalty_s_per_m`: what each of the page's workers computes for its
+/// share of a generation.
+#[wasm_bindgen]
+pub fn tune_cost(
+    scenario_json: &str,
+    speeds_kmh: &[f64],
+    fis_text: &str,
+    miss_penalty_s_per_m: f64,
+) -> Result<f64, JsValue> {
     let scenarios = tuning_scenarios(scenario_json, speeds_kmh)?;
     let fis = crate::fuzzy::Fis::read_any(fis_text)
         .map(|r| r.0)
@@ -297,22 +329,32 @@ pub fn tune_cost(scenario_json: &str, speeds_kmh: &[f64], fis_text: &str) -> Res
                 &p,
             )))
         })?;
-    Ok(crate::tune::drive_cost(&fis, &scenarios))
+    if !(miss_penalty_s_per_m >= 0.0 && miss_penalty_s_per_m.is_finite()) {
+        return Err(JsValue::from(js_sys::Error::new(&format!(
+            "the miss penalty must be a number of seconds per metre >= 0, got {miss_penalty_s_per_m}"
+        ))));
+    }
+    Ok(crate::tune::drive_cost(
+        &fis,
+        &scenarios,
+        miss_penalty_s_per_m,
+    ))
 }
 
-/// A tuning in progress (`tune::Evolution` over `tune::Encoding`): the page asks it for a
+/// A tuning in progress (a `tune::Search` over `tune::Encoding`): the page asks it for a
 /// generation of systems, costs them on its workers and tells it the costs, as `handsim tune`
 /// does on its cores; the same seed and budget give the same result.
 #[wasm_bindgen]
 pub struct Tuner {
     enc: crate::tune::Encoding,
-    de: crate::tune::Evolution,
+    search: Box<dyn crate::tune::Search + Send>,
     name: String,
 }
 
 #[wasm_bindgen]
 impl Tuner {
-    /// `options_json`: `{budget, seed, membership_functions, rule_weights, output_scale}`.
+    /// `options_json`: `{budget, seed, membership_functions, rule_weights, output_scale,
+    /// method, population}` (method "de" or "cmaes"; population 0 for the method's default).
     #[wasm_bindgen(constructor)]
     pub fn new(
         fis_text: &str,
@@ -329,23 +371,29 @@ impl Tuner {
             .map_err(|e| js_err(format!("tuning options are not JSON: {e}")))?;
         let flag = |k: &str, d: bool| o.get(k).and_then(|v| v.as_bool()).unwrap_or(d);
         let whole = |k: &str, d: u64| o.get(k).and_then(|v| v.as_u64()).unwrap_or(d);
+        let method = match o.get("method").and_then(|v| v.as_str()) {
+            None => crate::tune::Method::default(),
+            Some(m) => crate::tune::Method::from_name(m)
+                .ok_or_else(|| js_err(format!("unknown tuning method '{m}'")))?,
+        };
         let opts = crate::tune::TuneOptions {
             budget: whole("budget", 600).max(1) as usize,
             seed: whole("seed", 1),
             membership_functions: flag("membership_functions", true),
             rule_weights: flag("rule_weights", false),
             output_scale: flag("output_scale", false),
-            population: 0,
+            population: whole("population", 0) as usize,
+            method,
         };
         let enc = crate::tune::Encoding::new(&fis, &opts);
         if enc.dim() == 0 {
             return Err(js_err("nothing to tune: switch on the membership functions, the rule weights or the output scale".into()));
         }
-        let de =
-            crate::tune::Evolution::new(&enc.start(), &enc.lower, &enc.upper, &enc.spread, &opts);
+        let search =
+            crate::tune::new_search(&enc.start(), &enc.lower, &enc.upper, &enc.spread, &opts);
         Ok(Tuner {
             enc,
-            de,
+            search,
             name: format!("{}-tuned", fis.name),
         })
     }
@@ -353,7 +401,7 @@ impl Tuner {
     /// The next generation to cost, as `.fis` texts (empty when the budget is spent).
     pub fn ask(&mut self) -> Vec<String> {
         let enc = &self.enc;
-        self.de
+        self.search
             .ask()
             .iter()
             .map(|x| enc.decode(x).to_fis_string())
@@ -362,31 +410,31 @@ impl Tuner {
 
     /// The costs of the generation asked for, in its order.
     pub fn tell(&mut self, costs: &[f64]) -> Result<(), JsValue> {
-        if costs.len() != self.de.ask().len() {
+        if costs.len() != self.search.ask().len() {
             return Err(JsValue::from(js_sys::Error::new(
                 "one cost per system asked for",
             )));
         }
-        self.de.tell(costs);
+        self.search.tell(costs);
         Ok(())
     }
 
     pub fn evaluations(&self) -> usize {
-        self.de.evaluations
+        self.search.evaluations()
     }
     pub fn dim(&self) -> usize {
         self.enc.dim()
     }
     pub fn cost_start(&self) -> f64 {
-        self.de.cost_start
+        self.search.cost_start()
     }
     /// The best cost so far (NaN before the first generation is told).
     pub fn best_cost(&self) -> f64 {
-        self.de.best().map_or(f64::NAN, |b| b.1)
+        self.search.best().map_or(f64::NAN, |b| b.1)
     }
     /// The best system so far as `.fis` text, named `<name>-tuned`.
     pub fn best_text(&self) -> Option<String> {
-        self.de.best().map(|(x, _)| {
+        self.search.best().map(|(x, _)| {
             let mut f = self.enc.decode(x);
             f.name = self.name.clone();
             f.to_fis_string()

@@ -60,3 +60,60 @@ fn tune_writes_a_system_no_worse_than_the_start_and_repeats_with_a_seed() {
     assert!(String::from_utf8_lossy(&o.stderr).contains("Fuzzy Pilot"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `--method cmaes` repeats itself with a seed and is never worse than the start; a bad
+/// method, population or miss penalty is refused with what was given.
+#[test]
+fn tune_by_cmaes_repeats_and_bad_options_are_refused() {
+    let dir = std::env::temp_dir().join(format!("handsim-tune-cmaes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |extra: &[&str], out: &str| {
+        Command::new(env!("CARGO_BIN_EXE_handsim"))
+            .args(["tune", "fs-table-5-1-55kmh-2dof", "--budget", "40", "--out"])
+            .arg(dir.join(out))
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let a = run(
+        &["--method", "cmaes", "--seed", "5", "--miss-penalty", "20"],
+        "a.fis",
+    );
+    assert!(a.status.success(), "{}", String::from_utf8_lossy(&a.stderr));
+    let r: serde_json::Value = serde_json::from_slice(&a.stdout).unwrap();
+    assert_eq!(r["method"], "cmaes");
+    assert_eq!(r["miss_penalty_s_per_m"], 20.0);
+    assert_eq!(r["evaluations"], 40);
+    assert!(r["cost_best"].as_f64().unwrap() <= r["cost_start"].as_f64().unwrap());
+    run(
+        &["--method", "cmaes", "--seed", "5", "--miss-penalty", "20"],
+        "b.fis",
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("a.fis")).unwrap(),
+        std::fs::read_to_string(dir.join("b.fis")).unwrap()
+    );
+    for (flag, value, says) in [
+        (
+            "--method",
+            "pso",
+            "--method expects one of de, cmaes, got 'pso'",
+        ),
+        (
+            "--miss-penalty",
+            "-1",
+            "--miss-penalty must be a number of seconds per metre >= 0, got '-1'",
+        ),
+        (
+            "--population",
+            "2",
+            "--population must be a whole number in [4, 100000], got '2'",
+        ),
+    ] {
+        let o = run(&[flag, value], "c.fis");
+        assert_eq!(o.status.code(), Some(1), "{flag} {value}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains(says), "{flag} {value}: {err}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -11,10 +11,10 @@ fn run(preset: &str, fis: &str) -> handsim_core::results::Summary {
 }
 
 #[test]
-fn the_tuned_pilot_hits_every_target_up_to_55kmh_where_d1_misses() {
+fn the_tuned_pilot_hits_every_target_up_to_60kmh_where_d1_misses() {
     let tuned = presets::get("fis", "path-2dof-tuned").unwrap();
     let d1 = presets::get("fis", "path-2dof").unwrap();
-    for v in ["45", "50", "55"] {
+    for v in ["45", "50", "55", "60"] {
         let s = run(&format!("fs-table-5-1-{v}kmh-2dof"), tuned);
         assert!(
             s.completed && s.targets_reached == 7 && s.miss_m.iter().all(|m| *m <= 1.0),
@@ -22,12 +22,10 @@ fn the_tuned_pilot_hits_every_target_up_to_55kmh_where_d1_misses() {
             s.miss_m
         );
     }
-    let d1_55 = run("fs-table-5-1-55kmh-2dof", d1);
-    assert!(
-        d1_55.targets_reached < 7,
-        "D1 at 55 km/h: {:?}",
-        d1_55.miss_m
-    );
+    for v in ["55", "60"] {
+        let d = run(&format!("fs-table-5-1-{v}kmh-2dof"), d1);
+        assert!(d.targets_reached < 7, "D1 at {v} km/h: {:?}", d.miss_m);
+    }
     // at least 3 % faster than D1 at 45 km/h
     let (t, d) = (
         run("fs-table-5-1-45kmh-2dof", tuned).time_s,

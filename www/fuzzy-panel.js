@@ -30,7 +30,7 @@ export function termSpan(v) {
 
 export class FuzzyPanel {
   /** host: {drive(text, name), scenario(), workers(), showBest(text), status(msg, kind)} from the page */
-  constructor(root, bridge, { presets, variables = {}, options, host = {} }) {
+  constructor(root, bridge, { presets, variables = {}, options, tuneOptions, host = {} }) {
     this.root = root;
     this.bridge = bridge;
     // the pilot's variables' units and meanings, by name
@@ -38,6 +38,7 @@ export class FuzzyPanel {
     this.meanings = Object.fromEntries(Object.entries(variables).map(([n, v]) => [n, v.meaning]));
     this.presets = presets; // {name: text}
     this.options = options; // the core's methods and membership function types
+    this.tuneOptions = tuneOptions; // the core's searches and the cost's default miss penalty
     this.types = Object.fromEntries((options?.types ?? []).map((t) => [t.name, t]));
     this.host = host;
     this.desc = null; // the system being edited (possibly invalid)

@@ -1,9 +1,9 @@
 // Tuning the Fuzzy panel's system in the page, as `handsim tune` does in the CLI: the search
-// (the core's differential evolution, tune::Evolution) lives in the first worker, which hands
+// (the core's differential evolution or CMA-ES, a tune::Search) lives in the first worker, which hands
 // out each generation's systems; every worker of the page costs its share by driving the
 // scenario at each chosen speed. Progress, the best cost and the best run are shown as it goes;
 // Stop keeps the best found, and the same seed gives the same result.
-import { el, label, button, fmt } from './dom.js';
+import { el, label, button, fmt, opt } from './dom.js';
 
 export class TunePanel {
   constructor(panel) {
@@ -22,6 +22,15 @@ export class TunePanel {
     this.seed = field('number', '1', 'fuzzy-tune-seed', 'The random seed: the same seed gives the same result');
     this.seed.min = 0;
     this.seed.step = 1;
+    const to = panel.tuneOptions; // the core's searches and cost defaults
+    this.method = el('select');
+    this.method.dataset.testid = 'fuzzy-tune-method';
+    this.method.title = 'The search: differential evolution explores widely, CMA-ES adapts its steps to the cost';
+    for (const m of to.methods) this.method.append(opt(m.value, m.label));
+    this.penalty = field('number', String(to.miss_penalty_s_per_m), 'fuzzy-tune-penalty', 'Seconds added to the cost per metre of each miss beyond the hit radius');
+    this.penalty.min = 0;
+    this.penalty.step = 'any';
+    this.penalty.size = 5;
     this.mfs = check(true, 'fuzzy-tune-mfs');
     this.weights = check(false, 'fuzzy-tune-weights');
     this.gain = check(false, 'fuzzy-tune-gain');
@@ -33,13 +42,19 @@ export class TunePanel {
       label('speeds (km/h)', this.speeds),
       label('budget', this.budget),
       label('seed', this.seed),
+      label('search', this.method),
+      label('miss penalty (s/m)', this.penalty),
       labelled(this.mfs, 'membership functions'),
       labelled(this.weights, 'rule weights'),
       labelled(this.gain, 'output gain'),
       this.start,
       this.stopBtn,
     );
-    const cost = el('p', 'unit', 'Cost per scenario: the time to complete, plus 10 s per metre of each miss beyond the hit radius, plus 1000 s if the car loses control or does not finish.');
+    this.unfinished = to.unfinished_penalty_s;
+    const cost = el('p', 'unit');
+    const costText = () => (cost.textContent = `Cost per scenario: the time to complete, plus ${this.penalty.value || 0} s per metre of each miss beyond the hit radius, plus ${this.unfinished} s if the car loses control or does not finish.`);
+    costText();
+    this.penalty.addEventListener('input', costText);
     this.bar = el('progress');
     this.bar.max = 1;
     this.bar.value = 0;
@@ -83,7 +98,13 @@ export class TunePanel {
       membership_functions: this.mfs.checked,
       rule_weights: this.weights.checked,
       output_scale: this.gain.checked,
+      method: this.method.value,
     };
+    const missPenalty = Number(this.penalty.value);
+    if (!(missPenalty >= 0) || this.penalty.value.trim() === '') {
+      this.status.textContent = `the miss penalty must be a number of seconds per metre >= 0, got "${this.penalty.value}"`;
+      return;
+    }
     const workers = host.workers();
     const leader = workers[0];
     this.startDesc = structuredClone(this.panel.desc);
@@ -104,7 +125,7 @@ export class TunePanel {
       for (;;) {
         const { systems } = await leader.request('tuneAsk', {});
         if (!systems.length) break;
-        const costs = await this.costAll(workers, scenario, speeds, systems, r?.evaluations ?? 0, options.budget);
+        const costs = await this.costAll(workers, { scenario, speeds, missPenalty }, systems, r?.evaluations ?? 0, options.budget);
         r = await leader.request('tuneTell', { costs });
         this.bar.value = r.evaluations / options.budget;
         this.status.textContent = `${r.evaluations} of ${options.budget} evaluations · best cost ${fmt(r.best_cost)} s (start ${fmt(r.cost_start)} s) · ${((performance.now() - t0) / 1000).toFixed(1)} s`;
@@ -114,7 +135,7 @@ export class TunePanel {
         }
         if (this.stopping) break;
       }
-      this.result = { ...r, seconds: (performance.now() - t0) / 1000, stopped: this.stopping, options, speeds };
+      this.result = { ...r, seconds: (performance.now() - t0) / 1000, stopped: this.stopping, options, speeds, missPenalty };
       this.status.textContent = `${this.stopping ? 'stopped' : 'done'}: ${r.evaluations} evaluations, best cost ${fmt(r.best_cost)} s against ${fmt(r.cost_start)} s at the start (seed ${options.seed}, ${this.result.seconds.toFixed(1)} s)`;
       this.openBtn.hidden = false;
     } catch (e) {
@@ -128,13 +149,13 @@ export class TunePanel {
   }
 
   /** The costs of a generation, its systems shared out over the workers in order. */
-  async costAll(workers, scenario, speeds, systems, doneBefore, budget) {
+  async costAll(workers, job, systems, doneBefore, budget) {
     const k = Math.min(workers.length, systems.length);
     const parts = Array.from({ length: k }, (_, w) => systems.filter((_, i) => i % k === w));
     const done = new Array(k).fill(0);
     const replies = await Promise.all(
       parts.map((part, w) =>
-        workers[w].request('tuneCost', { scenario, speeds, systems: part }, {
+        workers[w].request('tuneCost', { ...job, systems: part }, {
           onProgress: (p) => {
             done[w] = p * part.length;
             this.bar.value = (doneBefore + done.reduce((a, c) => a + c, 0)) / budget;

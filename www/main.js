@@ -777,6 +777,7 @@ async function setupStepNow(st) {
     t.speeds.value = s.tune.speeds;
     t.budget.value = s.tune.budget;
     t.seed.value = s.tune.seed;
+    if (s.tune.method) t.method.value = s.tune.method;
     await t.run();
   }
   if (s.openTuned) await fuzzy.tune.open();
@@ -951,6 +952,7 @@ async function boot() {
     app.pilotVariables = core.pilotVariables;
     app.tests = core.tests;
     app.fisOptions = core.fisOptions;
+    app.tuneOptions = core.tuneOptions;
     setSchema(core.schema);
     plots.defaultMaxBrake = core.schema['vehicle.max_brake_pressure_mpa'].default;
     setChannelTable(core.channels);
@@ -1006,6 +1008,7 @@ async function boot() {
     presets: { ...presets.fis },
     variables: app.pilotVariables,
     options: app.fisOptions,
+    tuneOptions: app.tuneOptions,
     host: { drive: driveWithSystem, scenario: () => structuredClone(app.scenario), workers: pageWorkers, showBest: showTunedBest },
   });
 

@@ -82,7 +82,7 @@ const handlers = {
       for (const n of core.preset_names(k)) out[k][n] = core.preset(k, n);
     }
     // and what the core knows of its formats: the page renders its forms and plots from them
-    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotVariables: JSON.parse(core.pilot_variables()), tests: JSON.parse(core.handling_tests()), fisOptions: JSON.parse(core.fis_options()) }, []];
+    return [{ presets: out, schema: JSON.parse(core.scenario_schema()), channels: JSON.parse(core.channel_table()), pilotVariables: JSON.parse(core.pilot_variables()), tests: JSON.parse(core.handling_tests()), fisOptions: JSON.parse(core.fis_options()), tuneOptions: JSON.parse(core.tune_options()) }, []];
   },
   // benchmark: ns per 4DOF right-hand-side evaluation, timed in the core
   async benchRhs(msg) {
@@ -121,7 +121,7 @@ const handlers = {
   async tuneCost(msg) {
     const costs = [];
     for (let i = 0; i < msg.systems.length; i++) {
-      costs.push(core.tune_cost(msg.scenario, Float64Array.from(msg.speeds), msg.systems[i]));
+      costs.push(core.tune_cost(msg.scenario, Float64Array.from(msg.speeds), msg.systems[i], msg.missPenalty));
       self.postMessage({ id: msg.id, progress: (i + 1) / msg.systems.length });
     }
     return [{ costs }, []];

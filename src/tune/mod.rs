@@ -1,11 +1,16 @@
 //! Tuning a fuzzy system by a derivative-free search (`handsim tune`): the membership
 //! functions' parameters (each function's break points kept in order) and optionally the rule
-//! weights form one vector; differential evolution (DE/rand/1/bin, Storn and Price 1997)
-//! searches it against a cost the caller gives, usually closed-loop (`drive_cost`).
+//! weights and output gains form one vector; a search (`Method`: differential evolution or
+//! CMA-ES) minimises a cost the caller gives over it, usually closed-loop (`drive_cost`).
 //!
-//! Written here: DE is thirty lines, and the optimisation crates at hand bring threads or
-//! randomness sources that do not build for the page's wasm32 target. Its random numbers come
-//! from a seeded SplitMix64, so that a seed reproduces a tuning exactly.
+//! Both searches are written here (`evolution`, `cmaes`): the optimisation crates at hand
+//! bring threads or randomness sources that do not build for the page's wasm32 target. Their
+//! random numbers come from a seeded SplitMix64, so that a seed reproduces a tuning exactly.
+
+mod cmaes;
+mod evolution;
+pub use cmaes::Cmaes;
+pub use evolution::Evolution;
 
 use crate::fuzzy::fis::Fis;
 use crate::fuzzy::terms::{MembershipFn, ParamRole};
@@ -24,8 +29,10 @@ pub struct TuneOptions {
     /// one factor per output that scales its axis (a Mamdani output's terms and range, a
     /// Sugeno output's values): the controller's output gain
     pub output_scale: bool,
-    /// population size; 0: 10 + 2·√dimension, at most 40
+    /// population size; 0: the method's default (DE: 10 + 2·√dimension, at most 40; CMA-ES:
+    /// 4 + 3 ln dimension)
     pub population: usize,
+    pub method: Method,
 }
 
 /// A system's tunable numbers: where each comes from and its bounds.
@@ -202,7 +209,7 @@ fn typical_gap(v: &crate::fuzzy::fis::Variable) -> Option<f64> {
 }
 
 /// SplitMix64 (Steele, Lea, Flood 2014): a seeded stream of uniform numbers.
-struct Rng(u64);
+pub(crate) struct Rng(pub(crate) u64);
 impl Rng {
     fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
@@ -212,10 +219,15 @@ impl Rng {
         z ^ (z >> 31)
     }
     /// uniform in [0, 1)
-    fn unit(&mut self) -> f64 {
+    pub(crate) fn unit(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
     }
-    fn below(&mut self, n: usize) -> usize {
+    /// standard normal (Box-Muller)
+    pub(crate) fn normal(&mut self) -> f64 {
+        let u = 1.0 - self.unit();
+        (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * self.unit()).cos()
+    }
+    pub(crate) fn below(&mut self, n: usize) -> usize {
         (self.unit() * n as f64) as usize % n.max(1)
     }
 }
@@ -229,155 +241,70 @@ pub struct Tuned {
     pub evaluations: usize,
 }
 
-/// Differential evolution as a state that asks for batches of points to cost and is told
-/// their costs: the CLI costs a batch on its cores, the page on its workers, between calls.
-pub struct Evolution {
-    lower: Vec<f64>,
-    upper: Vec<f64>,
-    budget: usize,
-    rng: Rng,
-    pop: Vec<Vec<f64>>,
-    cost: Vec<f64>,
-    /// the batch asked for and not yet told: the first population, then each generation's trials
-    pending: Vec<Vec<f64>>,
-    started: bool,
-    pub evaluations: usize,
-    pub cost_start: f64,
-}
-
-impl Evolution {
-    /// From `x0` within the bounds, the first population scattered by `spread` around it.
-    pub fn new(
-        x0: &[f64],
-        lower: &[f64],
-        upper: &[f64],
-        spread: &[f64],
-        opts: &TuneOptions,
-    ) -> Evolution {
-        let d = x0.len();
-        let np = if opts.population > 0 {
-            opts.population
-        } else {
-            (10 + 2 * (d as f64).sqrt() as usize).min(40)
-        }
-        .max(4);
-        let mut rng = Rng(opts.seed);
-        // the start and points scattered around it
-        let mut pop = vec![x0.to_vec()];
-        while pop.len() < np {
-            pop.push(
-                (0..d)
-                    .map(|j| {
-                        (x0[j] + spread[j] * (2.0 * rng.unit() - 1.0)).clamp(lower[j], upper[j])
-                    })
-                    .collect(),
-            );
-        }
-        let budget = opts.budget.max(1);
-        pop.truncate(budget.min(np));
-        Evolution {
-            lower: lower.to_vec(),
-            upper: upper.to_vec(),
-            budget,
-            rng,
-            pending: pop,
-            pop: Vec::new(),
-            cost: Vec::new(),
-            started: false,
-            evaluations: 0,
-            cost_start: f64::NAN,
-        }
-    }
-
+/// A search that asks for batches of points to cost and is told their costs: the CLI costs a
+/// batch on its cores, the page on its workers, between calls.
+pub trait Search {
     /// The next batch to cost; empty when the budget is spent.
-    pub fn ask(&mut self) -> &[Vec<f64>] {
-        if self.pending.is_empty() && self.started {
-            self.pending = self.trials();
-        }
-        &self.pending
-    }
-
-    /// DE/rand/1/bin trials, one per member while the budget lasts.
-    fn trials(&mut self) -> Vec<Vec<f64>> {
-        let (f_weight, crossover) = (0.6, 0.9);
-        if self.evaluations >= self.budget || self.pop.len() < 4 {
-            return Vec::new();
-        }
-        let d = self.lower.len();
-        let n = self.pop.len().min(self.budget - self.evaluations);
-        let (pop, rng) = (&self.pop, &mut self.rng);
-        (0..n)
-            .map(|i| {
-                let pick = |rng: &mut Rng, not: &[usize]| loop {
-                    let k = rng.below(pop.len());
-                    if !not.contains(&k) {
-                        return k;
-                    }
-                };
-                let a = pick(rng, &[i]);
-                let b = pick(rng, &[i, a]);
-                let c = pick(rng, &[i, a, b]);
-                let forced = rng.below(d);
-                (0..d)
-                    .map(|j| {
-                        if j == forced || rng.unit() < crossover {
-                            (pop[a][j] + f_weight * (pop[b][j] - pop[c][j]))
-                                .clamp(self.lower[j], self.upper[j])
-                        } else {
-                            pop[i][j]
-                        }
-                    })
-                    .collect()
-            })
-            .collect()
-    }
-
-    /// The costs of the last batch asked for, in its order; a trial replaces its member when
-    /// it costs no more.
-    pub fn tell(&mut self, costs: &[f64]) {
-        let batch = std::mem::take(&mut self.pending);
-        assert_eq!(costs.len(), batch.len(), "one cost per point asked for");
-        self.evaluations += batch.len();
-        if !self.started {
-            self.started = true;
-            self.cost_start = costs.first().copied().unwrap_or(f64::NAN);
-            self.pop = batch;
-            self.cost = costs.to_vec();
-            return;
-        }
-        for (i, (t, &c)) in batch.into_iter().zip(costs).enumerate() {
-            if c <= self.cost[i] {
-                self.pop[i] = t;
-                self.cost[i] = c;
-            }
-        }
-    }
-
+    fn ask(&mut self) -> &[Vec<f64>];
+    /// The costs of the last batch asked for, in its order.
+    fn tell(&mut self, costs: &[f64]);
     /// The best point so far and its cost (None before the first batch is told).
-    pub fn best(&self) -> Option<(&[f64], f64)> {
-        self.cost
-            .iter()
-            .enumerate()
-            .min_by(|a, b| a.1.total_cmp(b.1))
-            .map(|(i, &c)| (self.pop[i].as_slice(), c))
-    }
-
+    fn best(&self) -> Option<(&[f64], f64)>;
+    fn evaluations(&self) -> usize;
+    /// The starting point's cost.
+    fn cost_start(&self) -> f64;
     /// What has been found so far.
-    pub fn result(&self) -> Tuned {
-        let (best, cost_best) = self.best().expect("a told population");
+    fn result(&self) -> Tuned {
+        let (best, cost_best) = self.best().expect("a told batch");
         Tuned {
             best: best.to_vec(),
-            cost_start: self.cost_start,
+            cost_start: self.cost_start(),
             cost_best,
-            evaluations: self.evaluations,
+            evaluations: self.evaluations(),
         }
     }
 }
 
-/// Differential evolution from `x0` within the bounds (`Evolution` asked and told until the
-/// budget is spent); `costs` evaluates a batch of points (in parallel if it likes);
-/// `progress(evaluations, best cost)` after every generation.
-pub fn differential_evolution(
+/// Which search `handsim tune` and the page run.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Method {
+    /// DE/rand/1/bin (Storn and Price 1997)
+    #[default]
+    DifferentialEvolution,
+    /// CMA-ES (Hansen 2016)
+    Cmaes,
+}
+
+impl Method {
+    /// The names `--method` and the page take.
+    pub const NAMES: [(&'static str, Method); 2] = [
+        ("de", Method::DifferentialEvolution),
+        ("cmaes", Method::Cmaes),
+    ];
+
+    pub fn from_name(name: &str) -> Option<Method> {
+        Method::NAMES.iter().find(|m| m.0 == name).map(|m| m.1)
+    }
+}
+
+/// The search `opts.method` names, from `x0` within the bounds, its first steps about `spread`.
+pub fn new_search(
+    x0: &[f64],
+    lower: &[f64],
+    upper: &[f64],
+    spread: &[f64],
+    opts: &TuneOptions,
+) -> Box<dyn Search + Send> {
+    match opts.method {
+        Method::DifferentialEvolution => Box::new(Evolution::new(x0, lower, upper, spread, opts)),
+        Method::Cmaes => Box::new(Cmaes::new(x0, lower, upper, spread, opts)),
+    }
+}
+
+/// The search `opts.method` names, asked and told until the budget is spent; `costs`
+/// evaluates a batch of points (in parallel if it likes); `progress(evaluations, best cost)`
+/// after every batch.
+pub fn search(
     x0: &[f64],
     lower: &[f64],
     upper: &[f64],
@@ -386,29 +313,29 @@ pub fn differential_evolution(
     costs: &dyn Fn(&[Vec<f64>]) -> Vec<f64>,
     progress: &mut dyn FnMut(usize, f64),
 ) -> Tuned {
-    let mut de = Evolution::new(x0, lower, upper, spread, opts);
+    let mut s = new_search(x0, lower, upper, spread, opts);
     loop {
-        let batch = de.ask();
+        let batch = s.ask();
         if batch.is_empty() {
             break;
         }
         let c = costs(batch);
-        de.tell(&c);
-        progress(de.evaluations, de.best().map_or(f64::INFINITY, |b| b.1));
+        s.tell(&c);
+        progress(s.evaluations(), s.best().map_or(f64::INFINITY, |b| b.1));
     }
-    de.result()
+    s.result()
 }
 
-/// Penalty per metre of miss beyond the hit radius, s/m.
-pub const MISS_PENALTY_S_PER_M: f64 = 10.0;
+/// The default penalty per metre of miss beyond the hit radius, s/m.
+pub const MISS_PENALTY_S_PER_M: f64 = 100.0;
 /// Penalty for a run that loses control or does not finish the path, s.
 pub const UNFINISHED_PENALTY_S: f64 = 1000.0;
 
 /// The closed-loop cost of driving `scenarios` (path runs with the Fuzzy Pilot) with `fis`:
-/// for each, the time to complete, plus `MISS_PENALTY_S_PER_M` per metre of every miss beyond
+/// for each, the time to complete, plus `miss_penalty_s_per_m` per metre of every miss beyond
 /// the hit radius, plus `UNFINISHED_PENALTY_S` if the run loses control or ends before the
 /// last target.
-pub fn drive_cost(fis: &Fis, scenarios: &[Scenario]) -> f64 {
+pub fn drive_cost(fis: &Fis, scenarios: &[Scenario], miss_penalty_s_per_m: f64) -> f64 {
     let shared = Arc::new(fis.clone());
     scenarios
         .iter()
@@ -422,7 +349,7 @@ pub fn drive_cost(fis: &Fis, scenarios: &[Scenario]) -> f64 {
             let misses: f64 = s.miss_m.iter().map(|m| (m - hit).max(0.0)).sum();
             let unfinished = s.lost_control || !s.completed;
             s.time_s
-                + MISS_PENALTY_S_PER_M * misses
+                + miss_penalty_s_per_m * misses
                 + if unfinished {
                     UNFINISHED_PENALTY_S
                 } else {
@@ -462,6 +389,7 @@ mod tests {
                 rule_weights: false,
                 output_scale: false,
                 population: 0,
+                method: Method::DifferentialEvolution,
             },
         );
         // tune the output's two coefficients only: the input's trapezoid stays put
@@ -484,33 +412,73 @@ mod tests {
                 .sum::<f64>()
         };
         let batch = |pts: &[Vec<f64>]| pts.iter().map(|p| cost(p)).collect::<Vec<_>>();
+        for (method, population) in [(Method::DifferentialEvolution, 12), (Method::Cmaes, 0)] {
+            let opts = TuneOptions {
+                budget: 4000,
+                seed: 7,
+                membership_functions: true,
+                rule_weights: false,
+                output_scale: false,
+                population,
+                method,
+            };
+            let run = || {
+                search(
+                    &e.start(),
+                    &e.lower,
+                    &e.upper,
+                    &e.spread,
+                    &opts,
+                    &batch,
+                    &mut |_, _| {},
+                )
+            };
+            let t = run();
+            assert!(
+                (t.best[0] - 2.0).abs() < 1e-6 && (t.best[1] - 1.0).abs() < 1e-6,
+                "{method:?}: {:?}",
+                t.best
+            );
+            assert!(t.cost_best <= t.cost_start && t.evaluations <= 4000);
+            assert_eq!(run().best, t.best);
+        }
+    }
+
+    /// CMA-ES on the 10-dimensional Rosenbrock function from the origin, the benchmark of
+    /// Hansen 2016 (its figure 7 solves it to 1e-10 in about 6000 evaluations at the default
+    /// population): it reaches the optimum at (1, ..., 1) to 1e-6 in 8000.
+    #[test]
+    fn cmaes_solves_rosenbrock() {
+        let n = 10;
+        let rosen = |x: &[f64]| {
+            x.windows(2)
+                .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
+                .sum::<f64>()
+        };
         let opts = TuneOptions {
-            budget: 4000,
-            seed: 7,
+            budget: 8000,
+            seed: 3,
             membership_functions: true,
             rule_weights: false,
             output_scale: false,
-            population: 12,
+            population: 0,
+            method: Method::Cmaes,
         };
-        let run = || {
-            differential_evolution(
-                &e.start(),
-                &e.lower,
-                &e.upper,
-                &e.spread,
-                &opts,
-                &batch,
-                &mut |_, _| {},
-            )
-        };
-        let t = run();
-        assert!(
-            (t.best[0] - 2.0).abs() < 1e-6 && (t.best[1] - 1.0).abs() < 1e-6,
-            "{:?}",
-            t.best
+        let t = search(
+            &vec![0.0; n],
+            &vec![-5.0; n],
+            &vec![5.0; n],
+            &vec![0.5; n],
+            &opts,
+            &|pts| pts.iter().map(|p| rosen(p)).collect(),
+            &mut |_, _| {},
         );
-        assert!(t.cost_best <= t.cost_start && t.evaluations <= 4000);
-        assert_eq!(run().best, t.best);
+        assert!(
+            t.best.iter().all(|x| (x - 1.0).abs() < 1e-6),
+            "{:?} cost {}",
+            t.best,
+            t.cost_best
+        );
     }
 
     #[test]
@@ -525,6 +493,7 @@ mod tests {
                 rule_weights: true,
                 output_scale: false,
                 population: 0,
+                method: Method::DifferentialEvolution,
             },
         );
         assert_eq!(e.decode(&e.start()), fis);
@@ -552,6 +521,7 @@ mod tests {
             rule_weights: false,
             output_scale: true,
             population: 0,
+            method: Method::DifferentialEvolution,
         };
         let sugeno = "[System]\nName='line'\nType='sugeno'\nVersion=2.0\nNumInputs=1\nNumOutputs=1\nNumRules=1\nAndMethod='prod'\nOrMethod='probor'\nImpMethod='prod'\nAggMethod='sum'\nDefuzzMethod='wtaver'\n\n[Input1]\nName='x'\nRange=[0 1]\nNumMFs=1\nMF1='all':'trapmf',[-1 -0.5 1.5 2]\n\n[Output1]\nName='y'\nRange=[0 4]\nNumMFs=1\nMF1='line':'linear',[0.3 0.2]\n\n[Rules]\n1, 1 (1) : 1\n";
         for (text, x) in [

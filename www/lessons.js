@@ -149,7 +149,7 @@ export const LESSONS = [
       {
         text: 'Open "Tune this system", set the speed to 55 km/h, the budget to 200 and the seed to 1, and press Tune.',
         setup: { preset: 'fs-table-5-1-55kmh-2dof', view: 'fuzzy', tune: { speeds: '55', budget: 200, seed: 1 } },
-        see: 'The best cost falls from about 36 s (19.7 s of driving plus 10 s for each metre that target 3 was missed beyond 1 m) to about 19.4 s, and the best run so far is drawn on the track as it improves.',
+        see: 'The best cost falls from about 187 s (19.7 s of driving plus 100 s for each metre that target 3 was missed beyond 1 m) to about 19.4 s, and the best run so far is drawn on the track as it improves.',
       },
       {
         text: 'Open the result in the editor and press Drive with this system.',
@@ -157,9 +157,9 @@ export const LESSONS = [
         see: 'Every target is now hit within 1 m, and the path takes about 19.4 s against D1\'s 19.7 s; both runs are overlaid. The membership functions moved by a few degrees: D1\'s are drawn dashed beneath the tuned ones.',
       },
       {
-        text: 'Drive at 45 km/h with the committed tuned system (Fuzzy system: path-2dof-tuned, tuned on 45, 55 and 60 km/h).',
-        setup: { preset: 'fs-table-5-1-45kmh-2dof', set: { 'driver.fis': 'path-2dof-tuned' }, compareWith: { 'driver.fis': 'path-2dof' } },
-        see: 'All seven targets are hit, about 4 % faster than D1 (22.4 against 23.3 s), with about a third of D1\'s steering rate.',
+        text: 'Drive at 60 km/h with the committed tuned system (Fuzzy system: path-2dof-tuned, tuned on 45, 55 and 60 km/h), D1 beside it.',
+        setup: { preset: 'fs-table-5-1-60kmh-2dof', set: { 'driver.fis': 'path-2dof-tuned' }, compareWith: { 'driver.fis': 'path-2dof' } },
+        see: 'D1 runs wide at target 3 and loses control after 9 s; the tuned system hits all seven targets within 1 m in about 17.1 s. At 45 km/h it is about 5 % faster than D1 (22.1 against 23.3 s).',
       },
     ],
   },

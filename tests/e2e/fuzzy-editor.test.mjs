@@ -209,11 +209,8 @@ test('tuner: Tune with a small budget on the workers reports a best cost at most
   assert.ok(r.best_cost <= r.cost_start, `${r.best_cost} against ${r.cost_start}`);
   assert.match(await page.textContent('[data-testid=fuzzy-tune-status]'), /done: 60 evaluations, best cost/);
   // the CLI with the same scenario, speed, budget and seed finds the same
-  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'handsim-tune-'));
-  const sp = path.join(dir, 's.json');
-  fs.writeFileSync(sp, JSON.stringify(await page.evaluate(() => window.handsim.app.scenario)));
-  const out = path.join(dir, 't.fis');
-  const cli = JSON.parse(execFileSync(BIN, ['tune', sp, '--set', 'speed_kmh=45', '--set', `duration_s=${await page.evaluate(() => Math.max(window.handsim.app.scenario.duration_s, (window.handsim.app.scenario.duration_s * window.handsim.app.scenario.speed_kmh) / 45))}`, '--out', out, '--budget', '60', '--seed', '3'], { encoding: 'utf8' }));
+  const cli = await cliTune(page, 45, ['--budget', '60', '--seed', '3']);
+  assert.equal(cli.method, 'de');
   assert.equal(r.cost_start, cli.cost_start);
   assert.equal(r.best_cost, cli.cost_best);
   // the best run was drawn while it improved; open the result: an undoable edit, MFs before dashed
@@ -251,3 +248,39 @@ test('formats: an FLL and an FCL file load in the Fuzzy panel; the .fll download
   assert.deepEqual(d.inputs[0].terms.map((t) => [t.name, t.type, t.params]), [['poor', 'linzmf', [0, 4]], ['good', 'trimf', [1, 5, 9]]]);
   assert.deepEqual(errors, []);
 });
+
+test('tuner: CMA-ES with rule weights and a chosen miss penalty gives what handsim tune --method cmaes gives; a bad penalty is refused', async () => {
+  const { page, errors } = await openFuzzy();
+  await page.click('[data-testid=fuzzy-tune-box] summary');
+  await page.fill('[data-testid=fuzzy-tune-speeds]', '55');
+  await page.fill('[data-testid=fuzzy-tune-budget]', '60');
+  await page.fill('[data-testid=fuzzy-tune-seed]', '2');
+  await page.selectOption('[data-testid=fuzzy-tune-method]', 'cmaes');
+  await page.check('[data-testid=fuzzy-tune-weights]');
+  await page.fill('[data-testid=fuzzy-tune-penalty]', '-5');
+  await page.click('[data-testid=fuzzy-tune]');
+  assert.equal(await page.textContent('[data-testid=fuzzy-tune-status]'), 'the miss penalty must be a number of seconds per metre >= 0, got "-5"');
+  await page.fill('[data-testid=fuzzy-tune-penalty]', '20');
+  assert.match(await page.textContent('[data-testid=fuzzy-tune-box]'), /plus 20 s per metre of each miss/);
+  await page.click('[data-testid=fuzzy-tune]');
+  await page.waitForFunction(() => window.handsim.fuzzy.tune.result, null, { timeout: 120000 });
+  const r = await page.evaluate(() => window.handsim.fuzzy.tune.result);
+  assert.equal(r.evaluations, 60);
+  const cli = await cliTune(page, 55, ['--budget', '60', '--seed', '2', '--method', 'cmaes', '--weights', '--miss-penalty', '20']);
+  assert.equal(cli.method, 'cmaes');
+  assert.equal(r.cost_start, cli.cost_start);
+  assert.equal(r.best_cost, cli.cost_best);
+  assert.ok(r.best_cost <= r.cost_start, `${r.best_cost} against ${r.cost_start}`);
+  assert.deepEqual(errors, []);
+});
+
+/** handsim tune's JSON on the page's scenario at `speed` (its time limit scaled as the page scales it). */
+async function cliTune(page, speed, args) {
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'handsim-tune-'));
+  const sp = path.join(dir, 's.json');
+  const sc = await page.evaluate(() => window.handsim.app.scenario);
+  fs.writeFileSync(sp, JSON.stringify(sc));
+  const duration = Math.max(sc.duration_s, (sc.duration_s * sc.speed_kmh) / speed);
+  const out = path.join(dir, 't.fis');
+  return JSON.parse(execFileSync(BIN, ['tune', sp, '--set', `speed_kmh=${speed}`, '--set', `duration_s=${duration}`, '--out', out, ...args], { encoding: 'utf8' }));
+}

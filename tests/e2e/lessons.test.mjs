@@ -174,7 +174,7 @@ test('with a lesson open at 1366x768 the summary can be scrolled into view', asy
   assert.deepEqual(errors, []);
 });
 
-test('lesson 6: D1 misses at 55 km/h; tuning there lowers the cost and hits every target, faster; the committed tuned system is 3 % faster at 45', async () => {
+test('lesson 6: D1 misses at 55 km/h; tuning there lowers the cost and hits every target, faster; at 60 km/h the committed tuned system hits every target where D1 loses control', async () => {
   const { page, errors } = await openPage(env.browser, env.srv.url);
   await waitStatus(page, 'ready');
   const s1 = await step(page, 6, 1);
@@ -184,7 +184,7 @@ test('lesson 6: D1 misses at 55 km/h; tuning there lowers the cost and hits ever
   await step(page, 6, 2);
   const r = await page.evaluate(() => window.handsim.fuzzy.tune.result);
   assert.equal(r.evaluations, 200);
-  assert.ok(Math.abs(r.cost_start - 36) < 1.5, `start ${r.cost_start}`);
+  assert.ok(Math.abs(r.cost_start - 187) < 5, `start ${r.cost_start}`);
   assert.ok(r.best_cost < 20 && r.best_cost > 19, `best ${r.best_cost}`);
   assert.ok(await page.evaluate(() => window.handsim.app.tunedBest?.targets_reached === 7));
   await step(page, 6, 3);
@@ -197,7 +197,7 @@ test('lesson 6: D1 misses at 55 km/h; tuning there lowers the cost and hits ever
   await step(page, 6, 4);
   const [a, b] = await page.evaluate(() => window.handsim.app.runs.map((x) => x.summary));
   assert.equal(b.targets_reached, 7);
-  assert.ok(b.time_s <= 0.97 * a.time_s, `${b.time_s} against ${a.time_s}`);
-  assert.ok(b.steer_rate_rms_degps < 0.5 * a.steer_rate_rms_degps, `${b.steer_rate_rms_degps} against ${a.steer_rate_rms_degps}`);
+  assert.ok(b.completed && b.miss_m.every((m) => m <= 1), JSON.stringify(b.miss_m));
+  assert.ok(a.lost_control && a.targets_reached < 7, JSON.stringify(a.miss_m));
   assert.deepEqual(errors, []);
 });

@@ -444,6 +444,50 @@ mod tests {
         }
     }
 
+    /// CMA-ES at population 40 on a rotated ellipsoid of condition 1e6 in 10 dimensions (its
+    /// axes along a Householder reflection of the coordinates, so no coordinate search can
+    /// follow them): the covariance has to learn the axes to reach the optimum at 0 to 1e-6.
+    #[test]
+    fn cmaes_learns_a_rotated_ellipsoid() {
+        let n = 10;
+        let v: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
+        let vv: f64 = v.iter().map(|x| x * x).sum();
+        let ellipsoid = |x: &[f64]| {
+            // y = (I - 2 v vᵀ / vᵀv) x
+            let vx: f64 = v.iter().zip(x).map(|(a, b)| a * b).sum();
+            (0..n)
+                .map(|i| {
+                    let y = x[i] - 2.0 * v[i] * vx / vv;
+                    1e6f64.powf(i as f64 / (n - 1) as f64) * y * y
+                })
+                .sum::<f64>()
+        };
+        let opts = TuneOptions {
+            budget: 12000,
+            seed: 5,
+            membership_functions: true,
+            rule_weights: false,
+            output_scale: false,
+            population: 40,
+            method: Method::Cmaes,
+        };
+        let t = search(
+            &vec![1.0; n],
+            &vec![-5.0; n],
+            &vec![5.0; n],
+            &vec![0.5; n],
+            &opts,
+            &|pts| pts.iter().map(|p| ellipsoid(p)).collect(),
+            &mut |_, _| {},
+        );
+        assert!(
+            t.best.iter().all(|x| x.abs() < 1e-6),
+            "{:?} cost {}",
+            t.best,
+            t.cost_best
+        );
+    }
+
     /// CMA-ES on the 10-dimensional Rosenbrock function from the origin, the benchmark of
     /// Hansen 2016 (its figure 7 solves it to 1e-10 in about 6000 evaluations at the default
     /// population): it reaches the optimum at (1, ..., 1) to 1e-6 in 8000.

@@ -345,7 +345,7 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
     let method = match flags.iter().rfind(|f| f.0 == "--method") {
         None => Method::default(),
         Some((_, m)) => Method::from_name(m).ok_or_else(|| {
-            let names: Vec<&str> = Method::NAMES.iter().map(|n| n.0).collect();
+            let names: Vec<&str> = Method::ALL.iter().map(|m| m.name()).collect();
             Fail(format!(
                 "--method expects one of {}, got '{m}'",
                 names.join(", ")
@@ -413,7 +413,7 @@ fn cmd_tune(args: &[String]) -> Result<(), Fail> {
             "evaluations": tuned.evaluations,
             "seed": seed,
             "miss_penalty_s_per_m": miss_penalty,
-            "method": Method::NAMES.iter().find(|n| n.1 == method).map(|n| n.0),
+            "method": method.name(),
             "seconds": t0.elapsed().as_secs_f64(),
             "parameters": enc.dim(),
         })

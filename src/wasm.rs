@@ -289,19 +289,9 @@ fn tuning_scenarios(
 /// (`{methods: [{value, label}]}`) and the cost's default miss penalty, s/m.
 #[wasm_bindgen]
 pub fn tune_options() -> String {
-    let labels = [
-        (
-            crate::tune::Method::DifferentialEvolution,
-            "differential evolution",
-        ),
-        (crate::tune::Method::Cmaes, "CMA-ES"),
-    ];
-    let methods: Vec<serde_json::Value> = crate::tune::Method::NAMES
+    let methods: Vec<serde_json::Value> = crate::tune::Method::ALL
         .iter()
-        .map(|(name, m)| {
-            let label = labels.iter().find(|l| l.0 == *m).map_or(*name, |l| l.1);
-            serde_json::json!({ "value": name, "label": label })
-        })
+        .map(|m| serde_json::json!({ "value": m.name(), "label": m.label() }))
         .collect();
     serde_json::json!({
         "methods": methods,

@@ -39,7 +39,6 @@ pub struct Cmaes {
     /// the batch asked for and not yet told: its points in scaled coordinates, and clamped
     pending_y: Vec<DVector<f64>>,
     pending: Vec<Vec<f64>>,
-    started: bool,
     best: Option<(Vec<f64>, f64)>,
     evaluations: usize,
     cost_start: f64,
@@ -105,7 +104,6 @@ impl Cmaes {
             generation: 0,
             pending_y: Vec::new(),
             pending: Vec::new(),
-            started: false,
             best: None,
             evaluations: 0,
             cost_start: f64::NAN,
@@ -179,7 +177,7 @@ impl Cmaes {
 
 impl Search for Cmaes {
     fn ask(&mut self) -> &[Vec<f64>] {
-        if self.pending.is_empty() && self.started && self.evaluations < self.budget {
+        if self.pending.is_empty() && self.evaluations > 0 && self.evaluations < self.budget {
             let n = self.x0.len();
             let k = self.lambda.min(self.budget - self.evaluations);
             for _ in 0..k {
@@ -196,14 +194,14 @@ impl Search for Cmaes {
         let batch = std::mem::take(&mut self.pending);
         let ys = std::mem::take(&mut self.pending_y);
         assert_eq!(costs.len(), batch.len(), "one cost per point asked for");
+        let first = self.evaluations == 0;
         self.evaluations += batch.len();
         for (x, &c) in batch.into_iter().zip(costs) {
             if self.best.as_ref().is_none_or(|b| c < b.1) {
                 self.best = Some((x, c));
             }
         }
-        if !self.started {
-            self.started = true;
+        if first {
             self.cost_start = costs.first().copied().unwrap_or(f64::NAN);
             return;
         }

@@ -276,14 +276,26 @@ pub enum Method {
 }
 
 impl Method {
-    /// The names `--method` and the page take.
-    pub const NAMES: [(&'static str, Method); 2] = [
-        ("de", Method::DifferentialEvolution),
-        ("cmaes", Method::Cmaes),
-    ];
+    pub const ALL: [Method; 2] = [Method::DifferentialEvolution, Method::Cmaes];
+
+    /// The name `--method` and the page take.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::DifferentialEvolution => "de",
+            Method::Cmaes => "cmaes",
+        }
+    }
+
+    /// What the page calls it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Method::DifferentialEvolution => "differential evolution",
+            Method::Cmaes => "CMA-ES",
+        }
+    }
 
     pub fn from_name(name: &str) -> Option<Method> {
-        Method::NAMES.iter().find(|m| m.0 == name).map(|m| m.1)
+        Method::ALL.into_iter().find(|m| m.name() == name)
     }
 }
 
@@ -462,30 +474,8 @@ mod tests {
                 })
                 .sum::<f64>()
         };
-        let opts = TuneOptions {
-            budget: 12000,
-            seed: 5,
-            membership_functions: true,
-            rule_weights: false,
-            output_scale: false,
-            population: 40,
-            method: Method::Cmaes,
-        };
-        let t = search(
-            &vec![1.0; n],
-            &vec![-5.0; n],
-            &vec![5.0; n],
-            &vec![0.5; n],
-            &opts,
-            &|pts| pts.iter().map(|p| ellipsoid(p)).collect(),
-            &mut |_, _| {},
-        );
-        assert!(
-            t.best.iter().all(|x| x.abs() < 1e-6),
-            "{:?} cost {}",
-            t.best,
-            t.cost_best
-        );
+        let best = cmaes_minimum(&ellipsoid, &vec![1.0; n], 40, 12000, 5);
+        assert!(best.iter().all(|x| x.abs() < 1e-6), "{best:?}");
     }
 
     /// CMA-ES on the 10-dimensional Rosenbrock function from the origin, the benchmark of
@@ -499,30 +489,39 @@ mod tests {
                 .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
                 .sum::<f64>()
         };
+        let best = cmaes_minimum(&rosen, &vec![0.0; n], 0, 8000, 3);
+        assert!(best.iter().all(|x| (x - 1.0).abs() < 1e-6), "{best:?}");
+    }
+
+    /// The best point CMA-ES finds for `f` from `x0` within ±5, first steps 0.5.
+    fn cmaes_minimum(
+        f: &dyn Fn(&[f64]) -> f64,
+        x0: &[f64],
+        population: usize,
+        budget: usize,
+        seed: u64,
+    ) -> Vec<f64> {
+        let n = x0.len();
         let opts = TuneOptions {
-            budget: 8000,
-            seed: 3,
+            budget,
+            seed,
             membership_functions: true,
             rule_weights: false,
             output_scale: false,
-            population: 0,
+            population,
             method: Method::Cmaes,
         };
-        let t = search(
-            &vec![0.0; n],
-            &vec![-5.0; n],
-            &vec![5.0; n],
+        let bounds = (vec![-5.0; n], vec![5.0; n]);
+        search(
+            x0,
+            &bounds.0,
+            &bounds.1,
             &vec![0.5; n],
             &opts,
-            &|pts| pts.iter().map(|p| rosen(p)).collect(),
+            &|pts| pts.iter().map(|p| f(p)).collect(),
             &mut |_, _| {},
-        );
-        assert!(
-            t.best.iter().all(|x| (x - 1.0).abs() < 1e-6),
-            "{:?} cost {}",
-            t.best,
-            t.cost_best
-        );
+        )
+        .best
     }
 
     #[test]

@@ -6,9 +6,6 @@
 %   octave --no-gui --quiet tests/octave/make_c5x_goldens.m
 % The cases and their settings are listed in tests/thesis_c5x.rs too, which runs them.
 1; % a script file (functions below are local to it)
-function x = ifelse_field(s, f, d)
-  if isfield(s, f) x = s.(f); else x = d; end
-end
 function p = car(preset, moment_on)
   g = 9.81;
   v = jsondecode(fileread(['presets/vehicles/' preset '.json']));
@@ -22,22 +19,7 @@ function p = car(preset, moment_on)
   T.values = tt.values * fs;
   T.moment = [];
   if moment_on T.moment = tt.aligning_moment_nm * fs; end
-  muf = ifelse_field(v, 'unsprung_mass_front_kg', 0); mur = ifelse_field(v, 'unsprung_mass_rear_kg', 0);
-  hu = ifelse_field(v, 'unsprung_cg_height_m', 0);
-  L = v.a_m + v.b_m;
-  s = v.suspension;
-  p.m = v.mass_kg; p.Iz = v.izz_kgm2; p.Ix = v.ixx_kgm2; p.a = v.a_m; p.b = v.b_m;
-  p.tf = v.track_front_m; p.tr = v.track_rear_m;
-  p.ms = v.mass_kg - muf - mur;
-  msf = p.ms * v.b_m / L; msr = p.ms * v.a_m / L;
-  p.wf = v.mass_kg * g * v.b_m / L; p.wr = v.mass_kg * g * v.a_m / L;
-  p.arm_f = msf * v.roll_centre_front_m + muf * hu;
-  p.arm_r = msr * v.roll_centre_rear_m + mur * hu;
-  p.d = v.cg_height_m - (v.roll_centre_front_m * v.b_m + v.roll_centre_rear_m * v.a_m) / L;
-  p.Kf = s.spring_rate_front_n_per_m * p.tf^2/2 + ifelse_field(s, 'anti_roll_bar_front_nm_per_rad', 0);
-  p.Kr = s.spring_rate_rear_n_per_m * p.tr^2/2 + ifelse_field(s, 'anti_roll_bar_rear_nm_per_rad', 0);
-  p.Cf = s.damper_rate_front_ns_per_m * p.tf^2/2;
-  p.Cr = s.damper_rate_rear_ns_per_m * p.tr^2/2;
+  p = car_params(v, g);
   p.tyre = T;
   p.moment_on = moment_on;
   p.wheel_radius = v.wheel_radius_m;
